@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(visaccess VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VISACCESS_WITH_OSMESA "Build the OSMesa GL backend" ON)
+option(VISACCESS_WITH_EGL "Build the EGL GL backend" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(PkgConfig REQUIRED)
+if(VISACCESS_WITH_OSMESA)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+if(VISACCESS_WITH_EGL)
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+endif()
+if(NOT VISACCESS_WITH_OSMESA AND NOT VISACCESS_WITH_EGL)
+  message(FATAL_ERROR "visaccess needs at least one GL backend (OSMesa or EGL)")
+endif()
+
+# Warnings for our own targets only.
+add_library(visaccess_warnings INTERFACE)
+target_compile_options(visaccess_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+
+enable_testing()
+add_subdirectory(engine)
+#add_subdirectory(bench)
+add_subdirectory(scenes)

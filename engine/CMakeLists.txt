@@ -1,0 +1,31 @@
+# The engine library: everything but the command line, so tests link the same code.
+add_library(visaccess_engine STATIC
+  core/error.cpp
+  core/mesh.cpp
+  core/pose.cpp
+  io/yaml_doc.cpp
+  io/mesh_file.cpp
+  io/scene_loader.cpp
+  oracle/view.cpp
+  world/world.cpp
+  world/polygon.cpp
+  world/contact_curve.cpp
+  analysis/contact_order.cpp
+  analysis/analysis.cpp
+  analysis/expectation.cpp
+  report/result_json.cpp
+  report/summary.cpp
+)
+target_include_directories(visaccess_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visaccess_engine
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE visaccess_warnings yaml-cpp assimp::assimp)
+
+add_subdirectory(oracle/gl)
+add_subdirectory(oracle/raycast)
+
+add_executable(visaccess cli/main.cpp)
+target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_subdirectory(tests)

@@ -1,0 +1,131 @@
+#include "analysis/analysis.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "analysis/contact_order.hpp"
+
+namespace visaccess {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double reach(const TriangleMesh& mesh) {
+    double r = 0;
+    for (const auto& v : mesh.vertices) r = std::max(r, v.norm());
+    return r;
+}
+
+// Runs oracle calls and keeps the split between environment passes and queries.
+class TimedOracle {
+public:
+    TimedOracle(Oracle& oracle, Timing& timing, const QueryObserver& observer)
+        : oracle_(oracle), timing_(timing), observer_(observer) {}
+
+    void prepare(const View& view, const Environment& env, double tolerance) {
+        const auto t = Clock::now();
+        oracle_.prepare(view, env, tolerance);
+        timing_.environment_ms += ms_since(t);
+        ++timing_.environment_passes;
+    }
+    void add(const TriangleMesh& mesh) {
+        const auto t = Clock::now();
+        oracle_.add_to_environment(mesh);
+        timing_.environment_ms += ms_since(t);
+    }
+    std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
+        QueryPicture picture;
+        const auto t = Clock::now();
+        const std::uint64_t n = oracle_.occluded_samples(body, pose, observer_ ? &picture : nullptr);
+        timing_.query_ms += ms_since(t);
+        ++timing_.queries;
+        if (observer_) observer_(id, view, picture);
+        return n;
+    }
+
+private:
+    Oracle& oracle_;
+    Timing& timing_;
+    const QueryObserver& observer_;
+};
+
+}  // namespace
+
+std::vector<const AccessInstance*> access_in_priority_order(const Object& target) {
+    std::vector<const AccessInstance*> order;
+    for (const auto& a : target.access) order.push_back(&a);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const AccessInstance* a, const AccessInstance* b) { return a->priority > b->priority; });
+    return order;
+}
+
+View direction_view(const World& world, const Vec3& direction) {
+    const Object& target = world.target_object();
+    const AlignedBox b = target.world.bounds();
+    const double margin = (b.max - b.min).norm() + reach(world.gripper.mesh) + world.settings.contact_tolerance;
+    return View(direction, world.workspace, world.settings.resolution, margin);
+}
+
+AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
+    const auto start = Clock::now();
+    const Object& target = world.target_object();
+    const AnalysisSettings& s = world.settings;
+    AnalysisResult result;
+    result.scene = world.name;
+    result.oracle = oracle.name();
+    result.target = target.id;
+    result.settings = s;
+    TimedOracle timed(oracle, result.timing, options.observer);
+
+    const Environment object_env = object_test_environment(world);
+    const Environment gripper_env = gripper_test_environment(world);
+    for (const AccessInstance* access : access_in_priority_order(target)) {
+        DirectionResult d;
+        d.name = access->name;
+        d.priority = access->priority;
+        d.direction = access->direction;
+        // Far mode (paper VII-C): once one access is found, the rest are not evaluated.
+        if (s.mode == Mode::far && result.choice) {
+            result.directions.push_back(d);
+            continue;
+        }
+        d.evaluated = true;
+        const View view = direction_view(world, access->direction);
+        d.grid_width = view.width();
+        d.grid_height = view.height();
+
+        // Object visibility (paper V): zero occluded back-face samples means retrievable.
+        timed.prepare(view, object_env, s.contact_tolerance);
+        d.object_occluded_samples = timed.query(view, target.local, target.pose, {d.name, "object", std::nullopt});
+        d.retrievable = d.object_occluded_samples == 0;
+
+        if (d.retrievable) {
+            // Gripper visibility (paper VI): the target joins the environment.
+            timed.add(target.world);
+            for (std::size_t k : contact_order(access->samples, s.contact_order)) {
+                const ContactSample& sample = access->samples[k];
+                GripperTrial trial;
+                trial.index = k;
+                trial.point = sample.point;
+                const Pose pose = gripper_pose(sample.point, access->direction, sample.closing);
+                trial.occluded_samples = timed.query(view, world.gripper.mesh, pose, {d.name, "gripper", k});
+                trial.accessible = trial.occluded_samples == 0;
+                d.gripper.push_back(trial);
+                if (trial.accessible && !d.accessible) {
+                    d.accessible = true;
+                    if (!result.choice) result.choice = Choice{result.directions.size(), d.gripper.size() - 1};
+                    if (s.mode == Mode::far) break;
+                }
+            }
+        }
+        result.directions.push_back(std::move(d));
+    }
+    result.timing.analysis_ms = ms_since(start);
+    return result;
+}
+
+}  // namespace visaccess

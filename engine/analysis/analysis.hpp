@@ -1,0 +1,76 @@
+#pragma once
+// The accessibility analysis of paper IV-VI and VII-B/C, written once against the Oracle
+// interface: it does not know whether it runs on OpenGL or on the ray caster.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "oracle/oracle.hpp"
+#include "world/world.hpp"
+
+namespace visaccess {
+
+struct GripperTrial {
+    std::size_t index = 0;  // sample index along the contact curve
+    Vec3 point;             // world
+    std::uint64_t occluded_samples = 0;
+    bool accessible = false;
+};
+
+struct DirectionResult {
+    std::string name;
+    double priority = 0;
+    Vec3 direction;  // world
+    bool evaluated = false;
+    std::uint64_t object_occluded_samples = 0;
+    bool retrievable = false;
+    std::vector<GripperTrial> gripper;  // in the order tried
+    bool accessible = false;
+    int grid_width = 0, grid_height = 0;
+};
+
+struct Choice {
+    std::size_t direction = 0;  // index into AnalysisResult::directions
+    std::size_t trial = 0;      // index into that direction's gripper trials
+};
+
+struct Timing {
+    double load_ms = 0, octree_ms = 0, analysis_ms = 0;
+    double environment_ms = 0, query_ms = 0;  // parts of analysis_ms
+    std::size_t environment_passes = 0, queries = 0;
+};
+
+struct AnalysisResult {
+    std::string scene, oracle, target, renderer;
+    AnalysisSettings settings;
+    std::vector<DirectionResult> directions;  // in the order tried
+    std::optional<Choice> choice;
+    Timing timing;
+};
+
+// What a query was, for pictures and per-query comparisons.
+struct QueryId {
+    std::string direction;
+    std::string body;           // "object" or "gripper"
+    std::optional<std::size_t> sample;
+};
+
+// Called after every query with its picture, when pictures are asked for.
+using QueryObserver = std::function<void(const QueryId&, const View&, const QueryPicture&)>;
+
+struct AnalysisOptions {
+    QueryObserver observer;  // when set, every query fills a picture and is passed to it
+};
+
+// Access instances of the target in the order they are tried: priority, highest first;
+// ties keep file order.
+std::vector<const AccessInstance*> access_in_priority_order(const Object& target);
+
+// The view of one access direction: the workspace's grid, with depth room for the target and the gripper.
+View direction_view(const World& world, const Vec3& direction);
+
+AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options = {});
+
+}  // namespace visaccess

@@ -1,0 +1,33 @@
+#include "analysis/expectation.hpp"
+
+namespace visaccess {
+
+static std::string text(const nlohmann::ordered_json& v) { return v.is_null() ? "(absent)" : v.dump(); }
+
+std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlohmann::ordered_json& result) {
+    std::vector<ExpectationCheck> out;
+    const auto add = [&](std::string what, const nlohmann::ordered_json& expected, const nlohmann::ordered_json& actual) {
+        out.push_back({std::move(what), text(expected), text(actual), expected == actual});
+    };
+    const auto& chosen = result.at("result");
+    const auto field = [](const nlohmann::ordered_json& o, const char* k) {
+        return o.contains(k) ? o.at(k) : nlohmann::ordered_json();
+    };
+    if (x.accessible) add("result.accessible", *x.accessible, chosen.at("accessible"));
+    if (x.direction) add("result.direction", *x.direction, field(chosen, "direction"));
+    if (x.sample_index) add("result.sample_index", *x.sample_index, field(chosen, "sample_index"));
+    const auto direction = [&](const std::string& name) {
+        for (const auto& d : result.at("directions"))
+            if (d.at("name") == name) return d;
+        return nlohmann::ordered_json();
+    };
+    for (const auto& [name, want] : x.retrievable) {
+        const auto d = direction(name);
+        add("retrievable[" + name + "]", want, d.contains("object") ? d["object"]["retrievable"] : nlohmann::ordered_json());
+    }
+    for (const auto& [name, want] : x.direction_accessible) add("accessible[" + name + "]", want, field(direction(name), "accessible"));
+    for (const auto& [name, want] : x.evaluated) add("evaluated[" + name + "]", want, field(direction(name), "evaluated"));
+    return out;
+}
+
+}  // namespace visaccess

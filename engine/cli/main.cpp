@@ -1,0 +1,243 @@
+// visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
+// 1 anything else, 2 bad input, 3 no GL context.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "analysis/expectation.hpp"
+#include "core/error.hpp"
+#include "io/scene_loader.hpp"
+#include "oracle/gl/gl_oracle.hpp"
+#include "oracle/raycast/raycast_oracle.hpp"
+#include "report/result_json.hpp"
+#include "report/summary.hpp"
+
+namespace fs = std::filesystem;
+using namespace visaccess;
+
+namespace {
+
+// A usage error: exit 2, like any other bad input.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+const char* main_help = R"(usage: visaccess COMMAND [ARGS]
+
+Visibility-based grasp accessibility analysis (occlusion queries, orthographic views).
+
+commands:
+  analyze SCENE   analyse a scene; prints a table, writes the result JSON
+  check SCENE     analyse a scene (or read a result) and check its expect: block
+  help COMMAND    the options of a command
+
+Exit codes: 0 done, 1 failure (or unmet expectations for check), 2 bad input, 3 no GL.
+)";
+
+const char* analyze_help = R"(usage: visaccess analyze SCENE [options]
+
+Runs the accessibility analysis of SCENE (a visaccess/scene-1 file) and prints, for each
+access direction in priority order: retrievable, gripper samples tried, accessible; and
+the chosen access. Exit code 0 whatever the answer.
+
+options:
+  --oracle gl|raycast        OpenGL occlusion queries (default) or the Embree ray caster
+  --backend osmesa|egl       GL context (default osmesa when built; egl uses a GPU device when present)
+  --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
+  --mode near|far            override analysis.mode
+  --resolution R             override analysis.resolution (metres per pixel)
+  --threads N                ray-caster threads (default: all cores)
+)";
+
+const char* check_help = R"(usage: visaccess check SCENE [--result FILE] [analyze options]
+
+Checks the scene's expect: block against a fresh analysis, or against a result JSON
+written earlier by analyze (--result). Prints each expectation; exit 1 when any is unmet.
+)";
+
+struct Options {
+    std::string command;
+    std::string scene;
+    std::string oracle = "gl";
+    std::optional<GlBackend> backend;
+    std::optional<std::string> json_out, result_in, mode, resolution;
+    unsigned threads = 0;
+    bool help = false;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) throw UsageError("no command (try 'visaccess --help')");
+    std::size_t i = 0;
+    o.command = args[i++];
+    if (o.command == "--help" || o.command == "-h") {
+        o.command = "help";
+        return o;
+    }
+    if (o.command == "help") {
+        if (i < args.size()) o.command = args[i], o.help = true;
+        return o;
+    }
+    if (o.command != "analyze" && o.command != "check") throw UsageError("unknown command '" + o.command + "'");
+    const auto value = [&](const std::string& flag) {
+        if (i >= args.size()) throw UsageError(flag + " needs a value");
+        return args[i++];
+    };
+    while (i < args.size()) {
+        const std::string a = args[i++];
+        if (a == "--help" || a == "-h") o.help = true;
+        else if (a == "--oracle") {
+            o.oracle = value(a);
+            if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
+        } else if (a == "--backend") {
+            const std::string b = value(a);
+            if (b == "osmesa") o.backend = GlBackend::osmesa;
+            else if (b == "egl") o.backend = GlBackend::egl;
+            else throw UsageError("--backend must be osmesa or egl");
+        } else if (a == "--json") o.json_out = value(a);
+        else if (a == "--result" && o.command == "check") o.result_in = value(a);
+        else if (a == "--mode") o.mode = value(a);
+        else if (a == "--resolution") o.resolution = value(a);
+        else if (a == "--threads") {
+            const std::string n = value(a);
+            char* end = nullptr;
+            const long t = std::strtol(n.c_str(), &end, 10);
+            if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
+            o.threads = static_cast<unsigned>(t);
+        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+        else if (o.scene.empty()) o.scene = a;
+        else throw UsageError("unexpected argument '" + a + "'");
+    }
+    if (!o.help && o.scene.empty()) throw UsageError(o.command + " needs a SCENE file");
+    return o;
+}
+
+void apply_overrides(const Options& o, World& world) {
+    if (o.mode) {
+        if (*o.mode == "near") world.settings.mode = Mode::near;
+        else if (*o.mode == "far") world.settings.mode = Mode::far;
+        else throw UsageError("--mode must be near or far");
+    }
+    if (o.resolution) {
+        char* end = nullptr;
+        const double r = std::strtod(o.resolution->c_str(), &end);
+        if (*end || !(r > 0) || !std::isfinite(r)) throw UsageError("--resolution must be a number above zero (metres)");
+        const int edge = max_grid_edge(world.workspace, r);
+        if (edge > View::max_edge)
+            throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(edge) +
+                             " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
+        world.settings.resolution = r;
+    }
+}
+
+struct OracleHandle {
+    std::unique_ptr<Oracle> oracle;
+    std::string renderer;
+};
+
+OracleHandle make_oracle(const Options& o) {
+    if (o.oracle == "raycast") return {make_raycast_oracle(o.threads), "Embree ray caster"};
+    auto gl = make_gl_oracle(o.backend.value_or(default_gl_backend()));
+    std::string renderer = gl_renderer(*gl);
+    return {std::move(gl), renderer};
+}
+
+// Writes next to the target, then renames: a reader never sees half a file.
+void write_atomically(const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        if (!out) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+    }
+    fs::rename(tmp, path);
+}
+
+AnalysisResult run_analysis(const Options& o, World& world) {
+    const auto t0 = std::chrono::steady_clock::now();
+    world = load_scene(o.scene);
+    apply_overrides(o, world);
+    const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    OracleHandle h = make_oracle(o);
+    AnalysisResult r = analyse(world, *h.oracle);
+    r.renderer = h.renderer;
+    r.timing.load_ms = load_ms;
+    return r;
+}
+
+int cmd_analyze(const Options& o) {
+    World world;
+    const AnalysisResult r = run_analysis(o, world);
+    const bool json_to_stdout = o.json_out && *o.json_out == "-";
+    print_summary(json_to_stdout ? std::cerr : std::cout, r);
+    if (o.json_out) {
+        const std::string text = result_to_json(r).dump(2) + "\n";
+        if (json_to_stdout) std::cout << text;
+        else write_atomically(*o.json_out, text);
+    }
+    return 0;
+}
+
+int cmd_check(const Options& o) {
+    World world;
+    Json result;
+    if (o.result_in) {
+        world = load_scene(o.scene);
+        std::ifstream in(*o.result_in);
+        if (!in) throw UsageError("cannot read result '" + *o.result_in + "'");
+        try {
+            result = Json::parse(in);
+        } catch (const Json::exception& e) {
+            throw UsageError("'" + *o.result_in + "' is not JSON: " + e.what());
+        }
+    } else {
+        result = result_to_json(run_analysis(o, world));
+    }
+    if (!world.expect) {
+        std::cerr << o.scene << ": error: the scene has no expect: block\n";
+        return 1;
+    }
+    int unmet = 0;
+    for (const auto& c : check_expectations(*world.expect, result)) {
+        std::cout << (c.met ? "  ok    " : "  FAIL  ") << c.what << ": expected " << c.expected << ", got " << c.actual << "\n";
+        unmet += !c.met;
+    }
+    std::cout << world.name << ": " << (unmet ? std::to_string(unmet) + " expectation(s) unmet" : "all expectations met") << "\n";
+    return unmet ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options o = parse(argc, argv);
+        if (o.command == "help" || o.help) {
+            const std::map<std::string, const char*> pages{{"analyze", analyze_help}, {"check", check_help}};
+            const auto page = pages.find(o.command);
+            std::cout << (page != pages.end() ? page->second : main_help);
+            return 0;
+        }
+        if (o.command == "analyze") return cmd_analyze(o);
+        return cmd_check(o);
+    } catch (const UsageError& e) {
+        std::cerr << "visaccess: error: " << e.what() << "\n";
+        return 2;
+    } catch (const InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const ContextUnavailable& e) {
+        std::cerr << "visaccess: error: no GL context: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "visaccess: error: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,131 @@
+#include "core/mesh.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace visaccess {
+
+std::array<Vec3, 8> AlignedBox::corners() const {
+    std::array<Vec3, 8> c;
+    for (int i = 0; i < 8; ++i)
+        c[i] = Vec3((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(), (i & 4) ? max.z() : min.z());
+    return c;
+}
+
+void TriangleMesh::append(const TriangleMesh& other) {
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+    for (const auto& t : other.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+TriangleMesh TriangleMesh::transformed(const Pose& pose) const {
+    TriangleMesh out;
+    out.triangles = triangles;
+    out.vertices.reserve(vertices.size());
+    for (const auto& v : vertices) out.vertices.push_back(pose * v);
+    return out;
+}
+
+AlignedBox TriangleMesh::bounds() const {
+    AlignedBox b;
+    for (const auto& v : vertices) b.extend(v);
+    return b;
+}
+
+double TriangleMesh::signed_volume() const {
+    double six_v = 0.0;
+    for (const auto& t : triangles)
+        six_v += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+    return six_v / 6.0;
+}
+
+TriangleMesh make_box(const Vec3& size, const Vec3& centre) {
+    TriangleMesh m;
+    const Vec3 h = 0.5 * size;
+    for (int i = 0; i < 8; ++i)
+        m.vertices.push_back(centre + Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+    // Each face as a quad (a, b, c, d) counter-clockwise seen from outside.
+    const std::uint32_t faces[6][4] = {
+        {0, 4, 6, 2},  // -x
+        {1, 3, 7, 5},  // +x
+        {0, 1, 5, 4},  // -y
+        {2, 6, 7, 3},  // +y
+        {0, 2, 3, 1},  // -z
+        {4, 5, 7, 6},  // +z
+    };
+    for (const auto& f : faces) {
+        m.triangles.push_back({f[0], f[1], f[2]});
+        m.triangles.push_back({f[0], f[2], f[3]});
+    }
+    return m;
+}
+
+TriangleMesh make_cylinder(double radius, double height, int segments) {
+    TriangleMesh m;
+    const double hz = 0.5 * height;
+    const auto n = static_cast<std::uint32_t>(segments);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double a = 2.0 * M_PI * i / n;
+        m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -hz);
+        m.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), hz);
+    }
+    const std::uint32_t bottom = 2 * n, top = 2 * n + 1;
+    m.vertices.emplace_back(0, 0, -hz);
+    m.vertices.emplace_back(0, 0, hz);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t j = (i + 1) % n;
+        const std::uint32_t b0 = 2 * i, t0 = 2 * i + 1, b1 = 2 * j, t1 = 2 * j + 1;
+        m.triangles.push_back({b0, b1, t1});
+        m.triangles.push_back({b0, t1, t0});
+        m.triangles.push_back({bottom, b1, b0});
+        m.triangles.push_back({top, t0, t1});
+    }
+    return m;
+}
+
+TriangleMesh weld_vertices(const TriangleMesh& mesh) {
+    TriangleMesh out;
+    std::map<std::tuple<double, double, double>, std::uint32_t> index;
+    std::vector<std::uint32_t> remap(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const auto& v = mesh.vertices[i];
+        auto [it, inserted] = index.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(out.vertices.size()));
+        if (inserted) out.vertices.push_back(v);
+        remap[i] = it->second;
+    }
+    for (const auto& t : mesh.triangles) {
+        const std::array<std::uint32_t, 3> w{remap[t[0]], remap[t[1]], remap[t[2]]};
+        if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2]) out.triangles.push_back(w);
+    }
+    return out;
+}
+
+static std::string point_text(const Vec3& p) {
+    std::ostringstream s;
+    s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    return s.str();
+}
+
+std::optional<std::string> closed_mesh_defect(const TriangleMesh& mesh) {
+    if (mesh.triangles.empty()) return "it has no triangles";
+    // Each directed edge must appear once, and its reverse once: closed and consistently wound.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (const auto& t : mesh.triangles)
+        for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
+    for (const auto& [edge, count] : directed) {
+        const Vec3& a = mesh.vertices[edge.first];
+        const Vec3& b = mesh.vertices[edge.second];
+        if (count > 1)
+            return "inconsistent winding: edge " + point_text(a) + " - " + point_text(b) +
+                   " is used twice in the same direction";
+        const auto reverse = directed.find({edge.second, edge.first});
+        if (reverse == directed.end())
+            return "it is not closed: open edge " + point_text(a) + " - " + point_text(b);
+    }
+    if (mesh.signed_volume() <= 0.0) return "it is wound inward (its signed volume is not positive)";
+    return std::nullopt;
+}
+
+}  // namespace visaccess

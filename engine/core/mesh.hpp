@@ -1,0 +1,48 @@
+#pragma once
+// Triangle meshes and the primitive solids. Triangles are counter-clockwise seen from
+// outside (outward normals), so back faces along a view direction d are those whose
+// normal n has n.d > 0.
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace visaccess {
+
+using Vec3 = Eigen::Vector3d;
+using Pose = Eigen::Isometry3d;
+
+struct AlignedBox {
+    Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+    void extend(const Vec3& p) { min = min.cwiseMin(p); max = max.cwiseMax(p); }
+    bool empty() const { return (min.array() > max.array()).any(); }
+    Vec3 centre() const { return 0.5 * (min + max); }
+    std::array<Vec3, 8> corners() const;
+};
+
+struct TriangleMesh {
+    std::vector<Vec3> vertices;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+
+    void append(const TriangleMesh& other);
+    TriangleMesh transformed(const Pose& pose) const;
+    AlignedBox bounds() const;
+    // Signed volume (positive for a closed, outward-wound mesh).
+    double signed_volume() const;
+};
+
+// An axis-aligned box of the given edge lengths centred on `centre`, outward-wound.
+TriangleMesh make_box(const Vec3& size, const Vec3& centre = Vec3::Zero());
+// A closed cylinder along z, centred on the origin, with `segments` sides.
+TriangleMesh make_cylinder(double radius, double height, int segments);
+
+// Why a mesh is not a closed, consistently outward-wound 2-manifold; nullopt when it is.
+std::optional<std::string> closed_mesh_defect(const TriangleMesh& mesh);
+
+// Merges vertices at identical positions (mesh files often repeat them per face).
+TriangleMesh weld_vertices(const TriangleMesh& mesh);
+
+}  // namespace visaccess

@@ -1,0 +1,316 @@
+#include "io/scene_loader.hpp"
+
+#include <set>
+
+#include "io/mesh_file.hpp"
+#include "io/yaml_doc.hpp"
+#include "oracle/view.hpp"
+#include "world/contact_curve.hpp"
+#include "world/polygon.hpp"
+
+namespace visaccess {
+namespace {
+
+// An object database entry, in its own frame.
+struct ObjectModel {
+    TriangleMesh mesh;
+    std::vector<AccessInstance> access;  // object frame
+};
+
+TriangleMesh read_shape(const Field& f) {
+    const MapReader shape(f, {"box", "cylinder", "mesh"});
+    const std::string kind = shape.exactly_one({"box", "cylinder", "mesh"});
+    const Field value = shape.required(kind.c_str());
+    if (kind == "box") {
+        const MapReader box(value, {"size"});
+        const Field size = box.required("size");
+        const Vec3 s = read_vec3(size);
+        if ((s.array() <= 0).any()) size.fail("box size must be above zero on every axis");
+        return make_box(s);
+    }
+    if (kind == "cylinder") {
+        const MapReader cyl(value, {"radius", "height", "segments"});
+        const double r = read_positive(cyl.required("radius"));
+        const double h = read_positive(cyl.required("height"));
+        const int segments = cyl.has("segments") ? static_cast<int>(read_integer(cyl.required("segments"), 3, 4096)) : 48;
+        return make_cylinder(r, h, segments);
+    }
+    return load_closed_mesh_file(value.resolve_path(read_string(value)), value);
+}
+
+AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
+    const MapReader a(f, {"name", "direction", "priority", "contact_curve"});
+    AccessInstance inst;
+    const Field name = a.required("name");
+    inst.name = read_string(name);
+    if (inst.name.empty()) name.fail("an access name must not be empty");
+    if (taken.count(inst.name)) name.fail("duplicate access name '" + inst.name + "'");
+    inst.direction = read_direction(a.required("direction"));
+    inst.priority = a.has("priority") ? read_number(a.required("priority")) : 0.0;
+
+    const MapReader curve(a.required("contact_curve"), {"points", "closing", "samples"});
+    std::vector<Vec3> points;
+    for (const Field& p : read_sequence(curve.required("points"), 1)) points.push_back(read_vec3(p));
+    const Field closing_field = curve.required("closing");
+    std::vector<Vec3> closing;
+    if (closing_field.node.IsSequence() && closing_field.node.size() > 0 && closing_field.node[0].IsSequence()) {
+        for (const Field& c : read_sequence(closing_field, 1)) closing.push_back(read_direction(c));
+        if (closing.size() != points.size())
+            closing_field.fail("expected one closing axis, or one per point (" + std::to_string(points.size()) + "), got " +
+                               std::to_string(closing.size()));
+    } else {
+        closing.push_back(read_direction(closing_field));
+    }
+    const int samples = curve.has("samples") ? static_cast<int>(read_integer(curve.required("samples"), 1, 10000)) : 1;
+    auto sampled = sample_contact_curve(points, closing, samples);
+    if (!sampled) closing_field.fail("the interpolated closing axis vanishes between two opposite closing vectors");
+    for (const auto& s : *sampled)
+        if (s.closing.cross(inst.direction).norm() < 1e-6)
+            closing_field.fail("the closing axis is parallel to the access direction '" + inst.name + "'");
+    inst.samples = std::move(*sampled);
+    return inst;
+}
+
+ObjectModel read_object_file(const Field& named_at) {
+    const Field doc = load_yaml_file(named_at.resolve_path(read_string(named_at)), named_at.where);
+    check_format(doc, "visaccess/object-1");
+    const MapReader obj(doc, {"format", "id", "shape", "accessibility"});
+    read_string(obj.required("id"));
+    ObjectModel model;
+    model.mesh = read_shape(obj.required("shape"));
+    std::set<std::string> names;
+    for (const Field& a : read_sequence(obj.required("accessibility"), 1)) {
+        model.access.push_back(read_access(a, names));
+        names.insert(model.access.back().name);
+    }
+    return model;
+}
+
+Gripper read_gripper_mapping(const Field& f) {
+    const MapReader g(f, {"format", "id", "parallel_jaw", "mesh"});
+    if (g.has("format")) {
+        const Field fmt = g.required("format");
+        if (read_string(fmt) != "visaccess/gripper-1") fmt.fail("expected 'format: visaccess/gripper-1'");
+    }
+    Gripper gripper;
+    gripper.id = read_string(g.required("id"));
+    const std::string kind = g.exactly_one({"parallel_jaw", "mesh"});
+    if (kind == "parallel_jaw") {
+        const MapReader jaw(g.required("parallel_jaw"), {"opening", "finger", "palm"});
+        const double opening = read_positive(jaw.required("opening"));
+        const MapReader finger(jaw.required("finger"), {"length", "width", "thickness"});
+        const double length = read_positive(finger.required("length"));
+        const double width = read_positive(finger.required("width"));
+        const double thickness = read_positive(finger.required("thickness"));
+        const MapReader palm(jaw.required("palm"), {"size"});
+        const Field palm_size = palm.required("size");
+        const Vec3 ps = read_vec3(palm_size);
+        if ((ps.array() <= 0).any()) palm_size.fail("palm size must be above zero on every axis");
+        // Fingers: thickness along x (inner faces at +-opening/2), width along y, z in [0, length].
+        const double cx = 0.5 * opening + 0.5 * thickness;
+        gripper.mesh = make_box({thickness, width, length}, {cx, 0, 0.5 * length});
+        gripper.mesh.append(make_box({thickness, width, length}, {-cx, 0, 0.5 * length}));
+        gripper.mesh.append(make_box(ps, {0, 0, -0.5 * ps.z()}));
+        gripper.finger_length = length;
+    } else {
+        const Field m = g.required("mesh");
+        const MapReader mesh(m, {"path", "finger_length"});
+        const Field path = mesh.required("path");
+        gripper.mesh = load_closed_mesh_file(path.resolve_path(read_string(path)), path);
+        gripper.finger_length = read_positive(mesh.required("finger_length"));
+    }
+    return gripper;
+}
+
+Gripper read_gripper(const Field& f) {
+    if (f.node.IsMap()) return read_gripper_mapping(f);
+    const Field doc = load_yaml_file(f.resolve_path(read_string(f)), f.where);
+    check_format(doc, "visaccess/gripper-1");
+    return read_gripper_mapping(doc);
+}
+
+AlignedBox read_workspace(const Field& f) {
+    const MapReader ws(f, {"min", "max"});
+    AlignedBox box;
+    box.min = read_vec3(ws.required("min"));
+    const Field max = ws.required("max");
+    box.max = read_vec3(max);
+    if ((box.max.array() <= box.min.array()).any()) max.fail("workspace max must be above min on every axis");
+    return box;
+}
+
+// The grid must stay renderable: its edge is bounded for every direction at load time.
+void check_grid_size(const AlignedBox& workspace, double resolution, const Field& where) {
+    const int edge = max_grid_edge(workspace, resolution);
+    if (edge > View::max_edge)
+        where.fail("resolution " + std::to_string(resolution) + " m over this workspace needs up to " +
+                   std::to_string(edge) + " pixels per edge; the limit is " + std::to_string(View::max_edge));
+}
+
+AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
+    const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
+                          "min_overlap"});
+    AnalysisSettings s;
+    if (auto v = a.optional("resolution")) {
+        s.resolution = read_positive(*v);
+        check_grid_size(workspace, s.resolution, *v);
+    }
+    if (auto v = a.optional("contact_tolerance")) s.contact_tolerance = read_non_negative(*v);
+    if (auto v = a.optional("locality_radius")) {
+        if (!(v->node.IsScalar() && v->node.Scalar() == "global")) s.locality_radius = read_positive(*v);
+    }
+    if (auto v = a.optional("mode")) s.mode = read_choice(*v, {"near", "far"}) == "near" ? Mode::near : Mode::far;
+    if (auto v = a.optional("contact_order")) {
+        const std::string o = read_choice(*v, {"center", "top", "listed"});
+        s.contact_order = o == "center" ? ContactOrder::center : o == "top" ? ContactOrder::top : ContactOrder::listed;
+    }
+    if (auto v = a.optional("quality")) {
+        s.quality = read_bool(*v);
+        if (s.quality) v->fail("quality: true (gripper-object overlap, paper VII-A) is not yet supported");
+    }
+    if (auto v = a.optional("min_overlap")) {
+        s.min_overlap = read_number(*v);
+        if (s.min_overlap < 0 || s.min_overlap >= 1) v->fail("min_overlap must be in [0, 1)");
+    }
+    return s;
+}
+
+void read_octree(const Field& f) {
+    const MapReader o(f, {"resolution", "levels"});
+    const double res = read_positive(o.required("resolution"));
+    const auto levels = read_sequence(o.required("levels"), 1);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        const MapReader level(levels[i], {"within", "cell"});
+        if (level.has("within") == (i + 1 == levels.size()))
+            levels[i].fail(i + 1 == levels.size() ? "the last octree level has no 'within'" : "every octree level but the last needs 'within'");
+        if (level.has("within")) read_positive(level.required("within"));
+        const Field cell = level.required("cell");
+        const double c = read_positive(cell);
+        const double k = std::log2(c / res);
+        if (std::abs(k - std::round(k)) > 1e-9 || k < -1e-9) cell.fail("a cell must be resolution * 2^k");
+    }
+}
+
+Expectation read_expect(const Field& f) {
+    const MapReader e(f, {"accessible", "direction", "sample_index", "retrievable", "direction_accessible", "evaluated"});
+    Expectation x;
+    x.where = f.where;
+    if (auto v = e.optional("accessible")) x.accessible = read_bool(*v);
+    if (auto v = e.optional("direction")) x.direction = read_string(*v);
+    if (auto v = e.optional("sample_index")) x.sample_index = static_cast<int>(read_integer(*v, 0, 1 << 30));
+    const auto bool_map = [](const Field& m) {
+        if (!m.node.IsMap()) m.fail("expected a mapping of access names to true/false");
+        std::vector<std::pair<std::string, bool>> out;
+        for (auto it = m.node.begin(); it != m.node.end(); ++it)
+            out.emplace_back(it->first.Scalar(), read_bool(Field{it->second, m.where}));
+        return out;
+    };
+    if (auto v = e.optional("retrievable")) x.retrievable = bool_map(*v);
+    if (auto v = e.optional("direction_accessible")) x.direction_accessible = bool_map(*v);
+    if (auto v = e.optional("evaluated")) x.evaluated = bool_map(*v);
+    return x;
+}
+
+void check_expect_names(const Expectation& x, const Object& target) {
+    const auto known = [&](const std::string& n) {
+        for (const auto& a : target.access)
+            if (a.name == n) return true;
+        return false;
+    };
+    const auto check = [&](const std::string& n) {
+        if (!known(n)) throw InputError(x.where, "expect names access '" + n + "', which the target has not");
+    };
+    if (x.direction) check(*x.direction);
+    for (const auto* m : {&x.retrievable, &x.direction_accessible, &x.evaluated})
+        for (const auto& [n, v] : *m) check(n);
+}
+
+}  // namespace
+
+World load_scene(const std::filesystem::path& scene_file) {
+    const Field doc = load_yaml_file(scene_file, {scene_file.string(), 1, 1});
+    check_format(doc, "visaccess/scene-1");
+    const MapReader scene(doc, {"format", "name", "workspace", "analysis", "gripper", "target", "objects", "planes",
+                                "obstacles", "octree", "expect", "capture"});
+    if (auto c = scene.optional("capture")) c->fail("'capture' (captured scenes) is not yet supported");
+    World world;
+    world.source = scene_file.string();
+    world.name = scene.has("name") ? read_string(scene.required("name")) : scene_file.stem().string();
+    world.workspace = read_workspace(scene.required("workspace"));
+    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace);
+    check_grid_size(world.workspace, world.settings.resolution, scene.required("workspace"));
+    world.gripper = read_gripper(scene.required("gripper"));
+
+    std::set<std::string> ids;
+    for (const Field& o : read_sequence(scene.required("objects"), 1)) {
+        const MapReader entry(o, {"id", "model", "pose"});
+        const Field id = entry.required("id");
+        Object obj;
+        obj.id = read_string(id);
+        if (!ids.insert(obj.id).second) id.fail("duplicate object id '" + obj.id + "'");
+        ObjectModel model = read_object_file(entry.required("model"));
+        if (auto p = entry.optional("pose")) obj.pose = read_pose(*p);
+        obj.local = std::move(model.mesh);
+        obj.world = obj.local.transformed(obj.pose);
+        obj.centre = obj.pose * obj.local.bounds().centre();
+        for (auto& a : model.access) {
+            a.direction = obj.pose.linear() * a.direction;
+            for (auto& s : a.samples) {
+                s.point = obj.pose * s.point;
+                s.closing = obj.pose.linear() * s.closing;
+            }
+            obj.access.push_back(std::move(a));
+        }
+        world.objects.push_back(std::move(obj));
+    }
+    const Field target = scene.required("target");
+    const std::string target_id = read_string(target);
+    bool found = false;
+    for (std::size_t i = 0; i < world.objects.size(); ++i)
+        if (world.objects[i].id == target_id) world.target = i, found = true;
+    if (!found) target.fail("target '" + target_id + "' is not the id of any entry of 'objects'");
+
+    if (auto planes = scene.optional("planes")) {
+        for (const Field& p : read_sequence(*planes, 0)) {
+            const MapReader plane(p, {"id", "polygon"});
+            if (plane.has("id")) read_string(plane.required("id"));
+            const Field polygon = plane.required("polygon");
+            std::vector<Vec3> pts;
+            for (const Field& q : read_sequence(polygon, 3)) pts.push_back(read_vec3(q));
+            PolygonResult r = triangulate_polygon(pts);
+            if (r.error) polygon.fail(*r.error);
+            world.planes.push_back(std::move(r.mesh));
+        }
+    }
+    if (auto obstacles = scene.optional("obstacles")) {
+        for (const Field& o : read_sequence(*obstacles, 0)) {
+            const MapReader ob(o, {"id", "box", "mesh", "points", "pose"});
+            if (ob.has("id")) read_string(ob.required("id"));
+            const std::string kind = ob.exactly_one({"box", "mesh", "points"});
+            const Field value = ob.required(kind.c_str());
+            const Pose pose = ob.has("pose") ? read_pose(ob.required("pose")) : Pose::Identity();
+            if (kind == "points")
+                value.fail("'points' obstacles (point clouds in an OctoMap octree) are not yet supported");
+            TriangleMesh mesh;
+            if (kind == "box") {
+                const MapReader box(value, {"size"});
+                const Field size = box.required("size");
+                const Vec3 s = read_vec3(size);
+                if ((s.array() <= 0).any()) size.fail("box size must be above zero on every axis");
+                mesh = make_box(s);
+            } else {
+                mesh = load_mesh_file(value.resolve_path(read_string(value)), value);
+            }
+            world.obstacles.push_back(mesh.transformed(pose));
+        }
+    }
+    if (auto o = scene.optional("octree")) read_octree(*o);
+
+    if (auto e = scene.optional("expect")) {
+        world.expect = read_expect(*e);
+        check_expect_names(*world.expect, world.target_object());
+    }
+    return world;
+}
+
+}  // namespace visaccess

@@ -1,0 +1,206 @@
+#include "io/yaml_doc.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/pose.hpp"
+
+namespace visaccess {
+
+static SourceLocation at(const std::string& file, const YAML::Mark& m) {
+    // yaml-cpp marks are 0-based; a node without a mark (-1) is reported at line 1.
+    return {file, static_cast<std::size_t>(std::max(m.line, 0)) + 1, static_cast<std::size_t>(std::max(m.column, 0)) + 1};
+}
+
+std::filesystem::path Field::resolve_path(const std::string& path) const {
+    const std::filesystem::path p(path);
+    if (p.is_absolute()) return p;
+    return std::filesystem::path(where.file).parent_path() / p;
+}
+
+Field load_yaml_file(const std::filesystem::path& path, const SourceLocation& named_at) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(named_at, "file '" + path.string() + "' does not exist or is not a regular file");
+    std::ifstream in(path);
+    if (!in) throw InputError(named_at, "cannot read '" + path.string() + "'");
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string file = path.string();
+    try {
+        YAML::Node root = YAML::Load(text.str());
+        if (!root.IsMap()) throw InputError({file, 1, 1}, "expected a mapping at the top of the file");
+        return Field{root, {file, 1, 1}};
+    } catch (const YAML::Exception& e) {
+        throw InputError(at(file, e.mark), "YAML: " + e.msg);
+    }
+}
+
+MapReader::MapReader(const Field& field, std::initializer_list<const char*> allowed) : self_(field) {
+    if (!field.node.IsMap()) field.fail("expected a mapping");
+    for (auto it = field.node.begin(); it != field.node.end(); ++it) {
+        const SourceLocation where = at(field.file(), it->first.Mark());
+        if (!it->first.IsScalar()) throw InputError(where, "keys must be plain names");
+        const std::string key = it->first.Scalar();
+        bool known = false;
+        for (const char* a : allowed) known = known || key == a;
+        if (!known) {
+            std::string list;
+            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+            throw InputError(where, "unknown key '" + key + "' (expected one of: " + list + ")");
+        }
+        if (find(key.c_str())) throw InputError(where, "duplicate key '" + key + "'");
+        entries_.push_back({key, Field{it->second, where}});
+    }
+}
+
+const MapReader::Entry* MapReader::find(const char* key) const {
+    for (const auto& e : entries_)
+        if (e.key == key) return &e;
+    return nullptr;
+}
+
+Field MapReader::required(const char* key) const {
+    if (const Entry* e = find(key)) return e->field;
+    self_.fail(std::string("missing required key '") + key + "'");
+}
+
+std::optional<Field> MapReader::optional(const char* key) const {
+    if (const Entry* e = find(key)) return e->field;
+    return std::nullopt;
+}
+
+std::string MapReader::exactly_one(std::initializer_list<const char*> keys) const {
+    std::vector<const Entry*> present;
+    std::string list;
+    for (const char* k : keys) {
+        list += std::string(list.empty() ? "" : " | ") + k;
+        if (const Entry* e = find(k)) present.push_back(e);
+    }
+    if (present.empty()) self_.fail("expected exactly one of " + list);
+    if (present.size() > 1)
+        throw InputError(present[1]->field.where, "expected exactly one of " + list + ", found '" + present[0]->key +
+                                                      "' and '" + present[1]->key + "'");
+    return present[0]->key;
+}
+
+static const std::string& scalar(const Field& f, const char* what) {
+    if (!f.node.IsScalar()) f.fail(std::string("expected ") + what);
+    return f.node.Scalar();
+}
+
+double read_number(const Field& f) {
+    const std::string& s = scalar(f, "a number");
+    // A quoted scalar is a string, not a number.
+    if (f.node.Tag() == "!") f.fail("expected a number, got the string \"" + s + "\"");
+    const char* begin = s.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    if (end == begin || *end != '\0') f.fail("expected a number, got '" + s + "'");
+    if (!std::isfinite(v) || errno == ERANGE) f.fail("expected a finite number, got '" + s + "'");
+    return v;
+}
+
+double read_positive(const Field& f) {
+    const double v = read_number(f);
+    if (!(v > 0)) f.fail("expected a value above zero, got " + f.node.Scalar());
+    return v;
+}
+
+double read_non_negative(const Field& f) {
+    const double v = read_number(f);
+    if (v < 0) f.fail("expected a value of zero or more, got " + f.node.Scalar());
+    return v;
+}
+
+long long read_integer(const Field& f, long long min, long long max) {
+    const std::string& s = scalar(f, "an integer");
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (f.node.Tag() == "!" || s.empty() || *end != '\0' || errno == ERANGE) f.fail("expected an integer, got '" + s + "'");
+    if (v < min || v > max)
+        f.fail("expected an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + s);
+    return v;
+}
+
+bool read_bool(const Field& f) {
+    const std::string& s = scalar(f, "true or false");
+    if (s == "true") return true;
+    if (s == "false") return false;
+    f.fail("expected true or false, got '" + s + "'");
+}
+
+std::string read_string(const Field& f) { return scalar(f, "a string"); }
+
+std::vector<Field> read_sequence(const Field& f, std::size_t min_items) {
+    if (!f.node.IsSequence()) f.fail("expected a list");
+    if (f.node.size() < min_items) f.fail("expected at least " + std::to_string(min_items) + " items, got " + std::to_string(f.node.size()));
+    std::vector<Field> items;
+    for (const auto& n : f.node) {
+        const SourceLocation where = n.Mark().line >= 0 ? at(f.file(), n.Mark()) : f.where;
+        items.push_back({n, where});
+    }
+    return items;
+}
+
+Vec3 read_vec3(const Field& f) {
+    if (!f.node.IsSequence() || f.node.size() != 3) f.fail("expected a list of 3 numbers [x, y, z]");
+    const auto items = read_sequence(f, 3);
+    return {read_number(items[0]), read_number(items[1]), read_number(items[2])};
+}
+
+Vec3 read_direction(const Field& f) {
+    const Vec3 v = read_vec3(f);
+    if (v.norm() < 1e-12) f.fail("a direction must not have zero length");
+    return v.normalized();
+}
+
+std::string read_choice(const Field& f, std::initializer_list<const char*> choices) {
+    const std::string s = read_string(f);
+    std::string list;
+    for (const char* c : choices) {
+        if (s == c) return s;
+        list += std::string(list.empty() ? "" : ", ") + c;
+    }
+    f.fail("expected one of " + list + ", got '" + s + "'");
+}
+
+Pose read_pose(const Field& f) {
+    const MapReader pose(f, {"position", "orientation"});
+    Vec3 position = Vec3::Zero();
+    if (auto p = pose.optional("position")) position = read_vec3(*p);
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    if (auto o = pose.optional("orientation")) {
+        const MapReader orientation(*o, {"xyzw", "rpy"});
+        const std::string kind = orientation.exactly_one({"xyzw", "rpy"});
+        const Field value = orientation.required(kind.c_str());
+        if (kind == "xyzw") {
+            if (!value.node.IsSequence() || value.node.size() != 4) value.fail("expected a list of 4 numbers [x, y, z, w]");
+            const auto items = read_sequence(value, 4);
+            const Eigen::Vector4d xyzw(read_number(items[0]), read_number(items[1]), read_number(items[2]), read_number(items[3]));
+            if (xyzw.norm() < 1e-12) value.fail("a quaternion must not be zero");
+            q = quaternion_from_xyzw(xyzw);
+        } else {
+            const Vec3 rpy = read_vec3(value);
+            q = quaternion_from_rpy(rpy.x(), rpy.y(), rpy.z());
+        }
+    }
+    return make_pose(position, q);
+}
+
+void check_format(const Field& document, const char* expected) {
+    const auto& root = document.node;
+    const auto first = root.begin();
+    if (first == root.end() || first->first.Scalar() != "format")
+        document.fail(std::string("the first key must be 'format: ") + expected + "'");
+    const Field value{first->second, at(document.file(), first->first.Mark())};
+    const std::string got = read_string(value);
+    if (got != expected) value.fail("expected 'format: " + std::string(expected) + "', got '" + got + "'");
+}
+
+}  // namespace visaccess

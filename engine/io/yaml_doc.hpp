@@ -1,0 +1,68 @@
+#pragma once
+// Strict reading of YAML input: every key is known, every value has the right type and
+// range, and every error names FILE:LINE:COL of the offending key.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/mesh.hpp"
+
+namespace visaccess {
+
+// A value and where it stands (the location of its key, or of itself in a sequence).
+struct Field {
+    YAML::Node node;
+    SourceLocation where;
+    const std::string& file() const { return where.file; }
+    [[noreturn]] void fail(const std::string& message) const { throw InputError(where, message); }
+    // Relative paths are relative to the folder of the file that names them.
+    std::filesystem::path resolve_path(const std::string& path) const;
+};
+
+// Parses a file; throws InputError for an unreadable file (at `named_at`) or bad YAML.
+Field load_yaml_file(const std::filesystem::path& path, const SourceLocation& named_at);
+
+// A mapping whose keys are checked against a fixed set.
+class MapReader {
+public:
+    MapReader(const Field& field, std::initializer_list<const char*> allowed);
+    bool has(const char* key) const { return find(key) != nullptr; }
+    // The field of a key; fails "missing required key" when absent.
+    Field required(const char* key) const;
+    std::optional<Field> optional(const char* key) const;
+    const Field& self() const { return self_; }
+    // Exactly one of the keys must be present; returns its name.
+    std::string exactly_one(std::initializer_list<const char*> keys) const;
+
+private:
+    struct Entry {
+        std::string key;
+        Field field;
+    };
+    const Entry* find(const char* key) const;
+    Field self_;
+    std::vector<Entry> entries_;
+};
+
+double read_number(const Field& f);
+double read_positive(const Field& f);     // > 0
+double read_non_negative(const Field& f);  // >= 0
+long long read_integer(const Field& f, long long min, long long max);
+bool read_bool(const Field& f);
+std::string read_string(const Field& f);
+Vec3 read_vec3(const Field& f);
+Vec3 read_direction(const Field& f);  // non-zero; returned normalised
+std::vector<Field> read_sequence(const Field& f, std::size_t min_items);
+// One of `choices`, else an error listing them.
+std::string read_choice(const Field& f, std::initializer_list<const char*> choices);
+// {position, orientation: {xyzw} | {rpy}} (formats.md).
+Pose read_pose(const Field& f);
+// The `format:` key, which must come first and name `expected`.
+void check_format(const Field& document, const char* expected);
+
+}  // namespace visaccess

@@ -1,0 +1,27 @@
+# GL entry points come from a glad loader generated at build time from Debian's
+# python3-glad (offline: it ships the Khronos XML). Functions are loaded through the
+# context's own GetProcAddress: libOSMesa does not export all of them.
+find_program(VISACCESS_GLAD_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
+  COMMAND ${VISACCESS_GLAD_PYTHON} -m glad --quiet --reproducible --api gl:core=3.3
+          --extensions GL_KHR_debug --out-path ${glad_dir} c
+  COMMENT "Generating the GL 3.3 core loader with glad"
+  VERBATIM)
+add_library(visaccess_glad STATIC ${glad_dir}/src/gl.c)
+target_include_directories(visaccess_glad SYSTEM PUBLIC ${glad_dir}/include)
+set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(visaccess_gl STATIC gl_context.cpp gl_oracle.cpp)
+target_link_libraries(visaccess_gl PUBLIC visaccess_engine PRIVATE visaccess_glad visaccess_warnings)
+if(VISACCESS_WITH_OSMESA)
+  target_sources(visaccess_gl PRIVATE osmesa_context.cpp)
+  target_link_libraries(visaccess_gl PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(visaccess_gl PUBLIC VISACCESS_HAVE_OSMESA=1)
+endif()
+if(VISACCESS_WITH_EGL)
+  target_sources(visaccess_gl PRIVATE egl_context.cpp)
+  target_link_libraries(visaccess_gl PRIVATE PkgConfig::EGL)
+  target_compile_definitions(visaccess_gl PUBLIC VISACCESS_HAVE_EGL=1)
+endif()

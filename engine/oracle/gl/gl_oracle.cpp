@@ -1,0 +1,353 @@
+#include "oracle/gl/gl_oracle.hpp"
+
+#include <glad/gl.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace visaccess {
+namespace {
+
+// The environment: world positions in, fragments outside the workspace or the locality
+// sphere discarded (per fragment, so a body straddling the boundary is cut exactly).
+const char* env_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 clip_from_model;
+out vec3 world;
+void main() {
+    world = position;
+    gl_Position = clip_from_model * vec4(position, 1.0);
+})";
+
+const char* env_fragment_shader = R"(#version 330 core
+in vec3 world;
+uniform vec3 clip_min;
+uniform vec3 clip_max;
+uniform vec4 sphere;  // centre, radius; radius < 0: no sphere
+void main() {
+    if (any(lessThan(world, clip_min)) || any(greaterThan(world, clip_max))) discard;
+    if (sphere.w >= 0.0 && distance(world, sphere.xyz) > sphere.w) discard;
+})";
+
+// The tested body: moved toward the camera by the contact tolerance. Orthographic depth
+// is linear, so a tolerance in metres is an exact, constant depth offset.
+const char* body_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 clip_from_model;
+uniform float depth_offset;
+out float true_depth;
+void main() {
+    vec4 p = clip_from_model * vec4(position, 1.0);
+    true_depth = 0.5 * p.z + 0.5;
+    p.z -= depth_offset;
+    gl_Position = p;
+})";
+
+// Only for pictures: 1 per passing fragment (summed by blending), or the body's depth (max-blended).
+const char* body_fragment_shader = R"(#version 330 core
+in float true_depth;
+uniform int write_depth;
+out float value;
+void main() { value = write_depth == 1 ? true_depth : 1.0; })";
+
+const char* gl_error_name(GLenum e) {
+    switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "unknown GL error";
+    }
+}
+
+// Checked after every step in every build: a failed step must never read as "0 samples".
+void check_gl(const char* step) {
+    const GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        while (glGetError() != GL_NO_ERROR) {}
+        throw OracleFailure(std::string("OpenGL error ") + gl_error_name(e) + " in " + step);
+    }
+}
+
+GLuint compile(GLenum type, const char* source) {
+    const GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &source, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        throw OracleFailure(std::string("GLSL compile failed: ") + log);
+    }
+    return s;
+}
+
+struct Program {
+    GLuint id = 0;
+    GLint clip_from_model = -1;
+    void build(const char* vs, const char* fs) {
+        const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+        id = glCreateProgram();
+        glAttachShader(id, v);
+        glAttachShader(id, f);
+        glLinkProgram(id);
+        glDeleteShader(v);
+        glDeleteShader(f);
+        GLint ok = 0;
+        glGetProgramiv(id, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[2048];
+            glGetProgramInfoLog(id, sizeof log, nullptr, log);
+            throw OracleFailure(std::string("GLSL link failed: ") + log);
+        }
+        clip_from_model = uniform("clip_from_model");
+    }
+    GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
+};
+
+struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei index_count = 0;
+};
+
+void set_matrix(GLint location, const Eigen::Matrix4d& m) {
+    const Eigen::Matrix4f f = m.cast<float>();
+    glUniformMatrix4fv(location, 1, GL_FALSE, f.data());  // Eigen is column-major, as GL
+}
+
+class GlOracle final : public Oracle {
+public:
+    explicit GlOracle(GlBackend backend) : context_(make_gl_context(backend)) {
+        env_.build(env_vertex_shader, env_fragment_shader);
+        body_.build(body_vertex_shader, body_fragment_shader);
+        glGenQueries(1, &query_);
+        glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+        GLint dims[2] = {0, 0};
+        glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+        max_size_ = std::min({max_size_, dims[0], dims[1]});
+        glFrontFace(GL_CCW);
+        check_gl("set-up");
+    }
+    ~GlOracle() override {
+        for (auto& [mesh, gpu] : meshes_) {
+            glDeleteVertexArrays(1, &gpu.vao);
+            glDeleteBuffers(1, &gpu.vbo);
+            glDeleteBuffers(1, &gpu.ebo);
+        }
+        glDeleteQueries(1, &query_);
+        glDeleteFramebuffers(1, &fbo_);
+        glDeleteRenderbuffers(1, &depth_);
+        glDeleteRenderbuffers(1, &colour_);
+        glDeleteProgram(env_.id);
+        glDeleteProgram(body_.id);
+    }
+
+    std::string name() const override { return "gl"; }
+    const GlContext& context() const { return *context_; }
+
+    void prepare(const View& view, const Environment& env, double contact_tolerance) override {
+        view_ = &view;
+        clip_ = env.clip;
+        tolerance_ = contact_tolerance;
+        ensure_framebuffer(view.width(), view.height());
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        glViewport(0, 0, view.width(), view.height());
+        glDisable(GL_SCISSOR_TEST);
+        glDrawBuffer(GL_NONE);
+        glDepthMask(GL_TRUE);
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        check_gl("environment clear");
+        for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+    }
+
+    void add_to_environment(const TriangleMesh& mesh) override { draw_environment(mesh); }
+
+    std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
+        const PixelRect rect = view_->footprint(body.bounds(), pose);
+        if (rect.empty()) {
+            if (picture) *picture = empty_picture(rect);
+            return 0;
+        }
+        const GpuMesh& gpu = upload(body);
+        glUseProgram(body_.id);
+        set_matrix(body_.clip_from_model, view_->clip_from_world() * pose.matrix());
+        glUniform1f(body_.uniform("depth_offset"), static_cast<float>(2.0 * tolerance_ / view_->depth_range()));
+        glUniform1i(body_.uniform("write_depth"), 0);
+        // The query costs only the pixels of the body's footprint; counts are unchanged.
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);  // back faces only
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glDepthMask(GL_FALSE);
+        glDrawBuffer(GL_NONE);
+        glBindVertexArray(gpu.vao);
+        glBeginQuery(GL_SAMPLES_PASSED, query_);
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 samples = 0;
+        glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
+        check_gl("occlusion query");
+        if (picture) fill_picture(gpu, rect, samples, *picture);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_SCISSOR_TEST);
+        glDepthMask(GL_TRUE);
+        return samples;
+    }
+
+private:
+    void ensure_framebuffer(int width, int height) {
+        if (width > max_size_ || height > max_size_)
+            throw OracleFailure("the pixel grid " + std::to_string(width) + "x" + std::to_string(height) +
+                                " exceeds this GL's limit of " + std::to_string(max_size_) + " pixels per edge");
+        if (width == width_ && height == height_) return;
+        if (!fbo_) {
+            glGenFramebuffers(1, &fbo_);
+            glGenRenderbuffers(1, &depth_);
+            glGenRenderbuffers(1, &colour_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+        // Colour is written only for pictures (per-pixel counts and depths).
+        glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_R32F, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+        check_gl("framebuffer allocation");
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            throw OracleFailure("the framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
+        width_ = width;
+        height_ = height;
+    }
+
+    const GpuMesh& upload(const TriangleMesh& mesh) {
+        auto [it, inserted] = meshes_.try_emplace(&mesh);
+        if (!inserted) return it->second;
+        GpuMesh& gpu = it->second;
+        std::vector<float> positions;
+        positions.reserve(mesh.vertices.size() * 3);
+        for (const auto& v : mesh.vertices)
+            for (int k = 0; k < 3; ++k) positions.push_back(static_cast<float>(v[k]));
+        glGenVertexArrays(1, &gpu.vao);
+        glBindVertexArray(gpu.vao);
+        glGenBuffers(1, &gpu.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &gpu.ebo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.triangles.size() * sizeof(mesh.triangles[0])),
+                     mesh.triangles.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        gpu.index_count = static_cast<GLsizei>(mesh.triangles.size() * 3);
+        check_gl("mesh upload");
+        return gpu;
+    }
+
+    void draw_environment(const TriangleMesh& mesh) {
+        const GpuMesh& gpu = upload(mesh);
+        glUseProgram(env_.id);
+        set_matrix(env_.clip_from_model, view_->clip_from_world());
+        const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
+        glUniform3f(env_.uniform("clip_min"), float(lo.x()), float(lo.y()), float(lo.z()));
+        glUniform3f(env_.uniform("clip_max"), float(hi.x()), float(hi.y()), float(hi.z()));
+        const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
+        const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
+        glUniform4f(env_.uniform("sphere"), float(c.x()), float(c.y()), float(c.z()), float(r));
+        glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDrawBuffer(GL_NONE);
+        glBindVertexArray(gpu.vao);
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        check_gl("environment pass");
+    }
+
+    QueryPicture empty_picture(const PixelRect& rect) const {
+        QueryPicture p;
+        p.rect = rect;
+        p.depth_range = static_cast<float>(view_->depth_range());
+        return p;
+    }
+
+    // Two extra passes into the colour buffer over the footprint: passing fragments summed
+    // per pixel (the query's count, pixel by pixel), then the farthest back-face depth.
+    void fill_picture(const GpuMesh& gpu, const PixelRect& rect, GLuint64 samples, QueryPicture& picture) {
+        picture = empty_picture(rect);
+        const auto n = static_cast<std::size_t>(rect.area());
+        std::vector<float> buffer(n);
+        const float range = picture.depth_range;
+        const auto read = [&](GLenum format) {
+            glReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), format, GL_FLOAT, buffer.data());
+        };
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        read(GL_DEPTH_COMPONENT);
+        picture.env_depth.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            picture.env_depth[i] = buffer[i] >= 1.0f ? std::numeric_limits<float>::infinity() : buffer[i] * range;
+
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        glEnable(GL_BLEND);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);  // scissored to the footprint
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        read(GL_RED);
+        picture.occluded.resize(n);
+        std::uint64_t total = 0;
+        for (std::size_t i = 0; i < n; ++i) total += picture.occluded[i] = static_cast<std::uint32_t>(std::lround(buffer[i]));
+
+        glClearColor(-1, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        glBlendEquation(GL_MAX);
+        glUniform1i(body_.uniform("write_depth"), 1);
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        read(GL_RED);
+        picture.body_depth.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            picture.body_depth[i] = buffer[i] < 0.0f ? std::numeric_limits<float>::infinity() : buffer[i] * range;
+
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+        glDrawBuffer(GL_NONE);
+        check_gl("query picture");
+        if (total != samples)
+            throw OracleFailure("query picture holds " + std::to_string(total) + " samples, the query " +
+                                std::to_string(samples));
+    }
+
+    std::unique_ptr<GlContext> context_;
+    Program env_, body_;
+    GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;
+    GLint max_size_ = 0;
+    int width_ = 0, height_ = 0;
+    const View* view_ = nullptr;
+    Clip clip_;
+    double tolerance_ = 0.0;
+    std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
+};
+
+}  // namespace
+
+std::unique_ptr<Oracle> make_gl_oracle(GlBackend backend) { return std::make_unique<GlOracle>(backend); }
+
+std::string gl_renderer(const Oracle& oracle) {
+    const auto* gl = dynamic_cast<const GlOracle*>(&oracle);
+    return gl ? std::string(to_string(gl->context().backend())) + ": " + gl->context().renderer() : "";
+}
+
+}  // namespace visaccess

@@ -1,0 +1,40 @@
+// OSMesa: Mesa's off-screen context (llvmpipe on the CPU). Removed from Mesa 25.1; EGL
+// is its successor.
+#include <GL/osmesa.h>
+
+#include <vector>
+
+#include "core/error.hpp"
+#include "oracle/gl/gl_context.hpp"
+
+namespace visaccess {
+namespace {
+
+class OsmesaContext final : public GlContext {
+public:
+    OsmesaContext() : GlContext(GlBackend::osmesa) {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                               OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!context_) throw ContextUnavailable("osmesa: OSMesaCreateContextAttribs failed (no OpenGL 3.3 core profile)");
+        // Rendering goes to our own framebuffer object; this buffer only makes the context current.
+        buffer_.assign(4, 0);
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+            OSMesaDestroyContext(context_);
+            throw ContextUnavailable("osmesa: OSMesaMakeCurrent failed");
+        }
+        load_gl([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+    }
+    ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+
+private:
+    OSMesaContext context_ = nullptr;
+    std::vector<unsigned char> buffer_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlContext> make_osmesa_context() { return std::make_unique<OsmesaContext>(); }
+
+}  // namespace visaccess

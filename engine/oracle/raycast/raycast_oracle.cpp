@@ -1,0 +1,401 @@
+#include "oracle/raycast/raycast_oracle.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cfloat>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace visaccess {
+namespace {
+
+constexpr float kNoHit = std::numeric_limits<float>::infinity();
+constexpr float kNotCast = std::numeric_limits<float>::quiet_NaN();
+
+// Back-face hits of two triangles through their shared edge or vertex come from the same
+// float ray and float vertices but different planes, so their t differ by rounding: a few
+// ulps of the magnitudes involved (all within the depth range), more for faces seen at a
+// grazing angle. 256 ulps of the depth range (30 um for 1 m) covers faces to within a
+// degree of edge-on, yet is far thinner than any wall or gap of a tested body: two real
+// back-face layers are always separated by the body's material and a front face.
+constexpr double kLayerMergeUlps = 256.0;
+
+// Below this many pixels a query is cast on the calling thread alone: starting a thread
+// costs about as much as casting a few thousand rays.
+constexpr long long kPixelsPerWorker = 4096;
+
+// Environment depths are memoised per tile, allocated when a footprint first needs them,
+// so a 16384-pixel grid costs memory only where bodies are tested.
+constexpr int kTile = 64;
+
+const char* embree_error_name(RTCError code) {
+    switch (code) {
+    case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
+    case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
+    case RTC_ERROR_INVALID_ARGUMENT: return "RTC_ERROR_INVALID_ARGUMENT";
+    case RTC_ERROR_INVALID_OPERATION: return "RTC_ERROR_INVALID_OPERATION";
+    case RTC_ERROR_OUT_OF_MEMORY: return "RTC_ERROR_OUT_OF_MEMORY";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "RTC_ERROR_UNSUPPORTED_CPU";
+    case RTC_ERROR_CANCELLED: return "RTC_ERROR_CANCELLED";
+    }
+    return "unknown Embree error";
+}
+
+// Errors reported by the device callback, from any thread; the oracle turns them into
+// OracleFailure after each step, so no failed step reads as a count.
+class ErrorLog {
+public:
+    static void callback(void* log, RTCError code, const char* message) {
+        static_cast<ErrorLog*>(log)->record(code, message);
+    }
+    void record(RTCError code, const char* message) {
+        const std::lock_guard lock(mutex_);
+        if (first_.empty()) first_ = std::string(embree_error_name(code)) + (message ? std::string(": ") + message : "");
+    }
+    void check(RTCDevice device, const char* step) {
+        const RTCError code = rtcGetDeviceError(device);
+        std::string message;
+        {
+            const std::lock_guard lock(mutex_);
+            message.swap(first_);
+        }
+        if (message.empty() && code != RTC_ERROR_NONE) message = embree_error_name(code);
+        if (!message.empty()) throw OracleFailure(std::string("Embree error in ") + step + ": " + message);
+    }
+
+private:
+    std::mutex mutex_;
+    std::string first_;
+};
+
+struct DeviceRelease {
+    void operator()(RTCDevice d) const { rtcReleaseDevice(d); }
+};
+struct SceneRelease {
+    void operator()(RTCScene s) const { rtcReleaseScene(s); }
+};
+using DeviceHandle = std::unique_ptr<RTCDeviceTy, DeviceRelease>;
+using SceneHandle = std::unique_ptr<RTCSceneTy, SceneRelease>;
+
+struct Hit {
+    float t;
+    unsigned prim;
+};
+
+// One body ray: Embree hands the context back to the filter, which records the back-face
+// hits there. The Embree context must stay the first member.
+struct BodyRay {
+    RTCIntersectContext embree;
+    const Vec3* normals;  // per triangle, body frame, from the counter-clockwise winding
+    Vec3 direction;       // body frame
+    std::vector<Hit>* hits;
+};
+static_assert(std::is_standard_layout_v<BodyRay>);
+
+// Every hit is rejected, so traversal visits them all; only back faces are kept.
+void collect_back_faces(const RTCFilterFunctionNArguments* args) {
+    // rtcIntersect1 filters one ray at a time (N == 1).
+    const auto* ray = reinterpret_cast<const BodyRay*>(args->context);
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, 0);
+    if (ray->normals[prim].dot(ray->direction) > 0.0)
+        ray->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0), prim});
+    args->valid[0] = 0;
+}
+
+// Environment hits outside the clip are rejected, so traversal goes on to the next one.
+void keep_inside_clip(const RTCFilterFunctionNArguments* args) {
+    const auto& clip = *static_cast<const Clip*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] == 0) continue;
+        const double t = RTCRayN_tfar(args->ray, args->N, i);
+        const Vec3 p(RTCRayN_org_x(args->ray, args->N, i) + t * RTCRayN_dir_x(args->ray, args->N, i),
+                     RTCRayN_org_y(args->ray, args->N, i) + t * RTCRayN_dir_y(args->ray, args->N, i),
+                     RTCRayN_org_z(args->ray, args->N, i) + t * RTCRayN_dir_z(args->ray, args->N, i));
+        if (!clip.contains(p)) args->valid[i] = 0;
+    }
+}
+
+RTCRayHit make_ray(const Vec3& origin, const Vec3& direction, float tfar) {
+    RTCRayHit r{};
+    r.ray.org_x = static_cast<float>(origin.x());
+    r.ray.org_y = static_cast<float>(origin.y());
+    r.ray.org_z = static_cast<float>(origin.z());
+    r.ray.dir_x = static_cast<float>(direction.x());
+    r.ray.dir_y = static_cast<float>(direction.y());
+    r.ray.dir_z = static_cast<float>(direction.z());
+    r.ray.tnear = 0.0f;
+    r.ray.tfar = tfar;
+    r.ray.mask = ~0u;
+    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return r;
+}
+
+// Back-face hits of one ray -> its layers, nearest first: a triangle reported twice counts
+// once, and hits within `merge` of a layer's first hit are that layer (a shared edge or
+// vertex, which the rasterizer's fill rule gives to one triangle).
+void to_layers(std::vector<Hit>& hits, double merge) {
+    std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.prim < b.prim; });
+    hits.erase(std::unique(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.prim == b.prim; }),
+               hits.end());
+    std::sort(hits.begin(), hits.end(),
+              [](const Hit& a, const Hit& b) { return a.t < b.t || (a.t == b.t && a.prim < b.prim); });
+    std::size_t layers = 0;
+    for (const Hit& h : hits)
+        if (layers == 0 || double(h.t) - double(hits[layers - 1].t) > merge) hits[layers++] = h;
+    hits.resize(layers);
+}
+
+class RaycastOracle final : public Oracle {
+public:
+    explicit RaycastOracle(unsigned threads)
+        : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {
+        device_.reset(rtcNewDevice(nullptr));
+        if (!device_)
+            throw OracleFailure(std::string("Embree device creation failed: ") +
+                                embree_error_name(rtcGetDeviceError(nullptr)));
+        rtcSetDeviceErrorFunction(device_.get(), &ErrorLog::callback, &errors_);
+        const auto property = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(device_.get(), p); };
+        if (!property(RTC_DEVICE_PROPERTY_TRIANGLE_GEOMETRY_SUPPORTED) ||
+            !property(RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) ||
+            property(RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
+            throw OracleFailure("this Embree build lacks triangles or filter functions, or culls back faces");
+        errors_.check(device_.get(), "device set-up");
+    }
+
+    std::string name() const override { return "raycast"; }
+
+    void prepare(const View& view, const Environment& env, double contact_tolerance) override {
+        env_scene_.reset();
+        view_.emplace(view);
+        clip_ = env.clip;
+        tolerance_ = contact_tolerance;
+        layer_merge_ = kLayerMergeUlps * FLT_EPSILON * view.depth_range();
+        SceneHandle scene = new_scene();
+        for (const TriangleMesh* mesh : env.meshes) attach(scene.get(), *mesh, &keep_inside_clip, &clip_);
+        commit_environment(scene.get());
+        env_scene_ = std::move(scene);
+    }
+
+    void add_to_environment(const TriangleMesh& mesh_world) override {
+        require_prepared();
+        SceneHandle scene = std::move(env_scene_);  // left unprepared if the rebuild fails
+        attach(scene.get(), mesh_world, &keep_inside_clip, &clip_);
+        commit_environment(scene.get());
+        env_scene_ = std::move(scene);
+    }
+
+    std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
+        require_prepared();
+        const View& view = *view_;
+        if (picture) {
+            *picture = QueryPicture{};
+            picture->depth_range = static_cast<float>(view.depth_range());
+        }
+        if (body.triangles.empty()) return 0;
+        const Body& b = body_scene(body);
+        const PixelRect rect = view.footprint(b.bounds, pose);
+        if (picture) {
+            const auto n = static_cast<std::size_t>(rect.area());
+            picture->rect = rect;
+            picture->env_depth.assign(n, kNoHit);
+            picture->body_depth.assign(n, kNoHit);
+            picture->occluded.assign(n, 0);
+        }
+        if (rect.empty()) return 0;
+        allocate_tiles(rect);
+
+        // The body's BVH stays in its own frame; each ray goes there instead (t is unchanged).
+        const Pose to_body = pose.inverse();
+        const Vec3 direction = pose.linear().transpose() * view.forward();
+        const auto range = static_cast<float>(view.depth_range());
+        const std::uint64_t total = for_rows(rect, [&](int y, std::vector<Hit>& hits) {
+            std::uint64_t row_total = 0;
+            for (int x = rect.x0; x < rect.x1; ++x) {
+                const Vec3 origin = view.pixel_ray_origin(x, y);
+                hits.clear();
+                BodyRay ray{{}, b.normals.data(), direction, &hits};
+                rtcInitIntersectContext(&ray.embree);
+                RTCRayHit rh = make_ray(to_body * origin, direction, range);
+                rtcIntersect1(b.scene.get(), &ray.embree, &rh);
+                to_layers(hits, layer_merge_);
+                if (hits.empty() && !picture) continue;
+                const float env = environment_depth(x, y, origin);
+                std::uint32_t occluded = 0;
+                for (const Hit& h : hits)
+                    if (double(h.t) > double(env) + tolerance_) ++occluded;
+                row_total += occluded;
+                if (picture) {
+                    const std::size_t i = picture->index(x, y);
+                    picture->env_depth[i] = env;
+                    if (!hits.empty()) picture->body_depth[i] = hits.back().t;
+                    picture->occluded[i] = occluded;
+                }
+            }
+            return row_total;
+        });
+        errors_.check(device_.get(), "a query");
+        return total;
+    }
+
+private:
+    struct Body {
+        SceneHandle scene;
+        std::vector<Vec3> normals;
+        AlignedBox bounds;
+    };
+
+    void require_prepared() const {
+        if (!env_scene_) throw OracleFailure("the ray-cast oracle was queried before prepare()");
+    }
+
+    SceneHandle new_scene() {
+        SceneHandle scene(rtcNewScene(device_.get()));
+        errors_.check(device_.get(), "scene creation");
+        rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
+        return scene;
+    }
+
+    // Float vertices, as the GL oracle uploads them.
+    void attach(RTCScene scene, const TriangleMesh& mesh, RTCFilterFunctionN filter, void* user) {
+        if (mesh.triangles.empty()) return;
+        RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+        errors_.check(device_.get(), "geometry creation");
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                              3 * sizeof(float), mesh.vertices.size()));
+        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangles.size()));
+        if (!v || !t) {
+            rtcReleaseGeometry(g);
+            errors_.check(device_.get(), "geometry buffers");
+            throw OracleFailure("Embree returned no geometry buffer");
+        }
+        for (const Vec3& p : mesh.vertices)
+            for (int k = 0; k < 3; ++k) *v++ = static_cast<float>(p[k]);
+        for (const auto& tri : mesh.triangles)
+            for (int k = 0; k < 3; ++k) *t++ = tri[k];
+        rtcSetGeometryIntersectFilterFunction(g, filter);
+        rtcSetGeometryUserData(g, user);
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(scene, g);
+        rtcReleaseGeometry(g);  // the scene holds it now
+        errors_.check(device_.get(), "geometry set-up");
+    }
+
+    // Builds the environment's BVH and forgets every memoised depth.
+    void commit_environment(RTCScene scene) {
+        rtcCommitScene(scene);
+        errors_.check(device_.get(), "the environment build");
+        const View& view = *view_;
+        tiles_x_ = (view.width() + kTile - 1) / kTile;
+        tiles_.clear();
+        tiles_.resize(static_cast<std::size_t>(tiles_x_) * ((view.height() + kTile - 1) / kTile));
+    }
+
+    const Body& body_scene(const TriangleMesh& mesh) {
+        auto [it, inserted] = bodies_.try_emplace(&mesh);
+        if (!inserted) return it->second;
+        try {
+            Body& b = it->second;
+            b.scene = new_scene();
+            attach(b.scene.get(), mesh, &collect_back_faces, nullptr);
+            rtcCommitScene(b.scene.get());
+            errors_.check(device_.get(), "a body build");
+            b.normals.reserve(mesh.triangles.size());
+            for (const auto& tri : mesh.triangles) {
+                const Vec3 &p0 = mesh.vertices[tri[0]], &p1 = mesh.vertices[tri[1]], &p2 = mesh.vertices[tri[2]];
+                b.normals.push_back((p1 - p0).cross(p2 - p0));
+            }
+            b.bounds = mesh.bounds();
+            return b;
+        } catch (...) {
+            bodies_.erase(it);
+            throw;
+        }
+    }
+
+    void allocate_tiles(const PixelRect& rect) {
+        for (int ty = rect.y0 / kTile; ty <= (rect.y1 - 1) / kTile; ++ty)
+            for (int tx = rect.x0 / kTile; tx <= (rect.x1 - 1) / kTile; ++tx) {
+                auto& tile = tiles_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+                if (!tile) {
+                    tile = std::make_unique<float[]>(kTile * kTile);
+                    std::fill_n(tile.get(), kTile * kTile, kNotCast);
+                }
+            }
+    }
+
+    // The nearest environment hit inside the clip, cast once per pixel and prepare().
+    // Each pixel belongs to one row, each row to one worker: no two threads share a slot.
+    float environment_depth(int x, int y, const Vec3& origin) {
+        float& slot = tiles_[static_cast<std::size_t>(y / kTile) * tiles_x_ + x / kTile][(y % kTile) * kTile + x % kTile];
+        if (std::isnan(slot)) {
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
+            rtcIntersect1(env_scene_.get(), &context, &rh);
+            slot = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
+        }
+        return slot;
+    }
+
+    // Runs row(y, scratch) for every row of rect on up to threads_ workers, which take rows
+    // in turn; per-pixel results do not depend on the worker, so the sum is deterministic.
+    template <class Row>
+    std::uint64_t for_rows(const PixelRect& rect, Row&& row) {
+        const auto workers = static_cast<unsigned>(
+            std::clamp<long long>(rect.area() / kPixelsPerWorker, 1, std::min<long long>(threads_, rect.height())));
+        std::atomic<int> next{rect.y0};
+        std::vector<std::uint64_t> totals(workers, 0);
+        std::vector<std::exception_ptr> failures(workers);
+        const auto work = [&](unsigned w) {
+            try {
+                std::vector<Hit> scratch;
+                for (int y; (y = next.fetch_add(1)) < rect.y1;) totals[w] += row(y, scratch);
+            } catch (...) {
+                failures[w] = std::current_exception();
+                next = rect.y1;
+            }
+        };
+        {
+            std::vector<std::jthread> pool;
+            for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+            work(0);
+        }
+        for (const auto& f : failures)
+            if (f) std::rethrow_exception(f);
+        std::uint64_t total = 0;
+        for (const std::uint64_t t : totals) total += t;
+        return total;
+    }
+
+    const unsigned threads_;
+    ErrorLog errors_;        // before the device: the device reports into it until released
+    DeviceHandle device_;
+    std::unordered_map<const TriangleMesh*, Body> bodies_;
+    SceneHandle env_scene_;
+    std::optional<View> view_;
+    Clip clip_;
+    double tolerance_ = 0.0;
+    double layer_merge_ = 0.0;
+    int tiles_x_ = 0;
+    std::vector<std::unique_ptr<float[]>> tiles_;
+};
+
+}  // namespace
+
+std::unique_ptr<Oracle> make_raycast_oracle(unsigned threads) { return std::make_unique<RaycastOracle>(threads); }
+
+}  // namespace visaccess

@@ -1,0 +1,82 @@
+#include "oracle/view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace visaccess {
+
+static int grid_cells(double extent, double res) {
+    // A tiny slack keeps an exact multiple (0.6 m / 0.5 mm) from gaining a pixel to rounding.
+    return std::max(1, static_cast<int>(std::ceil(extent / res - 1e-9)));
+}
+
+View::View(const Vec3& direction, const AlignedBox& workspace, double resolution, double depth_margin)
+    : f_(direction.normalized()), res_(resolution) {
+    // The image's up is the world's z where possible, so pictures look natural.
+    const Vec3 hint = std::abs(f_.z()) > 0.9 ? Vec3::UnitY() : Vec3::UnitZ();
+    u_ = f_.cross(hint).normalized();
+    v_ = u_.cross(f_);
+    origin_ = workspace.centre();
+    u_min_ = v_min_ = near_ = std::numeric_limits<double>::infinity();
+    double u_max = -u_min_, v_max = -u_min_, far = -u_min_;
+    for (const auto& c : workspace.corners()) {
+        const Vec3 d = c - origin_;
+        u_min_ = std::min(u_min_, d.dot(u_)); u_max = std::max(u_max, d.dot(u_));
+        v_min_ = std::min(v_min_, d.dot(v_)); v_max = std::max(v_max, d.dot(v_));
+        near_ = std::min(near_, d.dot(f_)); far = std::max(far, d.dot(f_));
+    }
+    near_ -= depth_margin;
+    far_ = far + depth_margin;
+    width_ = grid_cells(u_max - u_min_, res_);
+    height_ = grid_cells(v_max - v_min_, res_);
+}
+
+Vec3 View::pixel_ray_origin(int i, int j) const {
+    return origin_ + (u_min_ + (i + 0.5) * res_) * u_ + (v_min_ + (j + 0.5) * res_) * v_ + near_ * f_;
+}
+
+Eigen::Vector3d View::to_grid(const Vec3& p) const {
+    const Vec3 d = p - origin_;
+    return {(d.dot(u_) - u_min_) / res_, (d.dot(v_) - v_min_) / res_, d.dot(f_) - near_};
+}
+
+Eigen::Matrix4d View::clip_from_world() const {
+    // x_clip = 2 (u.(p - o) - u_min) / (W res) - 1, likewise y; z_clip = 2 (f.(p - o) - near) / range - 1.
+    const double sx = 2.0 / (width_ * res_), sy = 2.0 / (height_ * res_), sz = 2.0 / (far_ - near_);
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.block<1, 3>(0, 0) = sx * u_.transpose();
+    m.block<1, 3>(1, 0) = sy * v_.transpose();
+    m.block<1, 3>(2, 0) = sz * f_.transpose();
+    m(0, 3) = -sx * (u_.dot(origin_) + u_min_) - 1.0;
+    m(1, 3) = -sy * (v_.dot(origin_) + v_min_) - 1.0;
+    m(2, 3) = -sz * (f_.dot(origin_) + near_) - 1.0;
+    return m;
+}
+
+PixelRect View::footprint(const AlignedBox& box_world) const {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const auto& c : box_world.corners()) {
+        const Eigen::Vector3d g = to_grid(c);
+        x0 = std::min(x0, g.x()); x1 = std::max(x1, g.x());
+        y0 = std::min(y0, g.y()); y1 = std::max(y1, g.y());
+    }
+    // Pixel i's centre is at i + 0.5: covered centres lie in [x0 - 0.5, x1 - 0.5]; one pixel of slack.
+    PixelRect r;
+    r.x0 = std::clamp(static_cast<int>(std::ceil(x0 - 0.5)) - 1, 0, width_);
+    r.y0 = std::clamp(static_cast<int>(std::ceil(y0 - 0.5)) - 1, 0, height_);
+    r.x1 = std::clamp(static_cast<int>(std::floor(x1 - 0.5)) + 2, 0, width_);
+    r.y1 = std::clamp(static_cast<int>(std::floor(y1 - 0.5)) + 2, 0, height_);
+    return r;
+}
+
+PixelRect View::footprint(const AlignedBox& box_local, const Pose& pose) const {
+    AlignedBox b;
+    for (const auto& c : box_local.corners()) b.extend(pose * c);
+    return footprint(b);
+}
+
+int max_grid_edge(const AlignedBox& workspace, double resolution) {
+    return grid_cells((workspace.max - workspace.min).norm(), resolution);
+}
+
+}  // namespace visaccess

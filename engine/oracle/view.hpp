@@ -1,0 +1,65 @@
+#pragma once
+// The orthographic view along an access direction and its pixel grid. Both oracles use
+// this one definition, so a disagreement between them is a rendering fact, never a
+// framing accident.
+//
+// Frame: forward f = the access direction; right u and up v with u x v = -f (a right-handed
+// eye frame looking down its -z, as OpenGL's). Pixel (i, j) has its centre at
+//   origin + (u_min + (i + 0.5) res) u + (v_min + (j + 0.5) res) v,
+// j = 0 at the bottom. Depth is the distance along f from the near plane, in metres.
+#include <Eigen/Core>
+
+#include "core/mesh.hpp"
+
+namespace visaccess {
+
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // half-open [x0, x1) x [y0, y1)
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    long long area() const { return empty() ? 0 : static_cast<long long>(width()) * height(); }
+};
+
+class View {
+public:
+    // The grid covers the workspace's projection; the depth range covers the workspace
+    // and `depth_margin` metres more on each side (room for the tested bodies).
+    View(const Vec3& direction, const AlignedBox& workspace, double resolution, double depth_margin);
+
+    const Vec3& forward() const { return f_; }
+    const Vec3& right() const { return u_; }
+    const Vec3& up() const { return v_; }
+    const Vec3& origin() const { return origin_; }
+    double resolution() const { return res_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    double depth_range() const { return far_ - near_; }
+
+    // Ray of pixel (i, j): starts on the near plane, runs along forward().
+    Vec3 pixel_ray_origin(int i, int j) const;
+    // Grid coordinates (pixel units, continuous) and depth of a world point.
+    Eigen::Vector3d to_grid(const Vec3& p) const;
+    // World point -> OpenGL clip space (x, y, z in [-1, 1]; depth increasing along f).
+    Eigen::Matrix4d clip_from_world() const;
+    // Pixels whose centres may be covered by the box's projection, clamped to the grid.
+    PixelRect footprint(const AlignedBox& box_world) const;
+    PixelRect footprint(const AlignedBox& box_local, const Pose& pose) const;
+    PixelRect full() const { return {0, 0, width_, height_}; }
+
+    // The largest grid edge accepted, in pixels: 8192^2 float depth is 256 MiB, and GL
+    // renderbuffers are limited (llvmpipe: 16384).
+    static constexpr int max_edge = 8192;
+
+private:
+    Vec3 f_, u_, v_, origin_;
+    double res_;
+    double u_min_, v_min_, near_, far_;
+    int width_, height_;
+};
+
+// Grid edge in pixels of a workspace seen along any direction is at most this
+// (the projection of a box is bounded by its diagonal).
+int max_grid_edge(const AlignedBox& workspace, double resolution);
+
+}  // namespace visaccess

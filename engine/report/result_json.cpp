@@ -1,0 +1,79 @@
+#include "report/result_json.hpp"
+
+#include <cmath>
+
+namespace visaccess {
+
+// Coordinates rounded to the nanometre: far below any pixel, and the JSON stays the same
+// whatever the last bits of a transform.
+static double nm(double v) {
+    const double r = std::round(v * 1e9) / 1e9;
+    return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+static Json vec(const Vec3& v) { return Json::array({nm(v.x()), nm(v.y()), nm(v.z())}); }
+
+static const char* mode_name(Mode m) { return m == Mode::near ? "near" : "far"; }
+static const char* order_name(ContactOrder o) {
+    return o == ContactOrder::center ? "center" : o == ContactOrder::top ? "top" : "listed";
+}
+
+Json result_to_json(const AnalysisResult& r) {
+    Json j;
+    j["format"] = "visaccess/result-1";
+    j["scene"] = r.scene;
+    j["oracle"] = r.oracle;
+    if (!r.renderer.empty()) j["renderer"] = r.renderer;
+    j["target"] = r.target;
+    const AnalysisSettings& s = r.settings;
+    j["settings"] = {{"resolution", s.resolution},
+                     {"contact_tolerance", s.contact_tolerance},
+                     {"locality_radius", s.locality_radius ? Json(*s.locality_radius) : Json(nullptr)},
+                     {"mode", mode_name(s.mode)},
+                     {"contact_order", order_name(s.contact_order)},
+                     {"quality", s.quality}};
+    Json dirs = Json::array();
+    for (const auto& d : r.directions) {
+        Json dj;
+        dj["name"] = d.name;
+        dj["priority"] = d.priority;
+        dj["direction"] = vec(d.direction);
+        dj["evaluated"] = d.evaluated;
+        if (d.evaluated) {
+            dj["grid"] = {d.grid_width, d.grid_height};
+            dj["object"] = {{"occluded_samples", d.object_occluded_samples}, {"retrievable", d.retrievable}};
+            Json g = Json::array();
+            for (const auto& t : d.gripper)
+                g.push_back({{"index", t.index}, {"point", vec(t.point)}, {"occluded_samples", t.occluded_samples},
+                             {"accessible", t.accessible}, {"overlap", nullptr}});
+            dj["gripper"] = g;
+        } else {
+            dj["gripper"] = Json::array();
+        }
+        dj["accessible"] = d.accessible;
+        dirs.push_back(dj);
+    }
+    j["directions"] = dirs;
+    if (r.choice) {
+        const DirectionResult& d = r.directions[r.choice->direction];
+        const GripperTrial& t = d.gripper[r.choice->trial];
+        j["result"] = {{"accessible", true}, {"direction", d.name}, {"sample_index", t.index},
+                       {"contact_point", vec(t.point)}, {"overlap", nullptr}};
+    } else {
+        j["result"] = {{"accessible", false}};
+    }
+    const Timing& t = r.timing;
+    j["timing_ms"] = {{"load", t.load_ms}, {"octree", t.octree_ms}, {"analysis", t.analysis_ms},
+                      {"environment", t.environment_ms}, {"queries", t.query_ms},
+                      {"environment_passes", t.environment_passes}, {"query_count", t.queries}};
+    return j;
+}
+
+Json strip_run_specific(Json result) {
+    result.erase("timing_ms");
+    result.erase("renderer");
+    result.erase("oracle");
+    return result;
+}
+
+}  // namespace visaccess
