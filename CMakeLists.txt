@@ -38,5 +38,5 @@ target_compile_options(visaccess_warnings INTERFACE
 
 enable_testing()
 add_subdirectory(engine)
-#add_subdirectory(bench)
+add_subdirectory(bench)
 add_subdirectory(scenes)

@@ -63,11 +63,16 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
     return order;
 }
 
-View direction_view(const World& world, const Vec3& direction) {
-    const Object& target = world.target_object();
-    const AlignedBox b = target.world.bounds();
-    const double margin = (b.max - b.min).norm() + reach(world.gripper.mesh) + world.settings.contact_tolerance;
-    return View(direction, world.workspace, world.settings.resolution, margin);
+View access_view(const World& world, const AccessInstance& access) {
+    AlignedBox bodies = world.target_object().world.bounds();
+    for (const auto& s : access.samples) bodies.extend(s.point);
+    const double r = reach(world.gripper.mesh);
+    bodies.min.array() -= r;
+    bodies.max.array() += r;
+    const double margin = (bodies.max - bodies.min).norm() + world.settings.contact_tolerance;
+    View view(access.direction, world.workspace, world.settings.resolution, margin);
+    view.narrow_region(bodies);
+    return view;
 }
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
@@ -94,7 +99,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             continue;
         }
         d.evaluated = true;
-        const View view = direction_view(world, access->direction);
+        const View view = access_view(world, *access);
         d.grid_width = view.width();
         d.grid_height = view.height();
 

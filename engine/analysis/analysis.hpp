@@ -68,8 +68,9 @@ struct AnalysisOptions {
 // ties keep file order.
 std::vector<const AccessInstance*> access_in_priority_order(const Object& target);
 
-// The view of one access direction: the workspace's grid, with depth room for the target and the gripper.
-View direction_view(const World& world, const Vec3& direction);
+// The view of one access: the workspace's grid, with depth room for the target and the
+// gripper, its region narrowed to where the target and the gripper at any sample can be.
+View access_view(const World& world, const AccessInstance& access);
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options = {});
 

@@ -29,6 +29,7 @@ View::View(const Vec3& direction, const AlignedBox& workspace, double resolution
     far_ = far + depth_margin;
     width_ = grid_cells(u_max - u_min_, res_);
     height_ = grid_cells(v_max - v_min_, res_);
+    region_ = full();
 }
 
 Vec3 View::pixel_ray_origin(int i, int j) const {

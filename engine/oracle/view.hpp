@@ -46,6 +46,13 @@ public:
     PixelRect footprint(const AlignedBox& box_world) const;
     PixelRect footprint(const AlignedBox& box_local, const Pose& pose) const;
     PixelRect full() const { return {0, 0, width_, height_}; }
+    // The pixels that queries of this view may touch (all, unless narrowed): oracles may
+    // draw the environment only there. A query whose footprint leaves it is a logic error.
+    const PixelRect& region() const { return region_; }
+    void narrow_region(const AlignedBox& box_world) { region_ = footprint(box_world); }
+    bool in_region(const PixelRect& r) const {
+        return r.empty() || (r.x0 >= region_.x0 && r.y0 >= region_.y0 && r.x1 <= region_.x1 && r.y1 <= region_.y1);
+    }
 
     // The largest grid edge accepted, in pixels: 8192^2 float depth is 256 MiB, and GL
     // renderbuffers are limited (llvmpipe: 16384).
@@ -56,6 +63,7 @@ private:
     double res_;
     double u_min_, v_min_, near_, far_;
     int width_, height_;
+    PixelRect region_;
 };
 
 // Grid edge in pixels of a workspace seen along any direction is at most this

@@ -8,3 +8,6 @@ function(visaccess_unit_test name)
 endfunction()
 
 visaccess_unit_test(test_geometry)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_loading.cpp) # TEMP while being written
+  visaccess_unit_test(test_loading)
+endif()

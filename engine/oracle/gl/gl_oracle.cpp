@@ -159,19 +159,27 @@ public:
         ensure_framebuffer(view.width(), view.height());
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glViewport(0, 0, view.width(), view.height());
-        glDisable(GL_SCISSOR_TEST);
+        // Queries read depth only inside the view's region: the environment is drawn there alone.
+        const PixelRect& region = view.region();
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(region.x0, region.y0, region.width(), region.height());
         glDrawBuffer(GL_NONE);
         glDepthMask(GL_TRUE);
         glClearDepth(1.0);
         glClear(GL_DEPTH_BUFFER_BIT);
         check_gl("environment clear");
         for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+        finish();
     }
 
-    void add_to_environment(const TriangleMesh& mesh) override { draw_environment(mesh); }
+    void add_to_environment(const TriangleMesh& mesh) override {
+        draw_environment(mesh);
+        finish();
+    }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
         const PixelRect rect = view_->footprint(body.bounds(), pose);
+        if (!view_->in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
         if (rect.empty()) {
             if (picture) *picture = empty_picture(rect);
             return 0;
@@ -199,12 +207,20 @@ public:
         check_gl("occlusion query");
         if (picture) fill_picture(gpu, rect, samples, *picture);
         glDisable(GL_CULL_FACE);
-        glDisable(GL_SCISSOR_TEST);
         glDepthMask(GL_TRUE);
+        const PixelRect& region = view_->region();
+        glScissor(region.x0, region.y0, region.width(), region.height());
         return samples;
     }
 
 private:
+    // Waits for the environment to be drawn, so that timers charge it to the environment
+    // pass and not to the first query (which would wait for it anyway).
+    static void finish() {
+        glFinish();
+        check_gl("environment pass");
+    }
+
     void ensure_framebuffer(int width, int height) {
         if (width > max_size_ || height > max_size_)
             throw OracleFailure("the pixel grid " + std::to_string(width) + "x" + std::to_string(height) +

@@ -1,0 +1,126 @@
+// visaccess-bench: times the analysis of scenes on the GL oracle and the ray caster,
+// interleaved run by run so that both see the same machine noise, and reports medians
+// and their ratio. Timings are reported, never asserted.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "core/error.hpp"
+#include "io/scene_loader.hpp"
+#include "oracle/gl/gl_oracle.hpp"
+#include "oracle/raycast/raycast_oracle.hpp"
+#include "report/result_json.hpp"
+
+using namespace visaccess;
+
+namespace {
+
+const char* help = R"(usage: visaccess-bench [--repeat N] [--backend osmesa|egl] [--json FILE] SCENE...
+
+Analyses each scene N times (default 15) on the GL oracle and on the Embree ray caster,
+alternating, after one warm-up run each (shader compilation, BVH caches). Prints the
+median of each timer per oracle and the ray-cast / GL ratio.
+)";
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Samples {
+    std::vector<double> load, analysis, environment, queries;
+    std::size_t passes = 0, query_count = 0, directions = 0;
+    void add(const AnalysisResult& r, double load_ms) {
+        load.push_back(load_ms);
+        analysis.push_back(r.timing.analysis_ms);
+        environment.push_back(r.timing.environment_ms);
+        queries.push_back(r.timing.query_ms);
+        passes = r.timing.environment_passes;
+        query_count = r.timing.queries;
+        directions = 0;
+        for (const auto& d : r.directions) directions += d.evaluated;
+    }
+    Json to_json() const {
+        return {{"load_ms", median(load)},           {"analysis_ms", median(analysis)},
+                {"environment_ms", median(environment)}, {"queries_ms", median(queries)},
+                {"environment_passes", passes},      {"queries", query_count},
+                {"directions_evaluated", directions}, {"per_direction_ms", median(analysis) / static_cast<double>(std::max<std::size_t>(directions, 1))}};
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int repeat = 15;
+    GlBackend backend = default_gl_backend();
+    std::string json_out;
+    std::vector<std::string> scenes;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) { std::cerr << "visaccess-bench: error: " << a << " needs a value\n"; std::exit(2); }
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
+        else if (a == "--repeat") repeat = std::max(1, std::atoi(value().c_str()));
+        else if (a == "--backend") {
+            const std::string b = value();
+            if (b != "osmesa" && b != "egl") { std::cerr << "visaccess-bench: error: --backend must be osmesa or egl\n"; return 2; }
+            backend = b == "osmesa" ? GlBackend::osmesa : GlBackend::egl;
+        } else if (a == "--json") json_out = value();
+        else if (!a.empty() && a[0] == '-') { std::cerr << "visaccess-bench: error: unknown option " << a << "\n"; return 2; }
+        else scenes.push_back(a);
+    }
+    if (scenes.empty()) { std::cerr << help; return 2; }
+    try {
+        auto gl = make_gl_oracle(backend);
+        auto rc = make_raycast_oracle();
+        Json report = {{"format", "visaccess/bench-1"}, {"renderer", gl_renderer(*gl)}, {"repeat", repeat},
+                       {"scenes", Json::array()}};
+        std::printf("GL: %s; ray caster: Embree 3; %d interleaved runs after one warm-up each\n\n",
+                    gl_renderer(*gl).c_str(), repeat);
+        std::printf("%-28s %-8s %9s %9s %9s %9s %6s %5s %10s\n", "scene", "oracle", "load", "analysis", "env", "queries",
+                    "passes", "qry", "ms/dir");
+        for (const std::string& path : scenes) {
+            Samples gl_s, rc_s;
+            for (int run = -1; run < repeat; ++run) {
+                for (Oracle* o : {gl.get(), rc.get()}) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    const World world = load_scene(path);
+                    const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                    const AnalysisResult r = analyse(world, *o);
+                    if (run >= 0) (o == gl.get() ? gl_s : rc_s).add(r, load_ms);
+                }
+            }
+            const World world = load_scene(path);
+            const Json g = gl_s.to_json(), c = rc_s.to_json();
+            for (const auto& [name, j] : {std::pair{"gl", g}, std::pair{"raycast", c}})
+                std::printf("%-28s %-8s %9.2f %9.2f %9.2f %9.2f %6zu %5zu %10.2f\n", world.name.c_str(), name,
+                            j["load_ms"].get<double>(), j["analysis_ms"].get<double>(), j["environment_ms"].get<double>(),
+                            j["queries_ms"].get<double>(), j["environment_passes"].get<std::size_t>(),
+                            j["queries"].get<std::size_t>(), j["per_direction_ms"].get<double>());
+            const double ratio = c["analysis_ms"].get<double>() / g["analysis_ms"].get<double>();
+            std::printf("%-28s ray-cast / GL analysis time: %.2f\n", "", ratio);
+            report["scenes"].push_back({{"scene", world.name}, {"file", path}, {"gl", g}, {"raycast", c},
+                                        {"raycast_over_gl", ratio}});
+        }
+        if (!json_out.empty()) std::ofstream(json_out) << report.dump(2) << "\n";
+        return 0;
+    } catch (const InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const ContextUnavailable& e) {
+        std::cerr << "visaccess-bench: error: no GL context: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "visaccess-bench: error: " << e.what() << "\n";
+        return 1;
+    }
+}
