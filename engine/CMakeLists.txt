@@ -15,11 +15,15 @@ add_library(visaccess_engine STATIC
   analysis/expectation.cpp
   report/result_json.cpp
   report/summary.cpp
+  report/png.cpp
+  report/query_picture.cpp
+  compare/paired_oracle.cpp
+  compare/result_diff.cpp
 )
 target_include_directories(visaccess_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visaccess_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE visaccess_warnings yaml-cpp assimp::assimp)
+  PRIVATE visaccess_warnings yaml-cpp assimp::assimp PNG::PNG)
 
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)

@@ -23,8 +23,8 @@ double reach(const TriangleMesh& mesh) {
 // Runs oracle calls and keeps the split between environment passes and queries.
 class TimedOracle {
 public:
-    TimedOracle(Oracle& oracle, Timing& timing, const QueryObserver& observer)
-        : oracle_(oracle), timing_(timing), observer_(observer) {}
+    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options)
+        : oracle_(oracle), timing_(timing), options_(options) {}
 
     void prepare(const View& view, const Environment& env, double tolerance) {
         const auto t = Clock::now();
@@ -40,17 +40,17 @@ public:
     std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
         QueryPicture picture;
         const auto t = Clock::now();
-        const std::uint64_t n = oracle_.occluded_samples(body, pose, observer_ ? &picture : nullptr);
+        const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
         timing_.query_ms += ms_since(t);
         ++timing_.queries;
-        if (observer_) observer_(id, view, picture);
+        if (options_.observer) options_.observer(id, view, n, options_.pictures ? &picture : nullptr);
         return n;
     }
 
 private:
     Oracle& oracle_;
     Timing& timing_;
-    const QueryObserver& observer_;
+    const AnalysisOptions& options_;
 };
 
 }  // namespace
@@ -84,7 +84,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.oracle = oracle.name();
     result.target = target.id;
     result.settings = s;
-    TimedOracle timed(oracle, result.timing, options.observer);
+    TimedOracle timed(oracle, result.timing, options);
 
     const Environment object_env = object_test_environment(world);
     const Environment gripper_env = gripper_test_environment(world);

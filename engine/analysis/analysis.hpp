@@ -57,11 +57,12 @@ struct QueryId {
     std::optional<std::size_t> sample;
 };
 
-// Called after every query with its picture, when pictures are asked for.
-using QueryObserver = std::function<void(const QueryId&, const View&, const QueryPicture&)>;
+// Called after every query with its count, and its picture when pictures are asked for.
+using QueryObserver = std::function<void(const QueryId&, const View&, std::uint64_t occluded, const QueryPicture*)>;
 
 struct AnalysisOptions {
-    QueryObserver observer;  // when set, every query fills a picture and is passed to it
+    bool pictures = false;   // every query also fills a QueryPicture (a few extra passes)
+    QueryObserver observer;  // optional
 };
 
 // Access instances of the target in the order they are tried: priority, highest first;

@@ -1,6 +1,7 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,10 +13,13 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
+#include "compare/paired_oracle.hpp"
+#include "compare/result_diff.hpp"
 #include "core/error.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
+#include "report/query_picture.hpp"
 #include "report/result_json.hpp"
 #include "report/summary.hpp"
 
@@ -36,6 +40,8 @@ Visibility-based grasp accessibility analysis (occlusion queries, orthographic v
 commands:
   analyze SCENE   analyse a scene; prints a table, writes the result JSON
   check SCENE     analyse a scene (or read a result) and check its expect: block
+  compare SCENE   run the GL oracle and the ray caster query by query; pictures of disagreements
+  diff A B        compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance
   help COMMAND    the options of a command
 
 Exit codes: 0 done, 1 failure (or unmet expectations for check), 2 bad input, 3 no GL.
@@ -54,6 +60,26 @@ options:
   --mode near|far            override analysis.mode
   --resolution R             override analysis.resolution (metres per pixel)
   --threads N                ray-caster threads (default: all cores)
+  --images DIR               write a PNG of every query (environment depth | back faces | occluded in red)
+  --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
+)";
+
+const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR] [analyze options]
+
+Runs the analysis on the GL oracle and asks every query of the ray caster too, on the same
+pixel grid. Prints each query's two counts and their difference. Verdicts (zero against
+non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 samples +
+0.5 %, see engine/compare/tolerance.hpp). On a disagreement writes a PNG of the query's
+footprint (magenta: GL only, cyan: ray caster only, red: both) into DIR (default
+visaccess-compare/SCENE_NAME) and exits 1.
+)";
+
+const char* diff_help = R"(usage: visaccess diff EXPECTED ACTUAL [--tolerance golden|agreement|exact]
+
+Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
+access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
+0.5 %). Timings, renderer and oracle are not compared. Prints one line per difference;
+exit 1 when they differ.
 )";
 
 const char* check_help = R"(usage: visaccess check SCENE [--result FILE] [analyze options]
@@ -67,9 +93,10 @@ struct Options {
     std::string scene;
     std::string oracle = "gl";
     std::optional<GlBackend> backend;
-    std::optional<std::string> json_out, result_in, mode, resolution;
+    std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
+    std::vector<std::string> files;  // diff's two results
     unsigned threads = 0;
-    bool help = false;
+    bool help = false, strip = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -86,7 +113,8 @@ Options parse(int argc, char** argv) {
         if (i < args.size()) o.command = args[i], o.help = true;
         return o;
     }
-    if (o.command != "analyze" && o.command != "check") throw UsageError("unknown command '" + o.command + "'");
+    if (o.command != "analyze" && o.command != "check" && o.command != "compare" && o.command != "diff")
+        throw UsageError("unknown command '" + o.command + "'");
     const auto value = [&](const std::string& flag) {
         if (i >= args.size()) throw UsageError(flag + " needs a value");
         return args[i++];
@@ -104,6 +132,9 @@ Options parse(int argc, char** argv) {
             else throw UsageError("--backend must be osmesa or egl");
         } else if (a == "--json") o.json_out = value(a);
         else if (a == "--result" && o.command == "check") o.result_in = value(a);
+        else if (a == "--images" && (o.command == "analyze" || o.command == "compare")) o.images = value(a);
+        else if (a == "--strip" && o.command == "analyze") o.strip = true;
+        else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
         else if (a == "--mode") o.mode = value(a);
         else if (a == "--resolution") o.resolution = value(a);
         else if (a == "--threads") {
@@ -113,10 +144,16 @@ Options parse(int argc, char** argv) {
             if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
             o.threads = static_cast<unsigned>(t);
         } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+        else if (o.command == "diff") o.files.push_back(a);
         else if (o.scene.empty()) o.scene = a;
         else throw UsageError("unexpected argument '" + a + "'");
     }
-    if (!o.help && o.scene.empty()) throw UsageError(o.command + " needs a SCENE file");
+    if (o.help) return o;
+    if (o.command == "diff") {
+        if (o.files.size() != 2) throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
+    } else if (o.scene.empty()) {
+        throw UsageError(o.command + " needs a SCENE file");
+    }
     return o;
 }
 
@@ -161,25 +198,54 @@ void write_atomically(const fs::path& path, const std::string& text) {
     fs::rename(tmp, path);
 }
 
-AnalysisResult run_analysis(const Options& o, World& world) {
+double load(const Options& o, World& world) {
     const auto t0 = std::chrono::steady_clock::now();
     world = load_scene(o.scene);
     apply_overrides(o, world);
-    const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOptions& options = {}) {
+    const double load_ms = load(o, world);
     OracleHandle h = make_oracle(o);
-    AnalysisResult r = analyse(world, *h.oracle);
+    AnalysisResult r = analyse(world, *h.oracle, options);
     r.renderer = h.renderer;
     r.timing.load_ms = load_ms;
     return r;
 }
 
+std::string sample_suffix(const QueryId& id) { return id.sample ? "_s" + std::to_string(*id.sample) : ""; }
+
+Json read_json(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw UsageError("cannot read '" + path + "'");
+    try {
+        return Json::parse(in);
+    } catch (const Json::exception& e) {
+        throw UsageError("'" + path + "' is not JSON: " + std::string(e.what()));
+    }
+}
+
 int cmd_analyze(const Options& o) {
     World world;
-    const AnalysisResult r = run_analysis(o, world);
+    AnalysisOptions options;
+    std::size_t pictures = 0;
+    if (o.images) {
+        fs::create_directories(*o.images);
+        options.pictures = true;
+        options.observer = [&](const QueryId& id, const View&, std::uint64_t, const QueryPicture* picture) {
+            write_png(fs::path(*o.images) / query_picture_name(pictures++, id.direction, id.body, sample_suffix(id)),
+                      render_query_picture(*picture));
+        };
+    }
+    const AnalysisResult r = run_analysis(o, world, options);
     const bool json_to_stdout = o.json_out && *o.json_out == "-";
-    print_summary(json_to_stdout ? std::cerr : std::cout, r);
+    std::ostream& out = json_to_stdout ? std::cerr : std::cout;
+    print_summary(out, r);
+    if (o.images) out << "wrote " << pictures << " query pictures to " << *o.images << "\n";
     if (o.json_out) {
-        const std::string text = result_to_json(r).dump(2) + "\n";
+        const Json j = result_to_json(r);
+        const std::string text = (o.strip ? strip_run_specific(j) : j).dump(2) + "\n";
         if (json_to_stdout) std::cout << text;
         else write_atomically(*o.json_out, text);
     }
@@ -190,14 +256,8 @@ int cmd_check(const Options& o) {
     World world;
     Json result;
     if (o.result_in) {
-        world = load_scene(o.scene);
-        std::ifstream in(*o.result_in);
-        if (!in) throw UsageError("cannot read result '" + *o.result_in + "'");
-        try {
-            result = Json::parse(in);
-        } catch (const Json::exception& e) {
-            throw UsageError("'" + *o.result_in + "' is not JSON: " + e.what());
-        }
+        load(o, world);
+        result = read_json(*o.result_in);
     } else {
         result = result_to_json(run_analysis(o, world));
     }
@@ -214,18 +274,77 @@ int cmd_check(const Options& o) {
     return unmet ? 1 : 0;
 }
 
+int cmd_compare(const Options& o) {
+    World world;
+    load(o, world);
+    Options gl_options = o;
+    gl_options.oracle = "gl";
+    OracleHandle gl = make_oracle(gl_options);
+    auto raycast = make_raycast_oracle(o.threads);
+    PairedOracle paired(*gl.oracle, *raycast, oracle_agreement);
+    const fs::path dir = o.images ? fs::path(*o.images) : fs::path("visaccess-compare") / world.name;
+    std::printf("%-5s %-10s %-8s %6s %10s %10s %8s %9s  %s\n", "query", "direction", "body", "sample", "gl", "raycast",
+                "diff", "allowed", "verdict");
+    std::size_t queries = 0, disagreements = 0;
+    AnalysisOptions options;
+    options.observer = [&](const QueryId& id, const View&, std::uint64_t, const QueryPicture*) {
+        const QueryPair& q = paired.last();
+        const long long diff = static_cast<long long>(q.secondary) - static_cast<long long>(q.primary);
+        std::string verdict = q.agrees() ? "agree" : !q.verdicts_agree ? "VERDICTS DIFFER" : "COUNTS DIFFER";
+        if (!q.agrees()) {
+            fs::create_directories(dir);
+            const fs::path png = dir / query_picture_name(queries, id.direction, id.body, sample_suffix(id) + "_diff");
+            write_png(png, render_difference_picture(*q.primary_picture, *q.secondary_picture));
+            verdict += " -> " + png.string();
+            ++disagreements;
+        }
+        std::printf("q%02zu   %-10s %-8s %6s %10llu %10llu %+8lld %9llu  %s\n", queries, id.direction.c_str(), id.body.c_str(),
+                    id.sample ? std::to_string(*id.sample).c_str() : "-", static_cast<unsigned long long>(q.primary),
+                    static_cast<unsigned long long>(q.secondary), diff,
+                    static_cast<unsigned long long>(oracle_agreement.allowed(q.primary, q.secondary)), verdict.c_str());
+        ++queries;
+    };
+    analyse(world, paired, options);
+    std::printf("%s: %zu queries, %s (gl: %s; tolerance %s: %llu samples + %.1f %%)\n", world.name.c_str(), queries,
+                disagreements ? (std::to_string(disagreements) + " disagree").c_str() : "all agree", gl.renderer.c_str(),
+                oracle_agreement.name, static_cast<unsigned long long>(oracle_agreement.absolute), 100 * oracle_agreement.relative);
+    return disagreements ? 1 : 0;
+}
+
+int cmd_diff(const Options& o) {
+    const std::string& expected_path = o.files[0];
+    if (!fs::exists(expected_path)) {
+        std::cerr << expected_path << ": error: no such result. If it is a fixture's golden, create it with "
+                  << "'scripts/bless " << fs::path(expected_path).stem().string() << "' and review the diff\n";
+        return 1;
+    }
+    const std::string t = o.tolerance.value_or("golden");
+    const CountTolerance* tolerance = t == "golden" ? &golden_counts : t == "agreement" ? &oracle_agreement
+                                    : t == "exact" ? &exact_counts : nullptr;
+    if (!tolerance) throw UsageError("--tolerance must be golden, agreement or exact");
+    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance);
+    for (const auto& l : lines) std::cout << "  " << l << "\n";
+    std::cout << expected_path << " vs " << o.files[1] << ": "
+              << (lines.empty() ? "same" : std::to_string(lines.size()) + " difference(s)") << " (tolerance "
+              << tolerance->name << ")\n";
+    return lines.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     try {
         const Options o = parse(argc, argv);
         if (o.command == "help" || o.help) {
-            const std::map<std::string, const char*> pages{{"analyze", analyze_help}, {"check", check_help}};
+            const std::map<std::string, const char*> pages{
+                {"analyze", analyze_help}, {"check", check_help}, {"compare", compare_help}, {"diff", diff_help}};
             const auto page = pages.find(o.command);
             std::cout << (page != pages.end() ? page->second : main_help);
             return 0;
         }
         if (o.command == "analyze") return cmd_analyze(o);
+        if (o.command == "compare") return cmd_compare(o);
+        if (o.command == "diff") return cmd_diff(o);
         return cmd_check(o);
     } catch (const UsageError& e) {
         std::cerr << "visaccess: error: " << e.what() << "\n";

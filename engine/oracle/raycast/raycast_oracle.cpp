@@ -32,8 +32,8 @@ constexpr float kNotCast = std::numeric_limits<float>::quiet_NaN();
 // back-face layers are always separated by the body's material and a front face.
 constexpr double kLayerMergeUlps = 256.0;
 
-// Below this many pixels a query is cast on the calling thread alone: starting a thread
-// costs about as much as casting a few thousand rays.
+// Each worker gets at least this many pixels: a thread costs tens of microseconds to
+// start, and a small footprint is cast in about that time on the calling thread alone.
 constexpr long long kPixelsPerWorker = 4096;
 
 // Environment depths are memoised per tile, allocated when a footprint first needs them,
@@ -258,7 +258,7 @@ private:
     };
 
     void require_prepared() const {
-        if (!env_scene_) throw OracleFailure("the ray-cast oracle was queried before prepare()");
+        if (!env_scene_) throw OracleFailure("the ray-cast oracle was queried without a successful prepare()");
     }
 
     SceneHandle new_scene() {

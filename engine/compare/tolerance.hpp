@@ -1,0 +1,38 @@
+#pragma once
+// Named, typed thresholds for comparing sample counts (as dEQP's and piglit's
+// comparators): |a - b| <= absolute + relative * max(a, b). Verdicts (zero vs non-zero)
+// are compared exactly, always: a tolerance never turns a blocked way into a free one.
+#include <algorithm>
+#include <cstdint>
+
+namespace visaccess {
+
+struct CountTolerance {
+    const char* name;
+    std::uint64_t absolute;  // samples
+    double relative;         // fraction of the larger count
+    std::uint64_t allowed(std::uint64_t a, std::uint64_t b) const {
+        return absolute + static_cast<std::uint64_t>(relative * static_cast<double>(std::max(a, b)));
+    }
+    bool accepts(std::uint64_t a, std::uint64_t b) const {
+        const std::uint64_t d = a > b ? a - b : b - a;
+        return d <= allowed(a, b);
+    }
+};
+
+// GL rasterization against the ray caster on the same pixel centres. Both use float
+// vertices and the same fill of shared edges, so they differ only where a pixel centre
+// lies within float rounding (~1e-7 m, ~2e-4 pixel at 0.5 mm) of a silhouette edge, of
+// the clip boundary or of the contact-tolerance plane: a handful of pixels along an
+// edge, never a region. 4 samples absolute covers exact-corner ties of tiny bodies;
+// 0.5 % covers a few grazing pixel rows along the silhouette of a large one.
+inline constexpr CountTolerance oracle_agreement{"oracle-agreement", 4, 0.005};
+
+// A fresh GL result against its golden (same oracle, possibly another Mesa or GPU):
+// the same reasons, with room for another rasterizer's rounding.
+inline constexpr CountTolerance golden_counts{"golden-counts", 4, 0.005};
+
+// The same rasterizer through two context backends (OSMesa and EGL on llvmpipe): exact.
+inline constexpr CountTolerance exact_counts{"exact", 0, 0.0};
+
+}  // namespace visaccess
