@@ -1,7 +1,46 @@
-# One ctest entry per fixture (label `fixture`): the scene's expect: block must hold.
+# Per fixture scene (scenes/*.yaml), each analysis computed once (ctest fixtures) and then:
+#   fixture.F    its expect: block holds                          (label fixture)
+#   golden.F     the result matches golden/F.json                 (label golden)
+#   backends.F   OSMesa and EGL give identical counts             (label agreement)
+#   threads.F    LP_NUM_THREADS=1 gives identical counts           (label agreement)
+#   agreement.F  GL and the Embree ray caster agree query by query (label agreement)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+set(results ${PROJECT_BINARY_DIR}/results)
+set(golden ${PROJECT_SOURCE_DIR}/golden)
+file(MAKE_DIRECTORY ${results})
+
+function(visaccess_analysis fixture scene variant)
+  add_test(NAME analyze.${fixture}.${variant}
+           COMMAND visaccess analyze ${scene} --json ${results}/${fixture}.${variant}.json ${ARGN})
+  set_tests_properties(analyze.${fixture}.${variant} PROPERTIES
+    FIXTURES_SETUP ${fixture}.${variant} LABELS analysis)
+endfunction()
+
 foreach(scene ${visaccess_fixtures})
   get_filename_component(fixture ${scene} NAME_WE)
-  add_test(NAME fixture.${fixture} COMMAND visaccess check ${scene})
-  set_tests_properties(fixture.${fixture} PROPERTIES LABELS fixture)
+  visaccess_analysis(${fixture} ${scene} osmesa --backend osmesa)
+  visaccess_analysis(${fixture} ${scene} egl --backend egl)
+  visaccess_analysis(${fixture} ${scene} lp1 --backend osmesa)
+  set_tests_properties(analyze.${fixture}.lp1 PROPERTIES ENVIRONMENT LP_NUM_THREADS=1)
+  set(main_result ${results}/${fixture}.osmesa.json)
+
+  add_test(NAME fixture.${fixture} COMMAND visaccess check ${scene} --result ${main_result})
+  set_tests_properties(fixture.${fixture} PROPERTIES FIXTURES_REQUIRED ${fixture}.osmesa LABELS fixture)
+
+  add_test(NAME golden.${fixture} COMMAND visaccess diff ${golden}/${fixture}.json ${main_result})
+  set_tests_properties(golden.${fixture} PROPERTIES FIXTURES_REQUIRED ${fixture}.osmesa LABELS golden)
+
+  add_test(NAME backends.${fixture}
+           COMMAND visaccess diff ${main_result} ${results}/${fixture}.egl.json --tolerance exact)
+  set_tests_properties(backends.${fixture} PROPERTIES
+    FIXTURES_REQUIRED "${fixture}.osmesa;${fixture}.egl" LABELS agreement)
+
+  add_test(NAME threads.${fixture}
+           COMMAND visaccess diff ${main_result} ${results}/${fixture}.lp1.json --tolerance exact)
+  set_tests_properties(threads.${fixture} PROPERTIES
+    FIXTURES_REQUIRED "${fixture}.osmesa;${fixture}.lp1" LABELS agreement)
+
+  add_test(NAME agreement.${fixture}
+           COMMAND visaccess compare ${scene} --images ${results}/compare/${fixture})
+  set_tests_properties(agreement.${fixture} PROPERTIES LABELS agreement)
 endforeach()

@@ -189,6 +189,7 @@ OracleHandle make_oracle(const Options& o) {
 
 // Writes next to the target, then renames: a reader never sees half a file.
 void write_atomically(const fs::path& path, const std::string& text) {
+    if (path.has_parent_path()) fs::create_directories(path.parent_path());
     const fs::path tmp = path.string() + ".tmp";
     {
         std::ofstream out(tmp, std::ios::binary);
