@@ -21,12 +21,12 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlo
             if (d.at("name") == name) return d;
         return nlohmann::ordered_json();
     };
-    for (const auto& [name, want] : x.retrievable) {
-        const auto d = direction(name);
-        add("retrievable[" + name + "]", want, d.contains("object") ? d["object"]["retrievable"] : nlohmann::ordered_json());
+    for (const auto& e : x.retrievable) {
+        const auto d = direction(e.name);
+        add("retrievable[" + e.name + "]", e.value, d.contains("object") ? d["object"]["retrievable"] : nlohmann::ordered_json());
     }
-    for (const auto& [name, want] : x.direction_accessible) add("accessible[" + name + "]", want, field(direction(name), "accessible"));
-    for (const auto& [name, want] : x.evaluated) add("evaluated[" + name + "]", want, field(direction(name), "evaluated"));
+    for (const auto& e : x.direction_accessible) add("accessible[" + e.name + "]", e.value, field(direction(e.name), "accessible"));
+    for (const auto& e : x.evaluated) add("evaluated[" + e.name + "]", e.value, field(direction(e.name), "evaluated"));
     return out;
 }
 

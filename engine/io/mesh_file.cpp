@@ -29,10 +29,11 @@ TriangleMesh load_mesh_file(const std::filesystem::path& path, const Field& name
             mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
         }
     }
-    if (mesh.triangles.empty()) named_at.fail("mesh '" + path.string() + "' has no triangles");
     for (const auto& v : mesh.vertices)
         if (!v.allFinite()) named_at.fail("mesh '" + path.string() + "' has a non-finite vertex");
-    return weld_vertices(mesh);
+    TriangleMesh welded = weld_vertices(mesh);
+    if (welded.triangles.empty()) named_at.fail("mesh '" + path.string() + "' has no triangles with area");
+    return welded;
 }
 
 TriangleMesh load_closed_mesh_file(const std::filesystem::path& path, const Field& named_at) {

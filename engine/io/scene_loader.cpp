@@ -196,13 +196,11 @@ Expectation read_expect(const Field& f) {
     Expectation x;
     x.where = f.where;
     if (auto v = e.optional("accessible")) x.accessible = read_bool(*v);
-    if (auto v = e.optional("direction")) x.direction = read_string(*v);
+    if (auto v = e.optional("direction")) x.direction = read_string(*v), x.direction_where = v->where;
     if (auto v = e.optional("sample_index")) x.sample_index = static_cast<int>(read_integer(*v, 0, 1 << 30));
     const auto bool_map = [](const Field& m) {
-        if (!m.node.IsMap()) m.fail("expected a mapping of access names to true/false");
-        std::vector<std::pair<std::string, bool>> out;
-        for (auto it = m.node.begin(); it != m.node.end(); ++it)
-            out.emplace_back(it->first.Scalar(), read_bool(Field{it->second, m.where}));
+        std::vector<NamedExpectation> out;
+        for (const NamedField& n : read_named_fields(m)) out.push_back({n.key, read_bool(n.value), n.value.where});
         return out;
     };
     if (auto v = e.optional("retrievable")) x.retrievable = bool_map(*v);
@@ -217,12 +215,12 @@ void check_expect_names(const Expectation& x, const Object& target) {
             if (a.name == n) return true;
         return false;
     };
-    const auto check = [&](const std::string& n) {
-        if (!known(n)) throw InputError(x.where, "expect names access '" + n + "', which the target has not");
+    const auto check = [&](const std::string& n, const SourceLocation& where) {
+        if (!known(n)) throw InputError(where, "expect names access '" + n + "', which the target '" + target.id + "' has not");
     };
-    if (x.direction) check(*x.direction);
+    if (x.direction) check(*x.direction, x.direction_where);
     for (const auto* m : {&x.retrievable, &x.direction_accessible, &x.evaluated})
-        for (const auto& [n, v] : *m) check(n);
+        for (const auto& e : *m) check(e.name, e.where);
 }
 
 }  // namespace

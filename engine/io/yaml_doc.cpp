@@ -31,7 +31,11 @@ Field load_yaml_file(const std::filesystem::path& path, const SourceLocation& na
     text << in.rdbuf();
     const std::string file = path.string();
     try {
-        YAML::Node root = YAML::Load(text.str());
+        // One document per file: a second one (after ---) would otherwise be ignored silently.
+        const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
+        if (documents.size() > 1)
+            throw InputError(at(file, documents[1].Mark()), "expected one YAML document, found " + std::to_string(documents.size()));
+        const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
         if (!root.IsMap()) throw InputError({file, 1, 1}, "expected a mapping at the top of the file");
         return Field{root, {file, 1, 1}};
     } catch (const YAML::Exception& e) {
@@ -87,6 +91,19 @@ std::string MapReader::exactly_one(std::initializer_list<const char*> keys) cons
     return present[0]->key;
 }
 
+std::vector<NamedField> read_named_fields(const Field& f) {
+    if (!f.node.IsMap()) f.fail("expected a mapping");
+    std::vector<NamedField> out;
+    for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+        const SourceLocation where = at(f.file(), it->first.Mark());
+        if (!it->first.IsScalar()) throw InputError(where, "keys must be plain names");
+        for (const auto& e : out)
+            if (e.key == it->first.Scalar()) throw InputError(where, "duplicate key '" + e.key + "'");
+        out.push_back({it->first.Scalar(), Field{it->second, where}});
+    }
+    return out;
+}
+
 static const std::string& scalar(const Field& f, const char* what) {
     if (!f.node.IsScalar()) f.fail(std::string("expected ") + what);
     return f.node.Scalar();
@@ -96,6 +113,10 @@ double read_number(const Field& f) {
     const std::string& s = scalar(f, "a number");
     // A quoted scalar is a string, not a number.
     if (f.node.Tag() == "!") f.fail("expected a number, got the string \"" + s + "\"");
+    // YAML 1.2's own spellings of the non-finite values (strtod does not read them).
+    for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf",
+                                "-.Inf", "-.INF"})
+        if (s == special) f.fail("expected a finite number, got '" + s + "'");
     const char* begin = s.c_str();
     char* end = nullptr;
     errno = 0;
@@ -130,6 +151,7 @@ long long read_integer(const Field& f, long long min, long long max) {
 
 bool read_bool(const Field& f) {
     const std::string& s = scalar(f, "true or false");
+    if (f.node.Tag() == "!") f.fail("expected true or false, got the string \"" + s + "\"");
     if (s == "true") return true;
     if (s == "false") return false;
     f.fail("expected true or false, got '" + s + "'");
@@ -196,8 +218,10 @@ Pose read_pose(const Field& f) {
 void check_format(const Field& document, const char* expected) {
     const auto& root = document.node;
     const auto first = root.begin();
-    if (first == root.end() || first->first.Scalar() != "format")
-        document.fail(std::string("the first key must be 'format: ") + expected + "'");
+    if (first == root.end()) document.fail(std::string("the file is empty; its first key must be 'format: ") + expected + "'");
+    if (first->first.Scalar() != "format")
+        throw InputError(at(document.file(), first->first.Mark()),
+                         std::string("the first key must be 'format: ") + expected + "', not '" + first->first.Scalar() + "'");
     const Field value{first->second, at(document.file(), first->first.Mark())};
     const std::string got = read_string(value);
     if (got != expected) value.fail("expected 'format: " + std::string(expected) + "', got '" + got + "'");

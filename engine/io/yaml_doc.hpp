@@ -49,6 +49,14 @@ private:
     std::vector<Entry> entries_;
 };
 
+// A mapping whose keys are the user's own (names of access directions, say): each value
+// located at its key, in file order; duplicate keys are errors.
+struct NamedField {
+    std::string key;
+    Field value;
+};
+std::vector<NamedField> read_named_fields(const Field& f);
+
 double read_number(const Field& f);
 double read_positive(const Field& f);     // > 0
 double read_non_negative(const Field& f);  // >= 0

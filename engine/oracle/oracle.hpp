@@ -14,7 +14,7 @@ namespace visaccess {
 
 // Per-pixel detail of one query over its footprint, for pictures and diffs.
 struct QueryPicture {
-    PixelRect rect;                  // the footprint, in grid pixels
+    PixelRect rect;                  // View::picture_rect of the footprint, in grid pixels
     std::vector<float> env_depth;    // metres from the near plane; +inf where no environment
     std::vector<float> body_depth;   // farthest back-face depth; +inf where the body has none
     std::vector<std::uint32_t> occluded;  // occluded back-face samples per pixel

@@ -76,6 +76,13 @@ PixelRect View::footprint(const AlignedBox& box_local, const Pose& pose) const {
     return footprint(b);
 }
 
+PixelRect View::picture_rect(const PixelRect& f) const {
+    if (f.empty()) return f;
+    const int m = std::max(12, std::max(f.width(), f.height()) / 4);
+    return {std::max(f.x0 - m, region_.x0), std::max(f.y0 - m, region_.y0), std::min(f.x1 + m, region_.x1),
+            std::min(f.y1 + m, region_.y1)};
+}
+
 int max_grid_edge(const AlignedBox& workspace, double resolution) {
     return grid_cells((workspace.max - workspace.min).norm(), resolution);
 }

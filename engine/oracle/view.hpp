@@ -50,6 +50,8 @@ public:
     // draw the environment only there. A query whose footprint leaves it is a logic error.
     const PixelRect& region() const { return region_; }
     void narrow_region(const AlignedBox& box_world) { region_ = footprint(box_world); }
+    // A query's footprint with some surroundings, inside the region: what pictures show.
+    PixelRect picture_rect(const PixelRect& footprint) const;
     bool in_region(const PixelRect& r) const {
         return r.empty() || (r.x0 >= region_.x0 && r.y0 >= region_.y0 && r.x1 <= region_.x1 && r.y1 <= region_.y1);
     }

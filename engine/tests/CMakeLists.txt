@@ -8,6 +8,13 @@ function(visaccess_unit_test name)
 endfunction()
 
 visaccess_unit_test(test_geometry)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_loading.cpp) # TEMP while being written
-  visaccess_unit_test(test_loading)
-endif()
+visaccess_unit_test(test_raycast visaccess_raycast)
+visaccess_unit_test(test_loading)
+
+# Every oracle on one table of hand-counted cases; each GL backend in its own process.
+add_executable(test_oracles test_oracles.cpp)
+target_link_libraries(test_oracles PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+foreach(oracle gl_osmesa gl_egl raycast)
+  add_test(NAME unit.test_oracles.${oracle} COMMAND test_oracles ${oracle})
+  set_tests_properties(unit.test_oracles.${oracle} PROPERTIES LABELS unit)
+endforeach()

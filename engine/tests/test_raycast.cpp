@@ -4,7 +4,7 @@
 // x + 0.4. A 0.1 m cube centred on the x axis covers the centres with |y|, |z| < 0.05:
 // i, j in [25, 34], 10 x 10 = 100 pixels, and its back face (+x) is the only one the rays
 // meet (its side faces are edge-on). No centre lies on the cube's outline, but ten lie on
-// each diagonal that splits its back face into two triangles.
+// the diagonal that splits its back face into two triangles: each must count once.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -105,7 +105,7 @@ TEST_CASE(body_behind_an_obstacle_is_fully_occluded) {
     CHECK_EQ(cube_count(environment({&obstacle}), kTolerance, &picture), 100u);
 
     const View view = axis_view();
-    const PixelRect expected = view.footprint(cube().bounds(), at({0.1, 0, 0}));
+    const PixelRect expected = view.picture_rect(view.footprint(cube().bounds(), at({0.1, 0, 0})));
     CHECK_EQ(picture.rect.x0, expected.x0);
     CHECK_EQ(picture.rect.x1, expected.x1);
     CHECK_EQ(picture.rect.y0, expected.y0);

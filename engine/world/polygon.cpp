@@ -18,9 +18,10 @@ PolygonResult triangulate_polygon(const std::vector<Vec3>& points) {
         out.error = "a polygon needs at least 3 points, got " + std::to_string(n);
         return out;
     }
-    // Newell's normal: robust for non-convex polygons; its length is twice the area.
+    // Newell's normal, relative to the first point (no cancellation far from the origin):
+    // robust for non-convex polygons; its length is twice the area.
     Vec3 normal = Vec3::Zero();
-    for (std::size_t i = 0; i < n; ++i) normal += points[i].cross(points[(i + 1) % n]);
+    for (std::size_t i = 1; i + 1 < n; ++i) normal += (points[i] - points[0]).cross(points[i + 1] - points[0]);
     double extent = 0.0;
     for (const auto& p : points) extent = std::max(extent, (p - points[0]).norm());
     if (normal.norm() <= 1e-12 * std::max(extent * extent, 1e-12)) {

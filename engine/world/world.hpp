@@ -26,7 +26,7 @@ struct AnalysisSettings {
 // One sample of a contact curve, in world coordinates.
 struct ContactSample {
     Vec3 point;
-    Vec3 closing;  // unit, orthogonal to the access direction
+    Vec3 closing;  // unit; gripper_pose() makes it orthogonal to the access direction
 };
 
 // One access instance (paper IV): direction + sampled contact curve, in world coordinates.
@@ -52,15 +52,23 @@ struct Gripper {
     double finger_length = 0.0;
 };
 
+// An expectation about one access direction, where the fixture's author wrote it.
+struct NamedExpectation {
+    std::string name;
+    bool value = false;
+    SourceLocation where;
+};
+
 // An expectation written by a fixture's author (the scene's `expect:` block).
 struct Expectation {
     std::optional<bool> accessible;
     std::optional<std::string> direction;
     std::optional<int> sample_index;
-    std::vector<std::pair<std::string, bool>> retrievable;
-    std::vector<std::pair<std::string, bool>> direction_accessible;
-    std::vector<std::pair<std::string, bool>> evaluated;
-    SourceLocation where;  // of the `expect:` key
+    std::vector<NamedExpectation> retrievable;
+    std::vector<NamedExpectation> direction_accessible;
+    std::vector<NamedExpectation> evaluated;
+    SourceLocation where;            // of the `expect:` key
+    SourceLocation direction_where;  // of its `direction:` key
 };
 
 struct World {

@@ -205,7 +205,7 @@ public:
         GLuint64 samples = 0;
         glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
         check_gl("occlusion query");
-        if (picture) fill_picture(gpu, rect, samples, *picture);
+        if (picture) fill_picture(gpu, view_->picture_rect(rect), samples, *picture);
         glDisable(GL_CULL_FACE);
         glDepthMask(GL_TRUE);
         const PixelRect& region = view_->region();
@@ -298,13 +298,14 @@ private:
         return p;
     }
 
-    // Two extra passes into the colour buffer over the footprint: passing fragments summed
+    // Two extra passes into the colour buffer over the picture's rect: passing fragments summed
     // per pixel (the query's count, pixel by pixel), then the farthest back-face depth.
     void fill_picture(const GpuMesh& gpu, const PixelRect& rect, GLuint64 samples, QueryPicture& picture) {
         picture = empty_picture(rect);
         const auto n = static_cast<std::size_t>(rect.area());
         std::vector<float> buffer(n);
         const float range = picture.depth_range;
+        glScissor(rect.x0, rect.y0, rect.width(), rect.height());
         const auto read = [&](GLenum format) {
             glReadPixels(rect.x0, rect.y0, rect.width(), rect.height(), format, GL_FLOAT, buffer.data());
         };

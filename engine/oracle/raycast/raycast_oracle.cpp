@@ -206,7 +206,10 @@ public:
         }
         if (body.triangles.empty()) return 0;
         const Body& b = body_scene(body);
-        const PixelRect rect = view.footprint(b.bounds, pose);
+        const PixelRect footprint = view.footprint(b.bounds, pose);
+        if (!view.in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
+        // With a picture, its surroundings are cast too (no body hits there: counts unchanged).
+        const PixelRect rect = picture ? view.picture_rect(footprint) : footprint;
         if (picture) {
             const auto n = static_cast<std::size_t>(rect.area());
             picture->rect = rect;

@@ -1,0 +1,154 @@
+// Every oracle against one table of cases with sample counts worked out by hand, as
+// piglit's occlusion_query test: "samples = N, expected = M".
+//
+// The grid: workspace [0, 0.1]^3 m at 1 mm, looking down (-z): pixel (i, j) has its centre
+// at x = (i + 0.5) mm, y = (j + 0.5) mm. The body is a 20 x 30 x 10 mm box at
+// x 40-60, y 35-65, z 20-30 mm: its footprint holds 600 pixel centres, its one back face
+// (the bottom, z = 20 mm) one layer per pixel.
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "check.hpp"
+#include "oracle/gl/gl_oracle.hpp"
+#include "oracle/raycast/raycast_oracle.hpp"
+
+using namespace visaccess;
+
+namespace {
+
+constexpr double mm = 0.001;
+
+TriangleMesh box_mm(Vec3 lo, Vec3 hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
+
+struct Case {
+    const char* name;
+    std::vector<TriangleMesh> environment;  // prepared
+    std::vector<TriangleMesh> added;        // add_to_environment after prepare
+    TriangleMesh body;
+    double tolerance = 0.5 * mm;
+    std::optional<double> sphere_radius;  // around the body's centre
+    double workspace_top = 100 * mm;
+    std::uint64_t expected;
+};
+
+std::vector<Case> cases() {
+    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
+    TriangleMesh two_layers = body;
+    two_layers.append(box_mm({40, 35, 40}, {60, 65, 50}));
+    const TriangleMesh plate_above = box_mm({10, 10, 80}, {90, 90, 82});
+    return {
+        {"plate above: whole footprint occluded", {plate_above}, {}, body, 0.5 * mm, {}, 100 * mm, 600},
+        {"plate below: nothing in front", {box_mm({10, 10, 5}, {90, 90, 7})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"plate over half the body (x < 50 mm)", {box_mm({10, 10, 80}, {50, 90, 82})}, {}, body, 0.5 * mm, {}, 100 * mm, 300},
+        {"surface 0.2 mm inside, tolerance 0.5 mm: contact", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"surface 0.2 mm inside, tolerance 0.1 mm: occluded", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.1 * mm, {}, 100 * mm, 600},
+        {"plate outside the workspace (top at 70 mm): clipped", {plate_above}, {}, body, 0.5 * mm, {}, 70 * mm, 0},
+        {"plate outside the locality sphere (r = 40 mm): clipped", {plate_above}, {}, body, 0.5 * mm, 40 * mm, 100 * mm, 0},
+        {"plate inside the locality sphere (r = 60 mm): kept", {plate_above}, {}, body, 0.5 * mm, 60 * mm, 100 * mm, 600},
+        {"non-convex body, plate above: two back-face layers", {plate_above}, {}, two_layers, 0.5 * mm, {}, 100 * mm, 1200},
+        {"plate between the layers: only the lower one", {box_mm({10, 10, 34}, {90, 90, 36})}, {}, two_layers, 0.5 * mm, {}, 100 * mm, 600},
+        {"rod 1.5 pixels wide over x 49.3-50.8 mm: two columns", {box_mm({49.3, 0, 80}, {50.8, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 60},
+        {"rod 0.6 pixel wide between centres: missed (no conservative raster)", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"added to the environment after prepare", {}, {plate_above}, body, 0.5 * mm, {}, 100 * mm, 600},
+        {"open environment mesh seen from behind (a single triangle)", {[] {
+             TriangleMesh t;
+             t.vertices = {{0, 0, 0.09}, {0, 0.2, 0.09}, {0.2, 0, 0.09}};  // facing down: seen from its back
+             t.triangles = {{0, 1, 2}};
+             return t;
+         }()}, {}, body, 0.5 * mm, {}, 100 * mm, 600},
+    };
+}
+
+using Factory = std::function<std::unique_ptr<Oracle>()>;
+
+void run_cases(const char* oracle_name, const Factory& make) {
+    std::unique_ptr<Oracle> oracle = make();
+    const std::vector<Case> all = cases();
+    for (const Case& c : all) {
+        AlignedBox ws;
+        ws.min = Vec3::Zero();
+        ws.max = Vec3(0.1, 0.1, c.workspace_top);
+        const View view(-Vec3::UnitZ(), ws, mm, 0.05);
+        Environment env;
+        env.clip.workspace = ws;
+        if (c.sphere_radius) {
+            env.clip.sphere_centre = c.body.bounds().centre();
+            env.clip.sphere_radius = *c.sphere_radius;
+        }
+        for (const auto& m : c.environment) env.meshes.push_back(&m);
+        oracle->prepare(view, env, c.tolerance);
+        for (const auto& m : c.added) oracle->add_to_environment(m);
+        QueryPicture picture;
+        const std::uint64_t n = oracle->occluded_samples(c.body, Pose::Identity(), &picture);
+        std::printf("  %-8s %-70s samples = %llu, expected = %llu\n", oracle_name, c.name,
+                    static_cast<unsigned long long>(n), static_cast<unsigned long long>(c.expected));
+        CHECK_EQ(n, c.expected);
+        std::uint64_t per_pixel = 0;
+        for (auto v : picture.occluded) per_pixel += v;
+        CHECK_EQ(per_pixel, n);  // the picture shows exactly what was counted
+    }
+}
+
+// The meshes of cases() must outlive the oracle (it caches buffers by address): each run
+// builds its own table and its own oracle, and drops both together.
+bool context_available(GlBackend b) {
+    try {
+        make_gl_oracle(b);
+        return true;
+    } catch (const ContextUnavailable& e) {
+        std::printf("  no %s context: %s\n", to_string(b), e.what());
+        return false;
+    }
+}
+
+}  // namespace
+
+TEST_CASE(gl_osmesa_matches_hand_counts) {
+    REQUIRE(context_available(GlBackend::osmesa));
+    run_cases("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
+}
+
+// Failures are errors, never "0 samples".
+TEST_CASE(gl_osmesa_failures_throw) {
+    REQUIRE(context_available(GlBackend::osmesa));
+    auto oracle = make_gl_oracle(GlBackend::osmesa);
+    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
+    AlignedBox huge;  // 20 m at 1 mm: 20000 pixels per edge, beyond any GL renderbuffer here
+    huge.min = Vec3::Zero();
+    huge.max = Vec3(20, 20, 0.1);
+    const View too_big(-Vec3::UnitZ(), huge, mm, 0.05);
+    Environment env;
+    env.clip.workspace = huge;
+    CHECK_THROWS(OracleFailure, oracle->prepare(too_big, env, 0.0));
+
+    AlignedBox ws;
+    ws.min = Vec3::Zero();
+    ws.max = Vec3(0.1, 0.1, 0.1);
+    View narrowed(-Vec3::UnitZ(), ws, mm, 0.05);
+    AlignedBox corner;
+    corner.min = Vec3::Zero();
+    corner.max = Vec3(0.01, 0.01, 0.01);
+    narrowed.narrow_region(corner);  // the body lies outside this region
+    env.clip.workspace = ws;
+    oracle->prepare(narrowed, env, 0.0);
+    CHECK_THROWS(OracleFailure, oracle->occluded_samples(body, Pose::Identity()));
+}
+
+// A separate process from OSMesa's (ctest runs this case alone): GL entry points are global.
+TEST_CASE(gl_egl_matches_hand_counts) {
+    REQUIRE(context_available(GlBackend::egl));
+    run_cases("egl", [] { return make_gl_oracle(GlBackend::egl); });
+}
+
+TEST_CASE(raycast_matches_hand_counts) {
+    run_cases("raycast", [] { return make_raycast_oracle(2); });
+}
+
+TEST_CASE(raycast_single_thread_matches_hand_counts) {
+    run_cases("raycast1", [] { return make_raycast_oracle(1); });
+}
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
