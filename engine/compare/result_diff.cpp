@@ -14,7 +14,8 @@ public:
         if (e != a) lines.push_back(where + ": expected " + e.dump() + ", got " + a.dump());
     }
     void count(const std::string& where, const Json& e, const Json& a) {
-        if (!e.is_number_unsigned() || !a.is_number_unsigned()) return exact(where, e, a);
+        const auto is_count = [](const Json& v) { return v.is_number_integer() && v.get<long long>() >= 0; };
+        if (!is_count(e) || !is_count(a)) return exact(where, e, a);
         const auto x = e.get<std::uint64_t>(), y = a.get<std::uint64_t>();
         if ((x == 0) != (y == 0))
             lines.push_back(where + ": expected " + std::to_string(x) + ", got " + std::to_string(y) +

@@ -1,0 +1,113 @@
+// Tolerances, result diffs (what a broken golden prints) and the lockstep oracle pair.
+#include "check.hpp"
+#include "compare/paired_oracle.hpp"
+#include "compare/result_diff.hpp"
+
+using namespace visaccess;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+Json result() {
+    return Json::parse(R"({
+      "format": "visaccess/result-1", "scene": "s", "target": "t",
+      "settings": {"resolution": 0.001},
+      "directions": [
+        {"name": "-x", "priority": 2, "direction": [-1, 0, 0], "evaluated": true, "grid": [10, 10],
+         "object": {"occluded_samples": 1000, "retrievable": false}, "gripper": [], "accessible": false},
+        {"name": "-y", "priority": 1, "direction": [0, 0, -1], "evaluated": true, "grid": [10, 10],
+         "object": {"occluded_samples": 0, "retrievable": true},
+         "gripper": [{"index": 1, "point": [0, 0, 0.3], "occluded_samples": 0, "accessible": true, "overlap": null}],
+         "accessible": true}],
+      "result": {"accessible": true, "direction": "-y", "sample_index": 1, "contact_point": [0, 0, 0.3], "overlap": null}
+    })");
+}
+
+bool mentions(const std::vector<std::string>& lines, const std::string& fragment) {
+    for (const auto& l : lines)
+        if (l.find(fragment) != std::string::npos) return true;
+    return false;
+}
+
+// Answers every query with a fixed count.
+class FixedOracle final : public Oracle {
+public:
+    explicit FixedOracle(std::uint64_t n) : n_(n) {}
+    std::string name() const override { return "fixed"; }
+    void prepare(const View&, const Environment&, double) override {}
+    void add_to_environment(const TriangleMesh&) override {}
+    std::uint64_t occluded_samples(const TriangleMesh&, const Pose&, QueryPicture* picture) override {
+        ++calls;
+        if (picture) {
+            picture->rect = {0, 0, 1, 1};
+            picture->env_depth = {1.0f};
+            picture->body_depth = {2.0f};
+            picture->occluded = {static_cast<std::uint32_t>(n_)};
+        }
+        return n_;
+    }
+    int calls = 0;
+
+private:
+    std::uint64_t n_;
+};
+
+}  // namespace
+
+TEST_CASE(tolerance_is_absolute_plus_relative) {
+    CHECK(oracle_agreement.accepts(1000, 1009));   // 4 + 5
+    CHECK(!oracle_agreement.accepts(1000, 1011));  // 4 + 5 (of 1011)
+    CHECK(oracle_agreement.accepts(0, 4));         // counts: the verdict is compared elsewhere
+    CHECK(exact_counts.accepts(7, 7));
+    CHECK(!exact_counts.accepts(7, 8));
+}
+
+TEST_CASE(identical_results_have_no_diff) { CHECK(diff_results(result(), result(), exact_counts).empty()); }
+
+TEST_CASE(broken_golden_reports_each_difference_readably) {
+    Json golden = result();
+    golden["directions"][0]["object"]["occluded_samples"] = 900;           // count beyond tolerance
+    golden["directions"][1]["gripper"][0]["accessible"] = false;           // a verdict
+    golden["result"]["sample_index"] = 2;                                  // the chosen access
+    const auto lines = diff_results(golden, result(), golden_counts);
+    for (const auto& l : lines) std::printf("  %s\n", l.c_str());
+    CHECK_EQ(lines.size(), 3u);
+    CHECK(mentions(lines, "directions[\"-x\"].object.occluded_samples: expected 900, got 1000 (differs by 100"));
+    CHECK(mentions(lines, "directions[\"-y\"].gripper[0].accessible: expected false, got true"));
+    CHECK(mentions(lines, "result: expected"));
+}
+
+TEST_CASE(counts_within_tolerance_pass_but_a_flipped_verdict_never_does) {
+    Json near = result();
+    near["directions"][0]["object"]["occluded_samples"] = 1003;
+    CHECK(diff_results(result(), near, golden_counts).empty());
+    CHECK_EQ(diff_results(result(), near, exact_counts).size(), 1u);
+    Json flipped = result();
+    flipped["directions"][1]["object"]["occluded_samples"] = 2;  // within 4 samples, but non-zero
+    const auto lines = diff_results(result(), flipped, golden_counts);
+    CHECK(mentions(lines, "the verdict differs"));
+}
+
+TEST_CASE(different_samples_tried_is_a_difference) {
+    Json more = result();
+    more["directions"][1]["gripper"].push_back(more["directions"][1]["gripper"][0]);
+    CHECK(mentions(diff_results(result(), more, golden_counts), "samples tried"));
+}
+
+TEST_CASE(paired_oracle_follows_the_primary_and_pictures_disagreements) {
+    FixedOracle gl(5), rc(5), zero(0);
+    const TriangleMesh box = make_box({1, 1, 1});
+    PairedOracle same(gl, rc, oracle_agreement);
+    CHECK_EQ(same.occluded_samples(box, Pose::Identity(), nullptr), 5u);
+    CHECK(same.last().agrees());
+    CHECK(!same.last().primary_picture);
+
+    PairedOracle differ(gl, zero, oracle_agreement);
+    CHECK_EQ(differ.occluded_samples(box, Pose::Identity(), nullptr), 5u);  // the primary's answer
+    CHECK(!differ.last().verdicts_agree);
+    REQUIRE(differ.last().primary_picture && differ.last().secondary_picture);  // asked again, with pictures
+    CHECK_EQ(differ.last().primary_picture->occluded[0], 5u);
+    CHECK_EQ(zero.calls, 2);
+}
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
