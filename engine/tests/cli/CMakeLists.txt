@@ -1,0 +1,66 @@
+# The command line as a user meets it (label `cli`): exit codes and messages.
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/../data)
+set(paper ${PROJECT_SOURCE_DIR}/scenes/paper_cereal_box.yaml)
+set(out ${PROJECT_BINARY_DIR}/cli)
+
+function(cli_test name)
+  cmake_parse_arguments(T "" "RC;STDOUT;STDERR;ENV;CLEAN;GLOB;GLOB_COUNT;REQUIRES" "COMMAND" ${ARGN})
+  set(args -DRC=${T_RC})
+  foreach(opt STDOUT STDERR CLEAN GLOB GLOB_COUNT)
+    if(DEFINED T_${opt})
+      list(APPEND args "-D${opt}=${T_${opt}}")
+    endif()
+  endforeach()
+  if(DEFINED T_ENV)
+    list(APPEND args "-DENV=${T_ENV}")
+  endif()
+  string(REPLACE ";" "|" command "${T_COMMAND}")  # one argument; run_cli.cmake splits it again
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  if(DEFINED T_REQUIRES)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_REQUIRES})
+  endif()
+endfunction()
+
+cli_test(paper_answer RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --json -
+  STDOUT "\"result\": {\n    \"accessible\": true,\n    \"direction\": \"-y\",\n    \"sample_index\": 4"
+  STDERR "accessible along -y at sample 4")
+cli_test(bad_input_names_the_object_file RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/scenes/open_target_mesh.yaml
+  STDERR "bad_open_mesh.yaml:5:3: error: mesh '[^']*open_cube.obj' must be closed and outward-wound, but it is not closed: open edge")
+cli_test(missing_scene RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/no_such_scene.yaml
+  STDERR "no_such_scene.yaml:1:1: error: file '[^']*' does not exist")
+cli_test(unknown_option RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --frobnicate
+  STDERR "visaccess: error: unknown option '--frobnicate'")
+cli_test(bad_resolution_override RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 0.00001
+  STDERR "limit is 8192")
+cli_test(help RC 0 COMMAND $<TARGET_FILE:visaccess> analyze --help STDOUT "usage: visaccess analyze SCENE")
+cli_test(no_gl_context_exits_3 RC 3
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend egl
+  ENV "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
+  STDERR "no GL context: egl: ")
+cli_test(check_passes_on_the_paper RC 0
+  COMMAND $<TARGET_FILE:visaccess> check ${paper} --resolution 0.002
+  STDOUT "paper_cereal_box: all expectations met")
+cli_test(unmet_expectation_fails_check RC 1
+  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/locality_local_free.yaml --result ${PROJECT_BINARY_DIR}/results/locality_global_blocked.osmesa.json
+  REQUIRES locality_global_blocked.osmesa
+  STDOUT "FAIL  result.accessible: expected true, got false")
+cli_test(pictures_of_every_query RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --images ${out}/pictures
+  CLEAN ${out}/pictures GLOB ${out}/pictures/q*.png GLOB_COUNT 13
+  STDOUT "wrote 13 query pictures")
+add_test(NAME cli.broken_golden_fails_with_a_readable_diff
+  COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DGOLDEN=${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
+          -DRESULT=${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json -DOUT=${out}/broken_golden.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/broken_golden.cmake)
+set_tests_properties(cli.broken_golden_fails_with_a_readable_diff PROPERTIES
+  LABELS cli FIXTURES_REQUIRED paper_cereal_box.osmesa)
+cli_test(missing_golden_says_how_to_bless RC 1
+  COMMAND $<TARGET_FILE:visaccess> diff ${data}/no_such_golden.json ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
+  REQUIRES paper_cereal_box.osmesa
+  STDERR "scripts/bless no_such_golden")
