@@ -36,7 +36,8 @@ double median(std::vector<double> v) {
 
 struct Samples {
     std::vector<double> load, analysis, environment, queries;
-    std::size_t passes = 0, query_count = 0, directions = 0;
+    std::vector<std::pair<std::string, std::vector<double>>> directions;  // evaluated ones, in order
+    std::size_t passes = 0, query_count = 0;
     void add(const AnalysisResult& r, double load_ms) {
         load.push_back(load_ms);
         analysis.push_back(r.timing.analysis_ms);
@@ -44,20 +45,26 @@ struct Samples {
         queries.push_back(r.timing.query_ms);
         passes = r.timing.environment_passes;
         query_count = r.timing.queries;
-        directions = 0;
-        for (const auto& d : r.directions) directions += d.evaluated;
+        std::size_t k = 0;
+        for (const auto& d : r.directions) {
+            if (!d.evaluated) continue;
+            if (directions.size() <= k) directions.push_back({d.name, {}});
+            directions[k++].second.push_back(d.analysis_ms);
+        }
     }
     Json to_json() const {
+        Json per_direction = Json::object();
+        for (const auto& [name, ms] : directions) per_direction[name] = median(ms);
         return {{"load_ms", median(load)},           {"analysis_ms", median(analysis)},
                 {"environment_ms", median(environment)}, {"queries_ms", median(queries)},
                 {"environment_passes", passes},      {"queries", query_count},
-                {"directions_evaluated", directions}, {"per_direction_ms", median(analysis) / static_cast<double>(std::max<std::size_t>(directions, 1))}};
+                {"per_direction_ms", per_direction}};
     }
 };
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
     int repeat = 15;
     GlBackend backend = default_gl_backend();
     std::string json_out;
@@ -65,29 +72,29 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) { std::cerr << "visaccess-bench: error: " << a << " needs a value\n"; std::exit(2); }
+            if (i + 1 >= argc) throw UsageError(a + " needs a value");
             return argv[++i];
         };
         if (a == "--help" || a == "-h") { std::cout << help; return 0; }
         else if (a == "--repeat") repeat = std::max(1, std::atoi(value().c_str()));
         else if (a == "--backend") {
             const std::string b = value();
-            if (b != "osmesa" && b != "egl") { std::cerr << "visaccess-bench: error: --backend must be osmesa or egl\n"; return 2; }
+            if (b != "osmesa" && b != "egl") throw UsageError("--backend must be osmesa or egl");
             backend = b == "osmesa" ? GlBackend::osmesa : GlBackend::egl;
         } else if (a == "--json") json_out = value();
-        else if (!a.empty() && a[0] == '-') { std::cerr << "visaccess-bench: error: unknown option " << a << "\n"; return 2; }
+        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
         else scenes.push_back(a);
     }
-    if (scenes.empty()) { std::cerr << help; return 2; }
-    try {
+    if (scenes.empty()) throw UsageError("no SCENE given (try --help)");
+    {
         auto gl = make_gl_oracle(backend);
         auto rc = make_raycast_oracle();
         Json report = {{"format", "visaccess/bench-1"}, {"renderer", gl_renderer(*gl)}, {"repeat", repeat},
                        {"scenes", Json::array()}};
         std::printf("GL: %s; ray caster: Embree 3; %d interleaved runs after one warm-up each\n\n",
                     gl_renderer(*gl).c_str(), repeat);
-        std::printf("%-28s %-8s %9s %9s %9s %9s %6s %5s %10s\n", "scene", "oracle", "load", "analysis", "env", "queries",
-                    "passes", "qry", "ms/dir");
+        std::printf("%-28s %-8s %9s %9s %9s %9s %6s %5s   (medians, ms)\n", "scene", "oracle", "load", "analysis",
+                    "env", "queries", "passes", "qry");
         for (const std::string& path : scenes) {
             Samples gl_s, rc_s;
             for (int run = -1; run < repeat; ++run) {
@@ -102,25 +109,23 @@ int main(int argc, char** argv) {
             const World world = load_scene(path);
             const Json g = gl_s.to_json(), c = rc_s.to_json();
             for (const auto& [name, j] : {std::pair{"gl", g}, std::pair{"raycast", c}})
-                std::printf("%-28s %-8s %9.2f %9.2f %9.2f %9.2f %6zu %5zu %10.2f\n", world.name.c_str(), name,
+                std::printf("%-28s %-8s %9.2f %9.2f %9.2f %9.2f %6zu %5zu\n", world.name.c_str(), name,
                             j["load_ms"].get<double>(), j["analysis_ms"].get<double>(), j["environment_ms"].get<double>(),
                             j["queries_ms"].get<double>(), j["environment_passes"].get<std::size_t>(),
-                            j["queries"].get<std::size_t>(), j["per_direction_ms"].get<double>());
+                            j["queries"].get<std::size_t>());
             const double ratio = c["analysis_ms"].get<double>() / g["analysis_ms"].get<double>();
-            std::printf("%-28s ray-cast / GL analysis time: %.2f\n", "", ratio);
+            std::printf("%-28s   per direction (gl / raycast ms, ratio):", "");
+            for (const auto& [dir, ms] : g["per_direction_ms"].items()) {
+                const double r = c["per_direction_ms"].value(dir, 0.0);
+                std::printf("  %s %.2f / %.2f (%.2f)", dir.c_str(), ms.get<double>(), r, r / ms.get<double>());
+            }
+            std::printf("\n%-28s   ray-cast / GL analysis time: %.2f\n", "", ratio);
             report["scenes"].push_back({{"scene", world.name}, {"file", path}, {"gl", g}, {"raycast", c},
                                         {"raycast_over_gl", ratio}});
         }
         if (!json_out.empty()) std::ofstream(json_out) << report.dump(2) << "\n";
         return 0;
-    } catch (const InputError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    } catch (const ContextUnavailable& e) {
-        std::cerr << "visaccess-bench: error: no GL context: " << e.what() << "\n";
-        return 3;
-    } catch (const std::exception& e) {
-        std::cerr << "visaccess-bench: error: " << e.what() << "\n";
-        return 1;
     }
+} catch (...) {
+    return report_current_error("visaccess-bench");
 }

@@ -99,6 +99,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             continue;
         }
         d.evaluated = true;
+        const auto direction_start = Clock::now();
         const View view = access_view(world, *access);
         d.grid_width = view.width();
         d.grid_height = view.height();
@@ -127,6 +128,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 }
             }
         }
+        d.analysis_ms = ms_since(direction_start);
         result.directions.push_back(std::move(d));
     }
     result.timing.analysis_ms = ms_since(start);

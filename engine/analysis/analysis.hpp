@@ -29,6 +29,7 @@ struct DirectionResult {
     std::vector<GripperTrial> gripper;  // in the order tried
     bool accessible = false;
     int grid_width = 0, grid_height = 0;
+    double analysis_ms = 0;  // this direction's share of Timing::analysis_ms
 };
 
 struct Choice {

@@ -28,11 +28,6 @@ using namespace visaccess;
 
 namespace {
 
-// A usage error: exit 2, like any other bad input.
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 const char* main_help = R"(usage: visaccess COMMAND [ARGS]
 
 Visibility-based grasp accessibility analysis (occlusion queries, orthographic views).
@@ -347,17 +342,7 @@ int main(int argc, char** argv) {
         if (o.command == "compare") return cmd_compare(o);
         if (o.command == "diff") return cmd_diff(o);
         return cmd_check(o);
-    } catch (const UsageError& e) {
-        std::cerr << "visaccess: error: " << e.what() << "\n";
-        return 2;
-    } catch (const InputError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    } catch (const ContextUnavailable& e) {
-        std::cerr << "visaccess: error: no GL context: " << e.what() << "\n";
-        return 3;
-    } catch (const std::exception& e) {
-        std::cerr << "visaccess: error: " << e.what() << "\n";
-        return 1;
+    } catch (...) {
+        return report_current_error("visaccess");
     }
 }

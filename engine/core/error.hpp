@@ -25,6 +25,12 @@ private:
     std::string message_;
 };
 
+// A bad command line (exit 2, like any other bad input).
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // A rendering context could not be created (no OSMesa, no EGL display, no GL 3.3).
 class ContextUnavailable : public std::runtime_error {
 public:
@@ -36,5 +42,9 @@ class OracleFailure : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// Prints the error being handled as `program` reports it and returns its exit code:
+// 2 bad input or usage, 3 no GL context, 1 anything else. Call from a catch block.
+int report_current_error(const char* program);
 
 }  // namespace visaccess

@@ -63,9 +63,13 @@ Json result_to_json(const AnalysisResult& r) {
         j["result"] = {{"accessible", false}};
     }
     const Timing& t = r.timing;
+    Json per_direction = Json::object();
+    for (const auto& d : r.directions)
+        if (d.evaluated) per_direction[d.name] = d.analysis_ms;
     j["timing_ms"] = {{"load", t.load_ms}, {"octree", t.octree_ms}, {"analysis", t.analysis_ms},
                       {"environment", t.environment_ms}, {"queries", t.query_ms},
-                      {"environment_passes", t.environment_passes}, {"query_count", t.queries}};
+                      {"environment_passes", t.environment_passes}, {"query_count", t.queries},
+                      {"per_direction", per_direction}};
     return j;
 }
 

@@ -34,6 +34,11 @@ void main() {
     if (sphere.w >= 0.0 && distance(world, sphere.xyz) > sphere.w) discard;
 })";
 
+// The same without clipping, for meshes wholly inside the clip region: without a discard
+// the rasterizer may test depth before shading.
+const char* env_unclipped_fragment_shader = R"(#version 330 core
+void main() {})";
+
 // The tested body: moved toward the camera by the contact tolerance. Orthographic depth
 // is linear, so a tolerance in metres is an exact, constant depth offset.
 const char* body_vertex_shader = R"(#version 330 core
@@ -126,6 +131,7 @@ class GlOracle final : public Oracle {
 public:
     explicit GlOracle(GlBackend backend) : context_(make_gl_context(backend)) {
         env_.build(env_vertex_shader, env_fragment_shader);
+        env_unclipped_.build(env_vertex_shader, env_unclipped_fragment_shader);
         body_.build(body_vertex_shader, body_fragment_shader);
         glGenQueries(1, &query_);
         glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
@@ -146,6 +152,7 @@ public:
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
         glDeleteProgram(env_.id);
+        glDeleteProgram(env_unclipped_.id);
         glDeleteProgram(body_.id);
     }
 
@@ -271,16 +278,28 @@ private:
         return gpu;
     }
 
+    // A box lies wholly inside the clip region when all its corners do (both regions are convex).
+    bool inside_clip(const TriangleMesh& mesh) const {
+        const AlignedBox b = mesh.bounds();
+        for (const Vec3& c : b.corners())
+            if (!clip_.contains(c)) return false;
+        return true;
+    }
+
     void draw_environment(const TriangleMesh& mesh) {
         const GpuMesh& gpu = upload(mesh);
-        glUseProgram(env_.id);
-        set_matrix(env_.clip_from_model, view_->clip_from_world());
-        const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
-        glUniform3f(env_.uniform("clip_min"), float(lo.x()), float(lo.y()), float(lo.z()));
-        glUniform3f(env_.uniform("clip_max"), float(hi.x()), float(hi.y()), float(hi.z()));
-        const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
-        const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
-        glUniform4f(env_.uniform("sphere"), float(c.x()), float(c.y()), float(c.z()), float(r));
+        const bool clipped = !inside_clip(mesh);
+        const Program& program = clipped ? env_ : env_unclipped_;
+        glUseProgram(program.id);
+        set_matrix(program.clip_from_model, view_->clip_from_world());
+        if (clipped) {
+            const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
+            glUniform3f(env_.uniform("clip_min"), float(lo.x()), float(lo.y()), float(lo.z()));
+            glUniform3f(env_.uniform("clip_max"), float(hi.x()), float(hi.y()), float(hi.z()));
+            const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
+            const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
+            glUniform4f(env_.uniform("sphere"), float(c.x()), float(c.y()), float(c.z()), float(r));
+        }
         glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -348,7 +367,7 @@ private:
     }
 
     std::unique_ptr<GlContext> context_;
-    Program env_, body_;
+    Program env_, env_unclipped_, body_;
     GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
