@@ -64,3 +64,12 @@ cli_test(missing_golden_says_how_to_bless RC 1
   COMMAND $<TARGET_FILE:visaccess> diff ${data}/no_such_golden.json ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
   REQUIRES paper_cereal_box.osmesa
   STDERR "scripts/bless no_such_golden")
+cli_test(compare_agrees_on_the_paper RC 0
+  COMMAND $<TARGET_FILE:visaccess> compare ${paper} --resolution 0.001
+  STDOUT "paper_cereal_box: 13 queries, all agree")
+# Silhouette edges exactly on pixel centres: GL's fill rule and the ray caster differ by
+# one column (600 against 630); compare must say so, picture it, and fail.
+cli_test(compare_pictures_a_disagreement RC 1
+  COMMAND $<TARGET_FILE:visaccess> compare ${data}/scenes/edges_on_pixel_centres.yaml --images ${out}/disagreement
+  CLEAN ${out}/disagreement GLOB ${out}/disagreement/q00_-z_object_diff.png GLOB_COUNT 1
+  STDOUT "q00   -z         object        -        600        630      \\+30         7  COUNTS DIFFER -> ")
