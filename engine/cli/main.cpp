@@ -144,6 +144,7 @@ Options parse(int argc, char** argv) {
         else throw UsageError("unexpected argument '" + a + "'");
     }
     if (o.help) return o;
+    if (o.backend && o.oracle != "gl" && o.command != "compare") throw UsageError("--backend applies to --oracle gl only");
     if (o.command == "diff") {
         if (o.files.size() != 2) throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
     } else if (o.scene.empty()) {

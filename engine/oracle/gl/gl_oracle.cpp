@@ -71,13 +71,40 @@ const char* gl_error_name(GLenum e) {
     }
 }
 
+// The first error message of GL's debug output since the last check (debug builds).
+std::string& debug_message() {
+    static std::string message;
+    return message;
+}
+
+#ifndef NDEBUG
+void GLAD_API_PTR on_debug_message(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* text, const void*) {
+    if ((type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) && debug_message().empty())
+        debug_message() = text;
+}
+#endif
+
 // Checked after every step in every build: a failed step must never read as "0 samples".
+// Debug builds also report the driver's own words, through KHR_debug where it is offered.
 void check_gl(const char* step) {
     const GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
+    std::string detail;
+    detail.swap(debug_message());
+    if (e != GL_NO_ERROR || !detail.empty()) {
         while (glGetError() != GL_NO_ERROR) {}
-        throw OracleFailure(std::string("OpenGL error ") + gl_error_name(e) + " in " + step);
+        throw OracleFailure(std::string("OpenGL error ") + (e != GL_NO_ERROR ? gl_error_name(e) : "(debug output)") +
+                            " in " + step + (detail.empty() ? "" : ": " + detail));
     }
+}
+
+void enable_debug_output() {
+#ifndef NDEBUG
+    if (GLAD_GL_KHR_debug) {
+        glEnable(GL_DEBUG_OUTPUT);
+        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the message arrives inside the failing call
+        glDebugMessageCallback(on_debug_message, nullptr);
+    }
+#endif
 }
 
 GLuint compile(GLenum type, const char* source) {
@@ -130,6 +157,7 @@ void set_matrix(GLint location, const Eigen::Matrix4d& m) {
 class GlOracle final : public Oracle {
 public:
     explicit GlOracle(GlBackend backend) : context_(make_gl_context(backend)) {
+        enable_debug_output();
         env_.build(env_vertex_shader, env_fragment_shader);
         env_unclipped_.build(env_vertex_shader, env_unclipped_fragment_shader);
         body_.build(body_vertex_shader, body_fragment_shader);
