@@ -2,3 +2,8 @@
 add_executable(visaccess-bench bench_main.cpp)
 target_link_libraries(visaccess-bench PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
 set_target_properties(visaccess-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The bench runs and its two oracles agree on every bundled scene (no timing is asserted).
+file(GLOB bench_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+add_test(NAME bench.runs_and_oracles_agree COMMAND visaccess-bench --repeat 1 ${bench_scenes})
+set_tests_properties(bench.runs_and_oracles_agree PROPERTIES LABELS bench)

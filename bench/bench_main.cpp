@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "compare/result_diff.hpp"
 #include "core/error.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
@@ -25,7 +26,8 @@ const char* help = R"(usage: visaccess-bench [--repeat N] [--backend osmesa|egl]
 
 Analyses each scene N times (default 15) on the GL oracle and on the Embree ray caster,
 alternating, after one warm-up run each (shader compilation, BVH caches). Prints the
-median of each timer per oracle and the ray-cast / GL ratio.
+median of each timer per oracle and the ray-cast / GL ratio. The two oracles' answers
+are compared on every run (oracle-agreement tolerance); any difference exits 1.
 )";
 
 double median(std::vector<double> v) {
@@ -95,15 +97,26 @@ int main(int argc, char** argv) try {
                     gl_renderer(*gl).c_str(), repeat);
         std::printf("%-28s %-8s %9s %9s %9s %9s %6s %5s   (medians, ms)\n", "scene", "oracle", "load", "analysis",
                     "env", "queries", "passes", "qry");
+        int disagreeing_scenes = 0;
         for (const std::string& path : scenes) {
             Samples gl_s, rc_s;
             for (int run = -1; run < repeat; ++run) {
+                Json answers[2];
                 for (Oracle* o : {gl.get(), rc.get()}) {
                     const auto t0 = std::chrono::steady_clock::now();
                     const World world = load_scene(path);
                     const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
                     const AnalysisResult r = analyse(world, *o);
                     if (run >= 0) (o == gl.get() ? gl_s : rc_s).add(r, load_ms);
+                    answers[o == gl.get() ? 0 : 1] = result_to_json(r);
+                }
+                // Timings of wrong answers are worth nothing: the two oracles must agree, every run.
+                const auto lines = diff_results(answers[0], answers[1], oracle_agreement);
+                if (!lines.empty()) {
+                    std::printf("%s: GL and ray-cast answers differ (run %d):\n", path.c_str(), run);
+                    for (const auto& l : lines) std::printf("  %s\n", l.c_str());
+                    ++disagreeing_scenes;
+                    break;
                 }
             }
             const World world = load_scene(path);
@@ -124,6 +137,10 @@ int main(int argc, char** argv) try {
                                         {"raycast_over_gl", ratio}});
         }
         if (!json_out.empty()) std::ofstream(json_out) << report.dump(2) << "\n";
+        if (disagreeing_scenes) {
+            std::printf("%d scene(s) with answers that differ between the oracles\n", disagreeing_scenes);
+            return 1;
+        }
         return 0;
     }
 } catch (...) {

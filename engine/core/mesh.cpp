@@ -1,6 +1,7 @@
 #include "core/mesh.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -83,6 +84,28 @@ TriangleMesh make_cylinder(double radius, double height, int segments) {
         m.triangles.push_back({top, t0, t1});
     }
     return m;
+}
+
+std::uint64_t fingerprint(const TriangleMesh& mesh) {
+    // FNV-1a over 32-bit words (every part below is a whole number of them), then a final
+    // avalanche: fast on meshes of millions of vertices, and no collision in practice.
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i + 4 <= n; i += 4) {
+            std::uint32_t w;
+            std::memcpy(&w, p + i, 4);
+            h = (h ^ w) * 1099511628211ull;
+        }
+    };
+    const std::size_t counts[2] = {mesh.vertices.size(), mesh.triangles.size()};
+    mix(counts, sizeof counts);
+    for (const auto& v : mesh.vertices) mix(v.data(), 3 * sizeof(double));
+    mix(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return h;
 }
 
 TriangleMesh weld_vertices(const TriangleMesh& mesh) {

@@ -42,6 +42,11 @@ TriangleMesh make_cylinder(double radius, double height, int segments);
 // Why a mesh is not a closed, consistently outward-wound 2-manifold; nullopt when it is.
 std::optional<std::string> closed_mesh_defect(const TriangleMesh& mesh);
 
+// A 64-bit digest of the vertices and triangles (FNV-1a over their words): oracles key
+// their GPU buffers and BVHs by it, so a cache never hands out another mesh's data, even
+// when a new mesh is allocated where a freed one was.
+std::uint64_t fingerprint(const TriangleMesh& mesh);
+
 // Merges vertices at identical positions (mesh files often repeat them per face).
 TriangleMesh weld_vertices(const TriangleMesh& mesh);
 

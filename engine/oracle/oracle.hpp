@@ -33,8 +33,8 @@ public:
     virtual void prepare(const View& view, const Environment& env, double contact_tolerance) = 0;
     // Adds one more mesh (clipped as the environment) to the prepared environment.
     virtual void add_to_environment(const TriangleMesh& mesh_world) = 0;
-    // Oracles may cache GPU buffers or BVHs by mesh address: meshes passed in must outlive
-    // the oracle and not change.
+    // Oracles cache GPU buffers and BVHs by the meshes' fingerprint(): one oracle may serve
+    // any number of worlds, one after the other.
     // Occluded back-face samples of `body` (its own frame) placed at `pose`. With a
     // picture, also fills it. Throws OracleFailure rather than report a failed query.
     virtual std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose,

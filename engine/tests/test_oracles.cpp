@@ -92,8 +92,33 @@ void run_cases(const char* oracle_name, const Factory& make) {
     }
 }
 
-// The meshes of cases() must outlive the oracle (it caches buffers by address): each run
-// builds its own table and its own oracle, and drops both together.
+// One oracle serves one world after another: a mesh built where a freed one was (the same
+// address) must not get the freed one's cached buffers.
+void run_reuse(const char* oracle_name, const Factory& make) {
+    std::unique_ptr<Oracle> oracle = make();
+    AlignedBox ws;
+    ws.min = Vec3::Zero();
+    ws.max = Vec3(0.1, 0.1, 0.1);
+    const View view(-Vec3::UnitZ(), ws, mm, 0.05);
+    std::optional<TriangleMesh> plate, body;  // same storage, new contents
+    const auto count = [&] {
+        Environment env;
+        env.clip.workspace = ws;
+        env.meshes = {&*plate};
+        oracle->prepare(view, env, 0.5 * mm);
+        return oracle->occluded_samples(*body, Pose::Identity());
+    };
+    plate.emplace(box_mm({10, 10, 80}, {90, 90, 82}));
+    body.emplace(box_mm({40, 35, 20}, {60, 65, 30}));
+    CHECK_EQ(count(), 600u);
+    plate.emplace(box_mm({10, 10, 80}, {50, 90, 82}));  // covers half the body now
+    body.emplace(box_mm({40, 35, 20}, {60, 45, 30}));   // and the body is a third as deep
+    const std::uint64_t n = count();
+    std::printf("  %-8s reused oracle, meshes rebuilt in place: samples = %llu, expected = 100\n", oracle_name,
+                static_cast<unsigned long long>(n));
+    CHECK_EQ(n, 100u);
+}
+
 bool context_available(GlBackend b) {
     try {
         make_gl_oracle(b);
@@ -109,6 +134,7 @@ bool context_available(GlBackend b) {
 TEST_CASE(gl_osmesa_matches_hand_counts) {
     REQUIRE(context_available(GlBackend::osmesa));
     run_cases("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
+    run_reuse("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
 }
 
 // Failures are errors, never "0 samples".
@@ -141,10 +167,12 @@ TEST_CASE(gl_osmesa_failures_throw) {
 TEST_CASE(gl_egl_matches_hand_counts) {
     REQUIRE(context_available(GlBackend::egl));
     run_cases("egl", [] { return make_gl_oracle(GlBackend::egl); });
+    run_reuse("egl", [] { return make_gl_oracle(GlBackend::egl); });
 }
 
 TEST_CASE(raycast_matches_hand_counts) {
     run_cases("raycast", [] { return make_raycast_oracle(2); });
+    run_reuse("raycast", [] { return make_raycast_oracle(2); });
 }
 
 TEST_CASE(raycast_single_thread_matches_hand_counts) {

@@ -283,7 +283,7 @@ private:
     }
 
     const GpuMesh& upload(const TriangleMesh& mesh) {
-        auto [it, inserted] = meshes_.try_emplace(&mesh);
+        auto [it, inserted] = meshes_.try_emplace(fingerprint(mesh));
         if (!inserted) return it->second;
         GpuMesh& gpu = it->second;
         std::vector<float> positions;
@@ -402,7 +402,7 @@ private:
     const View* view_ = nullptr;
     Clip clip_;
     double tolerance_ = 0.0;
-    std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
+    std::unordered_map<std::uint64_t, GpuMesh> meshes_;  // by fingerprint()
 };
 
 }  // namespace

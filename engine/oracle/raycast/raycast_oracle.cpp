@@ -308,7 +308,7 @@ private:
     }
 
     const Body& body_scene(const TriangleMesh& mesh) {
-        auto [it, inserted] = bodies_.try_emplace(&mesh);
+        auto [it, inserted] = bodies_.try_emplace(fingerprint(mesh));
         if (!inserted) return it->second;
         try {
             Body& b = it->second;
@@ -387,7 +387,7 @@ private:
     const unsigned threads_;
     ErrorLog errors_;        // before the device: the device reports into it until released
     DeviceHandle device_;
-    std::unordered_map<const TriangleMesh*, Body> bodies_;
+    std::unordered_map<std::uint64_t, Body> bodies_;  // by fingerprint()
     SceneHandle env_scene_;
     std::optional<View> view_;
     Clip clip_;
