@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ are compared on every run (oracle-agreement tolerance); any difference exits 1.
 )";
 
 double median(std::vector<double> v) {
+    if (v.empty()) throw std::logic_error("median of no samples");
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -78,7 +80,13 @@ int main(int argc, char** argv) try {
             return argv[++i];
         };
         if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        else if (a == "--repeat") repeat = std::max(1, std::atoi(value().c_str()));
+        else if (a == "--repeat") {
+            const std::string n = value();
+            char* end = nullptr;
+            const long r = std::strtol(n.c_str(), &end, 10);
+            if (n.empty() || *end || r < 1 || r > 100000) throw UsageError("--repeat must be a whole number from 1 to 100000");
+            repeat = static_cast<int>(r);
+        }
         else if (a == "--backend") {
             const std::string b = value();
             if (b != "osmesa" && b != "egl") throw UsageError("--backend must be osmesa or egl");
@@ -100,7 +108,8 @@ int main(int argc, char** argv) try {
         int disagreeing_scenes = 0;
         for (const std::string& path : scenes) {
             Samples gl_s, rc_s;
-            for (int run = -1; run < repeat; ++run) {
+            bool agree = true;
+            for (int run = -1; run < repeat && agree; ++run) {
                 Json answers[2];
                 for (Oracle* o : {gl.get(), rc.get()}) {
                     const auto t0 = std::chrono::steady_clock::now();
@@ -113,12 +122,13 @@ int main(int argc, char** argv) try {
                 // Timings of wrong answers are worth nothing: the two oracles must agree, every run.
                 const auto lines = diff_results(answers[0], answers[1], oracle_agreement);
                 if (!lines.empty()) {
-                    std::printf("%s: GL and ray-cast answers differ (run %d):\n", path.c_str(), run);
+                    std::printf("%s: GL and ray-cast answers differ (run %d), no timings reported:\n", path.c_str(), run);
                     for (const auto& l : lines) std::printf("  %s\n", l.c_str());
                     ++disagreeing_scenes;
-                    break;
+                    agree = false;
                 }
             }
+            if (!agree) continue;
             const World world = load_scene(path);
             const Json g = gl_s.to_json(), c = rc_s.to_json();
             for (const auto& [name, j] : {std::pair{"gl", g}, std::pair{"raycast", c}})

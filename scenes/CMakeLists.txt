@@ -20,6 +20,8 @@ foreach(scene ${visaccess_fixtures})
   get_filename_component(fixture ${scene} NAME_WE)
   visaccess_analysis(${fixture} ${scene} osmesa --backend osmesa)
   visaccess_analysis(${fixture} ${scene} egl --backend egl)
+  # The same rasterizer as OSMesa's (llvmpipe), even where a GPU is present: compared exactly.
+  set_tests_properties(analyze.${fixture}.egl PROPERTIES ENVIRONMENT VISACCESS_EGL_DEVICE=software)
   visaccess_analysis(${fixture} ${scene} lp1 --backend osmesa)
   set_tests_properties(analyze.${fixture}.lp1 PROPERTIES ENVIRONMENT LP_NUM_THREADS=1)
   set(main_result ${results}/${fixture}.osmesa.json)

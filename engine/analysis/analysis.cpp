@@ -14,12 +14,6 @@ double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-double reach(const TriangleMesh& mesh) {
-    double r = 0;
-    for (const auto& v : mesh.vertices) r = std::max(r, v.norm());
-    return r;
-}
-
 // Runs oracle calls and keeps the split between environment passes and queries.
 class TimedOracle {
 public:
@@ -64,14 +58,23 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
 }
 
 View access_view(const World& world, const AccessInstance& access) {
-    AlignedBox bodies = world.target_object().world.bounds();
-    for (const auto& s : access.samples) bodies.extend(s.point);
-    const double r = reach(world.gripper.mesh);
-    bodies.min.array() -= r;
-    bodies.max.array() += r;
+    // The tested bodies: the target, and the gripper at every sample, by the same
+    // (local bounds, pose) boxes whose footprints the oracles query.
+    const Object& target = world.target_object();
+    const AlignedBox target_box = target.local.bounds(), gripper_box = world.gripper.mesh.bounds();
+    std::vector<Pose> gripper_poses;
+    for (const auto& s : access.samples) gripper_poses.push_back(gripper_pose(s.point, access.direction, s.closing));
+    AlignedBox bodies;
+    for (const auto& c : target_box.corners()) bodies.extend(target.pose * c);
+    for (const Pose& p : gripper_poses)
+        for (const auto& c : gripper_box.corners()) bodies.extend(p * c);
+    // The target lies in the workspace (checked at load), so every body point is within the
+    // bodies' diagonal of it: that much depth on each side holds them all.
     const double margin = (bodies.max - bodies.min).norm() + world.settings.contact_tolerance;
     View view(access.direction, world.workspace, world.settings.resolution, margin);
-    view.narrow_region(bodies);
+    PixelRect region = view.footprint(target_box, target.pose);
+    for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
+    view.narrow_region(region);
     return view;
 }
 

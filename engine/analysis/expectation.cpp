@@ -11,7 +11,7 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlo
     };
     const auto& chosen = result.at("result");
     const auto field = [](const nlohmann::ordered_json& o, const char* k) {
-        return o.contains(k) ? o.at(k) : nlohmann::ordered_json();
+        return o.is_object() && o.contains(k) ? o.at(k) : nlohmann::ordered_json();
     };
     if (x.accessible) add("result.accessible", *x.accessible, chosen.at("accessible"));
     if (x.direction) add("result.direction", *x.direction, field(chosen, "direction"));
@@ -23,7 +23,7 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlo
     };
     for (const auto& e : x.retrievable) {
         const auto d = direction(e.name);
-        add("retrievable[" + e.name + "]", e.value, d.contains("object") ? d["object"]["retrievable"] : nlohmann::ordered_json());
+        add("retrievable[" + e.name + "]", e.value, field(field(d, "object"), "retrievable"));
     }
     for (const auto& e : x.direction_accessible) add("accessible[" + e.name + "]", e.value, field(direction(e.name), "accessible"));
     for (const auto& e : x.evaluated) add("evaluated[" + e.name + "]", e.value, field(direction(e.name), "evaluated"));

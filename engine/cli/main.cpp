@@ -50,11 +50,12 @@ the chosen access. Exit code 0 whatever the answer.
 
 options:
   --oracle gl|raycast        OpenGL occlusion queries (default) or the Embree ray caster
-  --backend osmesa|egl       GL context (default osmesa when built; egl uses a GPU device when present)
+  --backend osmesa|egl       GL context (default osmesa when built; egl uses a GPU device when present,
+                             unless VISACCESS_EGL_DEVICE=software)
   --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
   --mode near|far            override analysis.mode
   --resolution R             override analysis.resolution (metres per pixel)
-  --threads N                ray-caster threads (default: all cores)
+  --threads N                ray-caster threads (default: all cores); counts do not depend on it
   --images DIR               write a PNG of every query (environment depth | back faces | occluded in red)
   --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
 )";
@@ -65,7 +66,8 @@ Runs the analysis on the GL oracle and asks every query of the ray caster too, o
 pixel grid. Prints each query's two counts and their difference. Verdicts (zero against
 non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 samples +
 0.5 %, see engine/compare/tolerance.hpp). On a disagreement writes a PNG of the query's
-footprint (magenta: GL only, cyan: ray caster only, red: both) into DIR (default
+footprint (magenta: GL only, cyan: ray caster only, red: both, yellow: both with
+different layer counts) into DIR (default
 visaccess-compare/SCENE_NAME) and exits 1.
 )";
 
@@ -125,26 +127,27 @@ Options parse(int argc, char** argv) {
             if (b == "osmesa") o.backend = GlBackend::osmesa;
             else if (b == "egl") o.backend = GlBackend::egl;
             else throw UsageError("--backend must be osmesa or egl");
-        } else if (a == "--json") o.json_out = value(a);
+        } else if (a == "--json" && o.command == "analyze") o.json_out = value(a);
         else if (a == "--result" && o.command == "check") o.result_in = value(a);
         else if (a == "--images" && (o.command == "analyze" || o.command == "compare")) o.images = value(a);
         else if (a == "--strip" && o.command == "analyze") o.strip = true;
         else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
-        else if (a == "--mode") o.mode = value(a);
-        else if (a == "--resolution") o.resolution = value(a);
-        else if (a == "--threads") {
+        else if (a == "--mode" && o.command != "diff") o.mode = value(a);
+        else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
+        else if (a == "--threads" && o.command != "diff") {
             const std::string n = value(a);
             char* end = nullptr;
             const long t = std::strtol(n.c_str(), &end, 10);
             if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
             o.threads = static_cast<unsigned>(t);
-        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "' for " + o.command + " (try --help)");
         else if (o.command == "diff") o.files.push_back(a);
         else if (o.scene.empty()) o.scene = a;
         else throw UsageError("unexpected argument '" + a + "'");
     }
     if (o.help) return o;
     if (o.backend && o.oracle != "gl" && o.command != "compare") throw UsageError("--backend applies to --oracle gl only");
+    if (o.threads && o.oracle != "raycast" && o.command != "compare") throw UsageError("--threads applies to --oracle raycast only");
     if (o.command == "diff") {
         if (o.files.size() != 2) throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
     } else if (o.scene.empty()) {
@@ -163,9 +166,9 @@ void apply_overrides(const Options& o, World& world) {
         char* end = nullptr;
         const double r = std::strtod(o.resolution->c_str(), &end);
         if (*end || !(r > 0) || !std::isfinite(r)) throw UsageError("--resolution must be a number above zero (metres)");
-        const int edge = max_grid_edge(world.workspace, r);
+        const double edge = max_grid_edge(world.workspace, r);
         if (edge > View::max_edge)
-            throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(edge) +
+            throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(static_cast<long long>(std::min(edge, 1e18))) +
                              " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
         world.settings.resolution = r;
     }
@@ -255,6 +258,17 @@ int cmd_check(const Options& o) {
     if (o.result_in) {
         load(o, world);
         result = read_json(*o.result_in);
+        // A result of another scene, or of other settings, says nothing about this one.
+        AnalysisResult header;  // what a result of this scene starts with
+        header.scene = world.name;
+        header.target = world.target_object().id;
+        header.settings = world.settings;
+        const Json own = result_to_json(header);
+        for (const char* key : {"format", "scene", "target", "settings"})
+            if (!result.contains(key) || result[key] != own[key])
+                throw UsageError("'" + *o.result_in + "' is not a result of " + o.scene + " with these settings (its '" +
+                                 key + "' is " + (result.contains(key) ? result[key].dump() : "missing") + ", expected " +
+                                 own[key].dump() + ")");
     } else {
         result = result_to_json(run_analysis(o, world));
     }

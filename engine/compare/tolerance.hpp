@@ -21,11 +21,13 @@ struct CountTolerance {
 };
 
 // GL rasterization against the ray caster on the same pixel centres. Both use float
-// vertices and the same fill of shared edges, so they differ only where a pixel centre
-// lies within float rounding (~1e-7 m, ~2e-4 pixel at 0.5 mm) of a silhouette edge, of
-// the clip boundary or of the contact-tolerance plane: a handful of pixels along an
-// edge, never a region. 4 samples absolute covers exact-corner ties of tiny bodies;
-// 0.5 % covers a few grazing pixel rows along the silhouette of a large one.
+// vertices and count a shared edge once, so they differ only at pixel centres that lie
+// almost exactly on a silhouette edge: GL snaps vertices to its subpixel grid (llvmpipe:
+// 8 bits, 1/256 pixel, ~2 um at 0.5 mm) and applies the top-left fill rule, the ray
+// caster takes exact float edges and keeps a centre on an edge. Such centres come along
+// an edge, never as a region: 4 samples absolute covers the corners of tiny bodies, 0.5 %
+// a grazing row along the silhouette of a large one. Geometry narrower than 1/128 pixel
+// over a pixel centre can flip a verdict; `compare` reports it (README, Known limits).
 inline constexpr CountTolerance oracle_agreement{"oracle-agreement", 4, 0.005};
 
 // A fresh GL result against its golden (same oracle, possibly another Mesa or GPU):

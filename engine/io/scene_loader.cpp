@@ -1,5 +1,7 @@
 #include "io/scene_loader.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "io/mesh_file.hpp"
@@ -17,17 +19,20 @@ struct ObjectModel {
     std::vector<AccessInstance> access;  // object frame
 };
 
+// `box: {size: [x, y, z]}`, centred on its origin.
+TriangleMesh read_box(const Field& value) {
+    const MapReader box(value, {"size"});
+    const Field size = box.required("size");
+    const Vec3 s = read_vec3(size);
+    if ((s.array() <= 0).any()) size.fail("box size must be above zero on every axis");
+    return make_box(s);
+}
+
 TriangleMesh read_shape(const Field& f) {
     const MapReader shape(f, {"box", "cylinder", "mesh"});
     const std::string kind = shape.exactly_one({"box", "cylinder", "mesh"});
     const Field value = shape.required(kind.c_str());
-    if (kind == "box") {
-        const MapReader box(value, {"size"});
-        const Field size = box.required("size");
-        const Vec3 s = read_vec3(size);
-        if ((s.array() <= 0).any()) size.fail("box size must be above zero on every axis");
-        return make_box(s);
-    }
+    if (kind == "box") return read_box(value);
     if (kind == "cylinder") {
         const MapReader cyl(value, {"radius", "height", "segments"});
         const double r = read_positive(cyl.required("radius"));
@@ -141,10 +146,13 @@ AlignedBox read_workspace(const Field& f) {
 
 // The grid must stay renderable: its edge is bounded for every direction at load time.
 void check_grid_size(const AlignedBox& workspace, double resolution, const Field& where) {
-    const int edge = max_grid_edge(workspace, resolution);
-    if (edge > View::max_edge)
-        where.fail("resolution " + std::to_string(resolution) + " m over this workspace needs up to " +
-                   std::to_string(edge) + " pixels per edge; the limit is " + std::to_string(View::max_edge));
+    const double edge = max_grid_edge(workspace, resolution);
+    if (edge > View::max_edge) {
+        char text[160];
+        std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
+                      resolution, edge, View::max_edge);
+        where.fail(text);
+    }
 }
 
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
@@ -267,6 +275,14 @@ World load_scene(const std::filesystem::path& scene_file) {
     for (std::size_t i = 0; i < world.objects.size(); ++i)
         if (world.objects[i].id == target_id) world.target = i, found = true;
     if (!found) target.fail("target '" + target_id + "' is not the id of any entry of 'objects'");
+    // The grid and its depth range are the workspace's: a target reaching outside would be
+    // cut by them, and its answer would be wrong.
+    Clip workspace_only;
+    workspace_only.workspace = world.workspace;
+    for (const Vec3& c : world.target_object().world.bounds().corners())
+        if (!workspace_only.contains(c))
+            target.fail("target '" + target_id + "' does not lie inside the workspace (a corner of its bounds is at (" +
+                        std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " + std::to_string(c.z()) + "))");
 
     if (auto planes = scene.optional("planes")) {
         for (const Field& p : read_sequence(*planes, 0)) {
@@ -289,16 +305,8 @@ World load_scene(const std::filesystem::path& scene_file) {
             const Pose pose = ob.has("pose") ? read_pose(ob.required("pose")) : Pose::Identity();
             if (kind == "points")
                 value.fail("'points' obstacles (point clouds in an OctoMap octree) are not yet supported");
-            TriangleMesh mesh;
-            if (kind == "box") {
-                const MapReader box(value, {"size"});
-                const Field size = box.required("size");
-                const Vec3 s = read_vec3(size);
-                if ((s.array() <= 0).any()) size.fail("box size must be above zero on every axis");
-                mesh = make_box(s);
-            } else {
-                mesh = load_mesh_file(value.resolve_path(read_string(value)), value);
-            }
+            const TriangleMesh mesh =
+                kind == "box" ? read_box(value) : load_mesh_file(value.resolve_path(read_string(value)), value);
             world.obstacles.push_back(mesh.transformed(pose));
         }
     }

@@ -122,7 +122,8 @@ double read_number(const Field& f) {
     errno = 0;
     const double v = std::strtod(begin, &end);
     if (end == begin || *end != '\0') f.fail("expected a number, got '" + s + "'");
-    if (!std::isfinite(v) || errno == ERANGE) f.fail("expected a finite number, got '" + s + "'");
+    // ERANGE also flags underflow (1e-400 reads as 0 or a subnormal): only overflow is refused.
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL)) f.fail("expected a finite number, got '" + s + "'");
     return v;
 }
 
@@ -178,8 +179,10 @@ Vec3 read_vec3(const Field& f) {
 
 Vec3 read_direction(const Field& f) {
     const Vec3 v = read_vec3(f);
-    if (v.norm() < 1e-12) f.fail("a direction must not have zero length");
-    return v.normalized();
+    // Scaled by the largest component first, so that neither 1e-200 nor 1e200 under- or overflows.
+    const double scale = v.cwiseAbs().maxCoeff();
+    if (scale == 0) f.fail("a direction must not have zero length");
+    return (v / scale).normalized();
 }
 
 std::string read_choice(const Field& f, std::initializer_list<const char*> choices) {
@@ -205,8 +208,9 @@ Pose read_pose(const Field& f) {
             if (!value.node.IsSequence() || value.node.size() != 4) value.fail("expected a list of 4 numbers [x, y, z, w]");
             const auto items = read_sequence(value, 4);
             const Eigen::Vector4d xyzw(read_number(items[0]), read_number(items[1]), read_number(items[2]), read_number(items[3]));
-            if (xyzw.norm() < 1e-12) value.fail("a quaternion must not be zero");
-            q = quaternion_from_xyzw(xyzw);
+            const double scale = xyzw.cwiseAbs().maxCoeff();
+            if (scale == 0) value.fail("a quaternion must not be zero");
+            q = quaternion_from_xyzw(xyzw / scale);
         } else {
             const Vec3 rpy = read_vec3(value);
             q = quaternion_from_rpy(rpy.x(), rpy.y(), rpy.z());

@@ -5,10 +5,13 @@
 
 namespace visaccess {
 
-static int grid_cells(double extent, double res) {
-    // A tiny slack keeps an exact multiple (0.6 m / 0.5 mm) from gaining a pixel to rounding.
-    return std::max(1, static_cast<int>(std::ceil(extent / res - 1e-9)));
-}
+// Pixels needed to cover `extent`, in double: a tiny slack keeps an exact multiple
+// (0.6 m / 0.5 mm) from gaining a pixel to rounding.
+static double grid_cells(double extent, double res) { return std::max(1.0, std::ceil(extent / res - 1e-9)); }
+
+// Grid sizes and pixel coordinates are validated against View::max_edge at the boundary;
+// this only keeps a conversion to int defined whatever the input.
+static int to_pixels(double v) { return static_cast<int>(std::clamp(v, -1e9, 1e9)); }
 
 View::View(const Vec3& direction, const AlignedBox& workspace, double resolution, double depth_margin)
     : f_(direction.normalized()), res_(resolution) {
@@ -27,8 +30,8 @@ View::View(const Vec3& direction, const AlignedBox& workspace, double resolution
     }
     near_ -= depth_margin;
     far_ = far + depth_margin;
-    width_ = grid_cells(u_max - u_min_, res_);
-    height_ = grid_cells(v_max - v_min_, res_);
+    width_ = to_pixels(grid_cells(u_max - u_min_, res_));
+    height_ = to_pixels(grid_cells(v_max - v_min_, res_));
     region_ = full();
 }
 
@@ -63,10 +66,10 @@ PixelRect View::footprint(const AlignedBox& box_world) const {
     }
     // Pixel i's centre is at i + 0.5: covered centres lie in [x0 - 0.5, x1 - 0.5]; one pixel of slack.
     PixelRect r;
-    r.x0 = std::clamp(static_cast<int>(std::ceil(x0 - 0.5)) - 1, 0, width_);
-    r.y0 = std::clamp(static_cast<int>(std::ceil(y0 - 0.5)) - 1, 0, height_);
-    r.x1 = std::clamp(static_cast<int>(std::floor(x1 - 0.5)) + 2, 0, width_);
-    r.y1 = std::clamp(static_cast<int>(std::floor(y1 - 0.5)) + 2, 0, height_);
+    r.x0 = std::clamp(to_pixels(std::ceil(x0 - 0.5)) - 1, 0, width_);
+    r.y0 = std::clamp(to_pixels(std::ceil(y0 - 0.5)) - 1, 0, height_);
+    r.x1 = std::clamp(to_pixels(std::floor(x1 - 0.5)) + 2, 0, width_);
+    r.y1 = std::clamp(to_pixels(std::floor(y1 - 0.5)) + 2, 0, height_);
     return r;
 }
 
@@ -83,8 +86,14 @@ PixelRect View::picture_rect(const PixelRect& f) const {
             std::min(f.y1 + m, region_.y1)};
 }
 
-int max_grid_edge(const AlignedBox& workspace, double resolution) {
+double max_grid_edge(const AlignedBox& workspace, double resolution) {
     return grid_cells((workspace.max - workspace.min).norm(), resolution);
+}
+
+PixelRect bounding_rect(const PixelRect& a, const PixelRect& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
 }  // namespace visaccess

@@ -49,15 +49,15 @@ public:
     // The pixels that queries of this view may touch (all, unless narrowed): oracles may
     // draw the environment only there. A query whose footprint leaves it is a logic error.
     const PixelRect& region() const { return region_; }
-    void narrow_region(const AlignedBox& box_world) { region_ = footprint(box_world); }
+    void narrow_region(const PixelRect& region) { region_ = region; }
     // A query's footprint with some surroundings, inside the region: what pictures show.
     PixelRect picture_rect(const PixelRect& footprint) const;
     bool in_region(const PixelRect& r) const {
         return r.empty() || (r.x0 >= region_.x0 && r.y0 >= region_.y0 && r.x1 <= region_.x1 && r.y1 <= region_.y1);
     }
 
-    // The largest grid edge accepted, in pixels: 8192^2 float depth is 256 MiB, and GL
-    // renderbuffers are limited (llvmpipe: 16384).
+    // The largest grid edge accepted, in pixels: at 8192^2 the GL oracle's float depth and
+    // R32F picture buffers take 512 MiB, and GL renderbuffers are limited (llvmpipe: 16384).
     static constexpr int max_edge = 8192;
 
 private:
@@ -69,7 +69,10 @@ private:
 };
 
 // Grid edge in pixels of a workspace seen along any direction is at most this
-// (the projection of a box is bounded by its diagonal).
-int max_grid_edge(const AlignedBox& workspace, double resolution);
+// (the projection of a box is bounded by its diagonal). In double: it may be huge.
+double max_grid_edge(const AlignedBox& workspace, double resolution);
+
+// The smallest rect holding both.
+PixelRect bounding_rect(const PixelRect& a, const PixelRect& b);
 
 }  // namespace visaccess

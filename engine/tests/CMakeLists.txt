@@ -11,6 +11,7 @@ visaccess_unit_test(test_geometry)
 visaccess_unit_test(test_raycast visaccess_raycast)
 visaccess_unit_test(test_loading)
 visaccess_unit_test(test_compare)
+visaccess_unit_test(test_analysis)
 
 # Every oracle on one table of hand-counted cases; each GL backend in its own process.
 add_executable(test_oracles test_oracles.cpp)

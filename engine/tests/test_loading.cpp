@@ -1056,7 +1056,7 @@ accessibility:
   - {name: "-x", direction: [-1, 0, 0], contact_curve: {points: [[0, 0.2, 0.2]], closing: [0, 0, 1]}}
 )");
     const fs::path s = write("relative/scene.yaml", R"(format: visaccess/scene-1
-workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+workspace: {min: [-1.1, -1.1, -1.1], max: [1.1, 1.1, 1.1]}
 gripper: $DATA/grippers/small.yaml
 target: t
 objects:
@@ -1208,6 +1208,69 @@ obstacles:
     CHECK_EQ(w.obstacles[0].triangles.size(), 12u);
     CHECK_MATRIX_NEAR(w.obstacles[0].bounds().min, Vec3(0.135, -0.15, 0.0), 1e-12);
     CHECK(!w.expect);
+}
+
+// Found in review: a target outside the workspace would be cut by the grid's depth range.
+TEST_CASE(target_outside_the_workspace) {
+    const fs::path s = write("target_outside.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box    # <- line 4
+objects:
+  - {id: box, model: $DATA/objects/box.yaml, pose: {position: [0, 0, 3]}}
+)");
+    expect_error(s, "target_outside.yaml", 4, 1, "does not lie inside the workspace");
+}
+
+static fs::path scene_with_polygon(const std::string& name, const std::string& polygon) {
+    return write(name, "format: visaccess/scene-1\n"
+                       "workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}\n"
+                       "gripper: $DATA/grippers/small.yaml\n"
+                       "target: box\n"
+                       "objects:\n"
+                       "  - {id: box, model: $DATA/objects/box.yaml}\n"
+                       "planes:\n"
+                       "  - polygon: " + polygon + "    # <- line 8\n");
+}
+
+TEST_CASE(self_intersecting_polygon) {
+    expect_error(scene_with_polygon("bowtie.yaml", "[[-0.3, -0.3, 0], [0.3, 0.3, 0], [0.3, -0.3, 0], [-0.3, 0.1, 0]]"),
+                 "bowtie.yaml", 8, 5, "intersects itself");
+}
+
+TEST_CASE(polygon_repeating_a_point) {
+    expect_error(scene_with_polygon("repeat.yaml", "[[0, 0, 0], [0.1, 0, 0], [0.1, 0, 0], [0, 0.1, 0]]"), "repeat.yaml",
+                 8, 5, "point 2 repeats point 1");
+}
+
+TEST_CASE(polygon_written_as_a_closed_ring_is_the_same_polygon) {
+    const World w = load_scene(scene_with_polygon("ring.yaml", "[[0, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0], [0, 0.1, 0], [0, 0, 0]]"));
+    REQUIRE(w.planes.size() == 1u);
+    CHECK_EQ(w.planes[0].triangles.size(), 2u);
+}
+
+TEST_CASE(huge_and_tiny_vectors_normalise) {
+    const fs::path s = write("huge.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml, pose: {orientation: {xyzw: [0, 0, 1e200, 1e200]}}}
+obstacles:
+  - {box: {size: [0.01, 0.01, 1e-400]}, pose: {orientation: {xyzw: [1e-200, 0, 0, 0]}}}    # <- line 8
+)");
+    // 1e-400 underflows to zero: a size that is not above zero, not a non-finite number.
+    expect_error(s, "huge.yaml", 8, 12, "above zero");
+    const fs::path ok = write("huge_ok.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml, pose: {orientation: {xyzw: [0, 0, 1e200, 1e200]}}}
+)");
+    const World w = load_scene(ok);
+    // 90 degrees about z, whatever the scale.
+    CHECK_MATRIX_NEAR(w.objects[0].pose.linear() * Vec3::UnitX(), Vec3::UnitY(), 1e-12);
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

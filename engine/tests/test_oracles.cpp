@@ -157,7 +157,7 @@ TEST_CASE(gl_osmesa_failures_throw) {
     AlignedBox corner;
     corner.min = Vec3::Zero();
     corner.max = Vec3(0.01, 0.01, 0.01);
-    narrowed.narrow_region(corner);  // the body lies outside this region
+    narrowed.narrow_region(narrowed.footprint(corner));  // the body lies outside this region
     env.clip.workspace = ws;
     oracle->prepare(narrowed, env, 0.0);
     CHECK_THROWS(OracleFailure, oracle->occluded_samples(body, Pose::Identity()));

@@ -11,13 +11,33 @@ static bool inside_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, 
     return cross2(b - a, p - a) >= 0 && cross2(c - b, p - b) >= 0 && cross2(a - c, p - c) >= 0;
 }
 
-PolygonResult triangulate_polygon(const std::vector<Vec3>& points) {
+static bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                           const Eigen::Vector2d& d) {
+    const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a), d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+    // Touching or overlapping (collinear cases) counts too: a simple polygon's edges meet only at shared ends.
+    const auto on = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r, double side) {
+        return side == 0 && std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+               std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+    };
+    return on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4);
+}
+
+PolygonResult triangulate_polygon(const std::vector<Vec3>& input) {
     PolygonResult out;
+    // A ring written closed (last point = first) is the same polygon.
+    std::vector<Vec3> points = input;
+    if (points.size() > 3 && points.front() == points.back()) points.pop_back();
     const std::size_t n = points.size();
     if (n < 3) {
         out.error = "a polygon needs at least 3 points, got " + std::to_string(n);
         return out;
     }
+    for (std::size_t i = 0; i < n; ++i)
+        if (points[i] == points[(i + 1) % n]) {
+            out.error = "point " + std::to_string((i + 1) % n) + " repeats point " + std::to_string(i);
+            return out;
+        }
     // Newell's normal, relative to the first point (no cancellation far from the origin):
     // robust for non-convex polygons; its length is twice the area.
     Vec3 normal = Vec3::Zero();
@@ -42,6 +62,14 @@ PolygonResult triangulate_polygon(const std::vector<Vec3>& points) {
     const Vec3 b = normal.cross(a);
     std::vector<Eigen::Vector2d> q;
     for (const auto& p : points) q.emplace_back((p - points[0]).dot(a), (p - points[0]).dot(b));
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share an end
+            if (segments_cross(q[i], q[(i + 1) % n], q[j], q[(j + 1) % n])) {
+                out.error = "the polygon intersects itself (edges " + std::to_string(i) + " and " + std::to_string(j) + ")";
+                return out;
+            }
+        }
     out.mesh.vertices = points;
     std::vector<std::uint32_t> ring(n);
     for (std::size_t i = 0; i < n; ++i) ring[i] = static_cast<std::uint32_t>(i);

@@ -3,6 +3,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -49,7 +50,11 @@ public:
     EglContext() : GlContext(GlBackend::egl) {
         auto get_display = egl_proc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
         if (!get_display) throw ContextUnavailable("egl: eglGetPlatformDisplayEXT is missing (no EGL_EXT_platform_base)");
-        display_ = hardware_device_display(get_display);
+        // VISACCESS_EGL_DEVICE=software keeps to Mesa's llvmpipe even where a GPU is present
+        // (so OSMesa and EGL can be compared sample for sample).
+        const char* device = std::getenv("VISACCESS_EGL_DEVICE");
+        const bool software_only = device && std::string(device) == "software";
+        display_ = software_only ? EGL_NO_DISPLAY : hardware_device_display(get_display);
         if (display_ == EGL_NO_DISPLAY) {
             display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
             if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
@@ -71,7 +76,12 @@ public:
         if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext failed (no OpenGL 3.3 core profile)");
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             fail("eglMakeCurrent without a surface failed (no EGL_KHR_surfaceless_context)");
-        load_gl([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+        try {
+            load_gl([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+        } catch (...) {
+            release();  // the destructor does not run for a throwing constructor
+            throw;
+        }
     }
     ~EglContext() override { release(); }
 

@@ -3,7 +3,9 @@
 #include <glad/gl.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -78,9 +80,8 @@ std::string& debug_message() {
 }
 
 #ifndef NDEBUG
-void GLAD_API_PTR on_debug_message(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* text, const void*) {
-    if ((type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) && debug_message().empty())
-        debug_message() = text;
+void GLAD_API_PTR on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* text, const void*) {
+    if (type == GL_DEBUG_TYPE_ERROR && debug_message().empty()) debug_message() = text;
 }
 #endif
 
@@ -121,9 +122,10 @@ GLuint compile(GLenum type, const char* source) {
     return s;
 }
 
+// A linked program and the locations of its uniforms (-1 where it has none).
 struct Program {
     GLuint id = 0;
-    GLint clip_from_model = -1;
+    GLint clip_from_model = -1, clip_min = -1, clip_max = -1, sphere = -1, depth_offset = -1, write_depth = -1;
     void build(const char* vs, const char* fs) {
         const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
         id = glCreateProgram();
@@ -139,9 +141,14 @@ struct Program {
             glGetProgramInfoLog(id, sizeof log, nullptr, log);
             throw OracleFailure(std::string("GLSL link failed: ") + log);
         }
+        const auto uniform = [this](const char* name) { return glGetUniformLocation(id, name); };
         clip_from_model = uniform("clip_from_model");
+        clip_min = uniform("clip_min");
+        clip_max = uniform("clip_max");
+        sphere = uniform("sphere");
+        depth_offset = uniform("depth_offset");
+        write_depth = uniform("write_depth");
     }
-    GLint uniform(const char* name) const { return glGetUniformLocation(id, name); }
 };
 
 struct GpuMesh {
@@ -188,10 +195,11 @@ public:
     const GlContext& context() const { return *context_; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
-        view_ = &view;
+        view_.reset();
+        ensure_framebuffer(view.width(), view.height());
+        view_ = view;
         clip_ = env.clip;
         tolerance_ = contact_tolerance;
-        ensure_framebuffer(view.width(), view.height());
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glViewport(0, 0, view.width(), view.height());
         // Queries read depth only inside the view's region: the environment is drawn there alone.
@@ -208,11 +216,13 @@ public:
     }
 
     void add_to_environment(const TriangleMesh& mesh) override {
+        require_prepared();
         draw_environment(mesh);
         finish();
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
+        require_prepared();
         const PixelRect rect = view_->footprint(body.bounds(), pose);
         if (!view_->in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
         if (rect.empty()) {
@@ -222,8 +232,8 @@ public:
         const GpuMesh& gpu = upload(body);
         glUseProgram(body_.id);
         set_matrix(body_.clip_from_model, view_->clip_from_world() * pose.matrix());
-        glUniform1f(body_.uniform("depth_offset"), static_cast<float>(2.0 * tolerance_ / view_->depth_range()));
-        glUniform1i(body_.uniform("write_depth"), 0);
+        glUniform1f(body_.depth_offset, static_cast<float>(2.0 * tolerance_ / view_->depth_range()));
+        glUniform1i(body_.write_depth, 0);
         // The query costs only the pixels of the body's footprint; counts are unchanged.
         glEnable(GL_SCISSOR_TEST);
         glScissor(rect.x0, rect.y0, rect.width(), rect.height());
@@ -249,6 +259,10 @@ public:
     }
 
 private:
+    void require_prepared() const {
+        if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
+    }
+
     // Waits for the environment to be drawn, so that timers charge it to the environment
     // pass and not to the first query (which would wait for it anyway).
     static void finish() {
@@ -277,7 +291,11 @@ private:
         check_gl("framebuffer allocation");
         const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE)
-            throw OracleFailure("the framebuffer is incomplete (status 0x" + std::to_string(status) + ")");
+        {
+            char hex[16];
+            std::snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(status));
+            throw OracleFailure(std::string("the framebuffer is incomplete (status ") + hex + ")");
+        }
         width_ = width;
         height_ = height;
     }
@@ -285,7 +303,16 @@ private:
     const GpuMesh& upload(const TriangleMesh& mesh) {
         auto [it, inserted] = meshes_.try_emplace(fingerprint(mesh));
         if (!inserted) return it->second;
-        GpuMesh& gpu = it->second;
+        try {
+            fill_buffers(mesh, it->second);
+        } catch (...) {
+            meshes_.erase(it);  // never keep a half-made entry that would draw nothing
+            throw;
+        }
+        return it->second;
+    }
+
+    static void fill_buffers(const TriangleMesh& mesh, GpuMesh& gpu) {
         std::vector<float> positions;
         positions.reserve(mesh.vertices.size() * 3);
         for (const auto& v : mesh.vertices)
@@ -303,7 +330,6 @@ private:
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
         gpu.index_count = static_cast<GLsizei>(mesh.triangles.size() * 3);
         check_gl("mesh upload");
-        return gpu;
     }
 
     // A box lies wholly inside the clip region when all its corners do (both regions are convex).
@@ -322,11 +348,11 @@ private:
         set_matrix(program.clip_from_model, view_->clip_from_world());
         if (clipped) {
             const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
-            glUniform3f(env_.uniform("clip_min"), float(lo.x()), float(lo.y()), float(lo.z()));
-            glUniform3f(env_.uniform("clip_max"), float(hi.x()), float(hi.y()), float(hi.z()));
+            glUniform3f(env_.clip_min, float(lo.x()), float(lo.y()), float(lo.z()));
+            glUniform3f(env_.clip_max, float(hi.x()), float(hi.y()), float(hi.z()));
             const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
             const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
-            glUniform4f(env_.uniform("sphere"), float(c.x()), float(c.y()), float(c.z()), float(r));
+            glUniform4f(env_.sphere, float(c.x()), float(c.y()), float(c.z()), float(r));
         }
         glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
         glEnable(GL_DEPTH_TEST);
@@ -378,7 +404,7 @@ private:
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_DEPTH_TEST);
         glBlendEquation(GL_MAX);
-        glUniform1i(body_.uniform("write_depth"), 1);
+        glUniform1i(body_.write_depth, 1);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         read(GL_RED);
         picture.body_depth.resize(n);
@@ -399,7 +425,7 @@ private:
     GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
-    const View* view_ = nullptr;
+    std::optional<View> view_;  // of the latest prepare()
     Clip clip_;
     double tolerance_ = 0.0;
     std::unordered_map<std::uint64_t, GpuMesh> meshes_;  // by fingerprint()

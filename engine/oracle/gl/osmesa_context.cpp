@@ -24,7 +24,12 @@ public:
             OSMesaDestroyContext(context_);
             throw ContextUnavailable("osmesa: OSMesaMakeCurrent failed");
         }
-        load_gl([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+        try {
+            load_gl([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+        } catch (...) {
+            OSMesaDestroyContext(context_);  // the destructor does not run for a throwing constructor
+            throw;
+        }
     }
     ~OsmesaContext() override { OSMesaDestroyContext(context_); }
 

@@ -37,7 +37,7 @@ constexpr double kLayerMergeUlps = 256.0;
 constexpr long long kPixelsPerWorker = 4096;
 
 // Environment depths are memoised per tile, allocated when a footprint first needs them,
-// so a 16384-pixel grid costs memory only where bodies are tested.
+// so a large grid (up to View::max_edge) costs memory only where bodies are tested.
 constexpr int kTile = 64;
 
 const char* embree_error_name(RTCError code) {

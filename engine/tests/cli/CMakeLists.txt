@@ -46,10 +46,10 @@ cli_test(no_gl_context_exits_3 RC 3
 cli_test(check_passes_on_the_paper RC 0
   COMMAND $<TARGET_FILE:visaccess> check ${paper} --resolution 0.002
   STDOUT "paper_cereal_box: all expectations met")
+# In far mode the paper's +y is never reached, so its expectation (not retrievable) is unmet.
 cli_test(unmet_expectation_fails_check RC 1
-  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/locality_local_free.yaml --result ${PROJECT_BINARY_DIR}/results/locality_global_blocked.osmesa.json
-  REQUIRES locality_global_blocked.osmesa
-  STDOUT "FAIL  result.accessible: expected true, got false")
+  COMMAND $<TARGET_FILE:visaccess> check ${paper} --mode far --resolution 0.002
+  STDOUT "FAIL  retrievable\\[\\+y\\]: expected false, got \\(absent\\)")
 cli_test(pictures_of_every_query RC 0
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --images ${out}/pictures
   CLEAN ${out}/pictures GLOB ${out}/pictures/q*.png GLOB_COUNT 13
@@ -73,3 +73,13 @@ cli_test(compare_pictures_a_disagreement RC 1
   COMMAND $<TARGET_FILE:visaccess> compare ${data}/scenes/edges_on_pixel_centres.yaml --images ${out}/disagreement
   CLEAN ${out}/disagreement GLOB ${out}/disagreement/q00_-z_object_diff.png GLOB_COUNT 1
   STDOUT "q00   -z         object        -        600        630      \\+30         7  COUNTS DIFFER -> ")
+cli_test(tiny_resolution_is_refused RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 1e-12
+  STDERR "visaccess: error: --resolution 1e-12 needs up to [0-9]+ pixels per edge over this workspace; the limit is 8192")
+cli_test(check_refuses_another_scenes_result RC 2
+  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/rotated_paper_cereal_box.yaml --result ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
+  REQUIRES paper_cereal_box.osmesa
+  STDERR "is not a result of [^ ]*rotated_paper_cereal_box.yaml with these settings \\(its 'scene' is \"paper_cereal_box\"")
+cli_test(bench_reports_a_disagreement_without_timings RC 1
+  COMMAND $<TARGET_FILE:visaccess-bench> --repeat 1 ${data}/scenes/edges_on_pixel_centres.yaml
+  STDOUT "GL and ray-cast answers differ \\(run -1\\), no timings reported")

@@ -1,6 +1,7 @@
 # A deliberately broken golden must make the golden check fail with a readable diff.
-# Copies GOLDEN with the first direction's object count lowered by 4000 and one gripper
-# verdict flipped, runs `visaccess diff` on it against RESULT, and checks both lines.
+# Copies GOLDEN with the first direction's object count lowered by 4000, runs
+# `visaccess diff` on it against RESULT, and checks that the diff names that count, both
+# values and the difference.
 #   cmake -DVISACCESS=... -DGOLDEN=... -DRESULT=... -DOUT=... -P broken_golden.cmake
 file(READ ${GOLDEN} golden)
 string(JSON count GET "${golden}" directions 0 object occluded_samples)
