@@ -209,10 +209,15 @@ public:
         glDrawBuffer(GL_NONE);
         glDepthMask(GL_TRUE);
         glClearDepth(1.0);
-        glClear(GL_DEPTH_BUFFER_BIT);
-        check_gl("environment clear");
-        for (const TriangleMesh* m : env.meshes) draw_environment(*m);
-        finish();
+        try {
+            glClear(GL_DEPTH_BUFFER_BIT);
+            check_gl("environment clear");
+            for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+            finish();
+        } catch (...) {
+            view_.reset();  // no query may run on a half-drawn environment
+            throw;
+        }
     }
 
     void add_to_environment(const TriangleMesh& mesh) override {
