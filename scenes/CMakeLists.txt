@@ -18,7 +18,8 @@ endfunction()
 
 foreach(scene ${visaccess_fixtures})
   get_filename_component(fixture ${scene} NAME_WE)
-  visaccess_analysis(${fixture} ${scene} osmesa --backend osmesa)
+  # The main analysis also leaves a picture of every query it made: what was tested, visible.
+  visaccess_analysis(${fixture} ${scene} osmesa --backend osmesa --images ${results}/pictures/${fixture})
   visaccess_analysis(${fixture} ${scene} egl --backend egl)
   # The same rasterizer as OSMesa's (llvmpipe), even where a GPU is present: compared exactly.
   set_tests_properties(analyze.${fixture}.egl PROPERTIES ENVIRONMENT VISACCESS_EGL_DEVICE=software)
