@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,8 @@ options:
   --mode near|far            override analysis.mode
   --resolution R             override analysis.resolution (metres per pixel)
   --threads N                ray-caster threads (default: all cores); counts do not depend on it
-  --images DIR               write a PNG of every query (environment depth | back faces | occluded in red)
+  --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
+                             replacing the q*.png pictures of an earlier run there
   --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
 )";
 
@@ -232,6 +234,10 @@ int cmd_analyze(const Options& o) {
     std::size_t pictures = 0;
     if (o.images) {
         fs::create_directories(*o.images);
+        // Pictures of an earlier run (ours, by name) would mix with these: they go first.
+        const std::regex ours(R"(q[0-9]{2,}_.*\.png)");
+        for (const auto& entry : fs::directory_iterator(*o.images))
+            if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), ours)) fs::remove(entry.path());
         options.pictures = true;
         options.observer = [&](const QueryId& id, const View&, std::uint64_t, const QueryPicture* picture) {
             write_png(fs::path(*o.images) / query_picture_name(pictures++, id.direction, id.body, sample_suffix(id)),

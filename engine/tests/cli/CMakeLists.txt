@@ -4,9 +4,9 @@ set(paper ${PROJECT_SOURCE_DIR}/scenes/paper_cereal_box.yaml)
 set(out ${PROJECT_BINARY_DIR}/cli)
 
 function(cli_test name)
-  cmake_parse_arguments(T "" "RC;STDOUT;STDERR;ENV;CLEAN;GLOB;GLOB_COUNT;REQUIRES" "COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "RC;STDOUT;STDERR;ENV;CLEAN;TOUCH;GLOB;GLOB_COUNT;REQUIRES" "COMMAND" ${ARGN})
   set(args -DRC=${T_RC})
-  foreach(opt STDOUT STDERR CLEAN GLOB GLOB_COUNT)
+  foreach(opt STDOUT STDERR CLEAN TOUCH GLOB GLOB_COUNT)
     if(DEFINED T_${opt})
       list(APPEND args "-D${opt}=${T_${opt}}")
     endif()
@@ -52,7 +52,7 @@ cli_test(unmet_expectation_fails_check RC 1
   STDOUT "FAIL  retrievable\\[\\+y\\]: expected false, got \\(absent\\)")
 cli_test(pictures_of_every_query RC 0
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --images ${out}/pictures
-  CLEAN ${out}/pictures GLOB ${out}/pictures/q*.png GLOB_COUNT 13
+  CLEAN ${out}/pictures TOUCH ${out}/pictures/q99_-z_object.png GLOB ${out}/pictures/q*.png GLOB_COUNT 13
   STDOUT "wrote 13 query pictures")
 add_test(NAME cli.broken_golden_fails_with_a_readable_diff
   COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DGOLDEN=${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json

@@ -1,9 +1,12 @@
 # Runs one command line and checks what a user sees: its exit code, a pattern in its
 # stdout and in its stderr, and optionally how many files a glob finds afterwards.
 #   cmake -DCOMMAND="a|b|c" -DRC=2 [-DSTDOUT=regex] [-DSTDERR=regex] [-DENV="K=V;..."]
-#         [-DCLEAN=dir] [-DGLOB=pattern -DGLOB_COUNT=n] -P run_cli.cmake
+#         [-DCLEAN=dir] [-DTOUCH=file] [-DGLOB=pattern -DGLOB_COUNT=n] -P run_cli.cmake
 if(CLEAN)
   file(REMOVE_RECURSE ${CLEAN})
+endif()
+if(TOUCH)  # a file left by an earlier run
+  file(WRITE ${TOUCH} "")
 endif()
 foreach(kv IN LISTS ENV)
   string(FIND "${kv}" "=" eq)
