@@ -2,7 +2,6 @@
 // interleaved run by run so that both see the same machine noise, and reports medians
 // and their ratio. Timings are reported, never asserted.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include "analysis/analysis.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -108,13 +108,15 @@ int main(int argc, char** argv) try {
         int disagreeing_scenes = 0;
         for (const std::string& path : scenes) {
             Samples gl_s, rc_s;
+            std::string name;  // the scene's own name, from its file
             bool agree = true;
             for (int run = -1; run < repeat && agree; ++run) {
                 Json answers[2];
                 for (Oracle* o : {gl.get(), rc.get()}) {
-                    const auto t0 = std::chrono::steady_clock::now();
+                    const Stopwatch load;
                     const World world = load_scene(path);
-                    const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                    const double load_ms = load.elapsed_ms();
+                    name = world.name;
                     const AnalysisResult r = analyse(world, *o);
                     if (run >= 0) (o == gl.get() ? gl_s : rc_s).add(r, load_ms);
                     answers[o == gl.get() ? 0 : 1] = result_to_json(r);
@@ -129,10 +131,9 @@ int main(int argc, char** argv) try {
                 }
             }
             if (!agree) continue;
-            const World world = load_scene(path);
             const Json g = gl_s.to_json(), c = rc_s.to_json();
-            for (const auto& [name, j] : {std::pair{"gl", g}, std::pair{"raycast", c}})
-                std::printf("%-28s %-8s %9.2f %9.2f %9.2f %9.2f %6zu %5zu\n", world.name.c_str(), name,
+            for (const auto& [oracle, j] : {std::pair{"gl", g}, std::pair{"raycast", c}})
+                std::printf("%-28s %-8s %9.2f %9.2f %9.2f %9.2f %6zu %5zu\n", name.c_str(), oracle,
                             j["load_ms"].get<double>(), j["analysis_ms"].get<double>(), j["environment_ms"].get<double>(),
                             j["queries_ms"].get<double>(), j["environment_passes"].get<std::size_t>(),
                             j["queries"].get<std::size_t>());
@@ -143,7 +144,7 @@ int main(int argc, char** argv) try {
                 std::printf("  %s %.2f / %.2f (%.2f)", dir.c_str(), ms.get<double>(), r, r / ms.get<double>());
             }
             std::printf("\n%-28s   ray-cast / GL analysis time: %.2f\n", "", ratio);
-            report["scenes"].push_back({{"scene", world.name}, {"file", path}, {"gl", g}, {"raycast", c},
+            report["scenes"].push_back({{"scene", name}, {"file", path}, {"gl", g}, {"raycast", c},
                                         {"raycast_over_gl", ratio}});
         }
         if (!json_out.empty()) std::ofstream(json_out) << report.dump(2) << "\n";

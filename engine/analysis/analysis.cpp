@@ -1,18 +1,12 @@
 #include "analysis/analysis.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 #include "analysis/contact_order.hpp"
+#include "core/stopwatch.hpp"
 
 namespace visaccess {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Runs oracle calls and keeps the split between environment passes and queries.
 class TimedOracle {
@@ -21,21 +15,21 @@ public:
         : oracle_(oracle), timing_(timing), options_(options) {}
 
     void prepare(const View& view, const Environment& env, double tolerance) {
-        const auto t = Clock::now();
+        const Stopwatch t;
         oracle_.prepare(view, env, tolerance);
-        timing_.environment_ms += ms_since(t);
+        timing_.environment_ms += t.elapsed_ms();
         ++timing_.environment_passes;
     }
     void add(const TriangleMesh& mesh) {
-        const auto t = Clock::now();
+        const Stopwatch t;
         oracle_.add_to_environment(mesh);
-        timing_.environment_ms += ms_since(t);
+        timing_.environment_ms += t.elapsed_ms();
     }
     std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
         QueryPicture picture;
-        const auto t = Clock::now();
+        const Stopwatch t;
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
-        timing_.query_ms += ms_since(t);
+        timing_.query_ms += t.elapsed_ms();
         ++timing_.queries;
         if (options_.observer) options_.observer(id, view, n, options_.pictures ? &picture : nullptr);
         return n;
@@ -79,7 +73,7 @@ View access_view(const World& world, const AccessInstance& access) {
 }
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
-    const auto start = Clock::now();
+    const Stopwatch analysis;
     const Object& target = world.target_object();
     const AnalysisSettings& s = world.settings;
     AnalysisResult result;
@@ -102,7 +96,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             continue;
         }
         d.evaluated = true;
-        const auto direction_start = Clock::now();
+        const Stopwatch direction;
         const View view = access_view(world, *access);
         d.grid_width = view.width();
         d.grid_height = view.height();
@@ -131,10 +125,10 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 }
             }
         }
-        d.analysis_ms = ms_since(direction_start);
+        d.analysis_ms = direction.elapsed_ms();
         result.directions.push_back(std::move(d));
     }
-    result.timing.analysis_ms = ms_since(start);
+    result.timing.analysis_ms = analysis.elapsed_ms();
     return result;
 }
 

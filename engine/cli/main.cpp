@@ -1,6 +1,5 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -201,10 +201,10 @@ void write_atomically(const fs::path& path, const std::string& text) {
 }
 
 double load(const Options& o, World& world) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t;
     world = load_scene(o.scene);
     apply_overrides(o, world);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return t.elapsed_ms();
 }
 
 AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOptions& options = {}) {
