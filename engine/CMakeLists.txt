@@ -5,11 +5,14 @@ add_library(visaccess_engine STATIC
   core/pose.cpp
   io/yaml_doc.cpp
   io/mesh_file.cpp
+  io/point_cloud.cpp
   io/scene_loader.cpp
   oracle/view.cpp
   world/world.cpp
   world/polygon.cpp
   world/contact_curve.cpp
+  world/octree.cpp
+  world/capture.cpp
   analysis/contact_order.cpp
   analysis/analysis.cpp
   analysis/expectation.cpp
@@ -23,7 +26,8 @@ add_library(visaccess_engine STATIC
 target_include_directories(visaccess_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visaccess_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE visaccess_warnings yaml-cpp assimp::assimp PNG::PNG)
+  PRIVATE visaccess_warnings yaml-cpp assimp::assimp PNG::PNG ${OCTOMAP_LIBRARIES})
+target_include_directories(visaccess_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)

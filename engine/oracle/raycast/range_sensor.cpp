@@ -1,0 +1,1 @@
+#include "oracle/raycast/range_sensor.hpp"

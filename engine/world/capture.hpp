@@ -1,0 +1,38 @@
+#pragma once
+// The captured-scene pipeline of paper III (formats.md, `capture`): planes found by RANSAC
+// one after the other, largest first, refined by least squares, bounded by the convex hull
+// of their inliers; then the points of recognised objects removed; the rest are obstacles
+// for the octree. Deterministic, bit for bit: a fixed seed and our own generator (not
+// std::uniform_int_distribution, whose output the standard leaves to the library).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace visaccess {
+
+struct PlaneExtractionSettings {
+    int max = 0;                     // at most this many planes
+    double distance = 0.0;           // inlier distance, metres
+    std::size_t min_points = 0;      // a plane is kept when it has at least this many inliers
+    std::uint64_t seed = 0x5eed'0f'9a9e'11ULL;  // documented in the README; the same for every scene
+    int iterations = 0;              // RANSAC hypotheses per plane; 0: the documented default
+};
+
+struct ExtractedPlane {
+    Vec3 normal;                     // unit; z non-negative, or y where z is 0 (then x)
+    double offset = 0.0;             // the plane n.x = offset
+    std::size_t inliers = 0;
+    std::vector<Vec3> polygon;       // convex hull of the inliers projected on the plane, counter-clockwise about normal
+};
+
+// Extracts planes from `points` (world frame) and removes their inliers from it.
+std::vector<ExtractedPlane> extract_planes(std::vector<Vec3>& points, const PlaneExtractionSettings& settings);
+
+// Removes every point inside any of the closed meshes (world frame) or within `margin` of
+// its surface; returns how many were removed.
+std::size_t remove_object_points(std::vector<Vec3>& points, const std::vector<const TriangleMesh*>& objects_world,
+                                 double margin);
+
+}  // namespace visaccess
