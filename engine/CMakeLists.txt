@@ -8,6 +8,7 @@ add_library(visaccess_engine STATIC
   io/point_cloud.cpp
   io/scene_loader.cpp
   oracle/view.cpp
+  oracle/cell_selection.cpp
   world/world.cpp
   world/polygon.cpp
   world/contact_curve.cpp
@@ -32,7 +33,7 @@ target_include_directories(visaccess_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIR
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)
 
-add_executable(visaccess cli/main.cpp)
+add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
 target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
 set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

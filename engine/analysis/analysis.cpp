@@ -81,6 +81,19 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.oracle = oracle.name();
     result.target = target.id;
     result.settings = s;
+    result.capture = world.capture;
+    if (world.cells) {
+        OctreeSummary o;
+        o.points = world.cells->points;
+        o.leaves = world.cells->leaves;
+        o.cells = world.cells->cells.size();
+        o.cells_per_level.assign(world.octree->levels.size(), 0);
+        for (const Cell& c : world.cells->cells) ++o.cells_per_level[c.level];
+        result.octree = o;
+    }
+    result.timing.planes_ms = world.build_timing.planes_ms;
+    result.timing.objects_ms = world.build_timing.objects_ms;
+    result.timing.octree_ms = world.build_timing.octree_ms;
     TimedOracle timed(oracle, result.timing, options);
 
     const Environment object_env = object_test_environment(world);

@@ -38,14 +38,23 @@ struct Choice {
 };
 
 struct Timing {
-    double load_ms = 0, octree_ms = 0, analysis_ms = 0;
+    double load_ms = 0, analysis_ms = 0;
+    double planes_ms = 0, objects_ms = 0, octree_ms = 0;  // parts of load_ms: the world built from range data
     double environment_ms = 0, query_ms = 0;  // parts of analysis_ms
     std::size_t environment_passes = 0, queries = 0;
+};
+
+// The octree the environment holds (formats.md's emission rule), for results and reports.
+struct OctreeSummary {
+    std::size_t points = 0, leaves = 0, cells = 0;
+    std::vector<std::size_t> cells_per_level;  // by OctreeSettings::levels index
 };
 
 struct AnalysisResult {
     std::string scene, oracle, target, renderer;
     AnalysisSettings settings;
+    std::optional<CaptureSummary> capture;  // for a captured scene
+    std::optional<OctreeSummary> octree;    // for a scene with point clouds
     std::vector<DirectionResult> directions;  // in the order tried
     std::optional<Choice> choice;
     Timing timing;

@@ -1,5 +1,6 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
+#include "cli/world_commands.hpp"
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
@@ -38,6 +40,8 @@ commands:
   check SCENE     analyse a scene (or read a result) and check its expect: block
   compare SCENE   run the GL oracle and the ray caster query by query; pictures of disagreements
   diff A B        compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance
+  octree SCENE    write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)
+  capture SCENE   simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY
   help COMMAND    the options of a command
 
 Exit codes: 0 done, 1 failure (or unmet expectations for check), 2 bad input, 3 no GL.
@@ -351,10 +355,18 @@ int cmd_diff(const Options& o) {
 
 int main(int argc, char** argv) {
     try {
+        // The world-model commands take their own options.
+        const std::vector<std::string> rest(argc > 2 ? argv + 2 : argv + argc, argv + argc);
+        const std::string command = argc > 1 ? argv[1] : "";
+        const bool wants_help = std::find(rest.begin(), rest.end(), "--help") != rest.end() ||
+                                std::find(rest.begin(), rest.end(), "-h") != rest.end();
+        if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
+        if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
         const Options o = parse(argc, argv);
         if (o.command == "help" || o.help) {
             const std::map<std::string, const char*> pages{
-                {"analyze", analyze_help}, {"check", check_help}, {"compare", compare_help}, {"diff", diff_help}};
+                {"analyze", analyze_help}, {"check", check_help}, {"compare", compare_help}, {"diff", diff_help},
+                {"octree", octree_help}, {"capture", capture_help}};
             const auto page = pages.find(o.command);
             std::cout << (page != pages.end() ? page->second : main_help);
             return 0;

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <set>
 
+#include "core/stopwatch.hpp"
 #include "io/mesh_file.hpp"
+#include "io/point_cloud.hpp"
 #include "io/yaml_doc.hpp"
 #include "oracle/view.hpp"
 #include "world/contact_curve.hpp"
@@ -183,20 +185,87 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
     return s;
 }
 
-void read_octree(const Field& f) {
+// Emitted cells beyond this are refused: each costs a cube in every pass that sees it.
+constexpr std::size_t max_cells = 20'000'000;
+
+OctreeSettings read_octree(const Field& f) {
     const MapReader o(f, {"resolution", "levels"});
-    const double res = read_positive(o.required("resolution"));
+    OctreeSettings settings;
+    settings.resolution = read_positive(o.required("resolution"));
     const auto levels = read_sequence(o.required("levels"), 1);
     for (std::size_t i = 0; i < levels.size(); ++i) {
         const MapReader level(levels[i], {"within", "cell"});
         if (level.has("within") == (i + 1 == levels.size()))
             levels[i].fail(i + 1 == levels.size() ? "the last octree level has no 'within'" : "every octree level but the last needs 'within'");
-        if (level.has("within")) read_positive(level.required("within"));
+        OctreeLevel l;
+        if (level.has("within")) {
+            const Field within = level.required("within");
+            l.within = read_positive(within);
+            if (i > 0 && *l.within <= *settings.levels.back().within)
+                within.fail("octree levels go nearest first: 'within' must grow from level to level");
+        }
         const Field cell = level.required("cell");
-        const double c = read_positive(cell);
-        const double k = std::log2(c / res);
+        l.cell = read_positive(cell);
+        const double k = std::log2(l.cell / settings.resolution);
         if (std::abs(k - std::round(k)) > 1e-9 || k < -1e-9) cell.fail("a cell must be resolution * 2^k");
+        // OctoMap's tree is 16 levels deep: no node is larger than resolution * 2^16.
+        if (std::round(k) > 16) cell.fail("a cell may be at most resolution * 2^16 (OctoMap's tree depth)");
+        l.cell = settings.resolution * std::exp2(std::round(k));  // exactly resolution * 2^k
+        settings.levels.push_back(l);
     }
+    return settings;
+}
+
+// The points of a cloud file, moved into the world by `pose`.
+std::vector<Vec3> read_cloud_in_world(const Field& path_field, const Pose& pose) {
+    PointCloud cloud = read_point_cloud(path_field.resolve_path(read_string(path_field)), path_field.where);
+    for (Vec3& p : cloud.points) p = pose * p;
+    return std::move(cloud.points);
+}
+
+// The `capture` block (paper III): planes extracted and objects' points removed; what is
+// left are obstacle points for the octree.
+std::vector<Vec3> read_capture(const Field& f, World& world) {
+    const MapReader c(f, {"cloud", "pose", "planes", "object_margin"});
+    const Pose pose = c.has("pose") ? read_pose(c.required("pose")) : Pose::Identity();
+    std::vector<Vec3> points = read_cloud_in_world(c.required("cloud"), pose);
+    CaptureSummary summary;
+    summary.points = points.size();
+    if (auto planes_field = c.optional("planes")) {
+        const MapReader p(*planes_field, {"max", "distance", "min_points"});
+        PlaneExtractionSettings settings;
+        settings.max = static_cast<int>(read_integer(p.required("max"), 0, 64));
+        settings.distance = read_positive(p.required("distance"));
+        settings.min_points = static_cast<std::size_t>(read_integer(p.required("min_points"), 3, 1LL << 40));
+        const Stopwatch t;
+        summary.planes = extract_planes(points, settings);
+        world.build_timing.planes_ms = t.elapsed_ms();
+        for (std::size_t i = 0; i < summary.planes.size(); ++i) {
+            PolygonResult r = triangulate_polygon(summary.planes[i].polygon);
+            if (r.error) planes_field->fail("extracted plane " + std::to_string(i) + " has no usable outline: " + *r.error);
+            world.planes.push_back(std::move(r.mesh));
+        }
+    }
+    const double margin = c.has("object_margin") ? read_non_negative(c.required("object_margin")) : 0.0;
+    std::vector<const TriangleMesh*> objects;
+    for (const Object& o : world.objects) objects.push_back(&o.world);
+    const Stopwatch t;
+    summary.object_points = remove_object_points(points, objects, margin);
+    world.build_timing.objects_ms = t.elapsed_ms();
+    summary.octree_points = points.size();
+    world.capture = std::move(summary);
+    return points;
+}
+
+// Every obstacle point into one octree; the emitted cells are the world's.
+void build_cells(const Field& octree_field, const std::vector<Vec3>& points, World& world) {
+    if (auto defect = octree_range_defect(points, world.octree->resolution)) octree_field.fail(*defect);
+    const Stopwatch t;
+    world.cells = build_octree_cells(points, *world.octree, world.target_object().centre, world.workspace);
+    world.build_timing.octree_ms = t.elapsed_ms();
+    if (world.cells->cells.size() > max_cells)
+        octree_field.fail("the octree emits " + std::to_string(world.cells->cells.size()) + " cells; the limit is " +
+                          std::to_string(max_cells) + " (use coarser levels)");
 }
 
 Expectation read_expect(const Field& f) {
@@ -238,7 +307,6 @@ World load_scene(const std::filesystem::path& scene_file) {
     check_format(doc, "visaccess/scene-1");
     const MapReader scene(doc, {"format", "name", "workspace", "analysis", "gripper", "target", "objects", "planes",
                                 "obstacles", "octree", "expect", "capture"});
-    if (auto c = scene.optional("capture")) c->fail("'capture' (captured scenes) is not yet supported");
     World world;
     world.source = scene_file.string();
     world.name = scene.has("name") ? read_string(scene.required("name")) : scene_file.stem().string();
@@ -296,6 +364,16 @@ World load_scene(const std::filesystem::path& scene_file) {
             world.planes.push_back(std::move(r.mesh));
         }
     }
+    const std::optional<Field> octree_field = scene.optional("octree");
+    if (octree_field) world.octree = read_octree(*octree_field);
+    // Obstacle points of the scene, world frame: from `points` obstacles and the capture.
+    std::vector<Vec3> points;
+    bool any_points = false;  // a capture or a `points` obstacle: the octree is built, even when empty
+    if (auto c = scene.optional("capture")) {
+        if (!octree_field) c->fail("a 'capture' needs the scene's 'octree' block (its leftover points go into the octree)");
+        points = read_capture(*c, world);
+        any_points = true;
+    }
     if (auto obstacles = scene.optional("obstacles")) {
         for (const Field& o : read_sequence(*obstacles, 0)) {
             const MapReader ob(o, {"id", "box", "mesh", "points", "pose"});
@@ -303,14 +381,19 @@ World load_scene(const std::filesystem::path& scene_file) {
             const std::string kind = ob.exactly_one({"box", "mesh", "points"});
             const Field value = ob.required(kind.c_str());
             const Pose pose = ob.has("pose") ? read_pose(ob.required("pose")) : Pose::Identity();
-            if (kind == "points")
-                value.fail("'points' obstacles (point clouds in an OctoMap octree) are not yet supported");
+            if (kind == "points") {
+                if (!octree_field) value.fail("a 'points' obstacle needs the scene's 'octree' block");
+                const std::vector<Vec3> cloud = read_cloud_in_world(value, pose);
+                points.insert(points.end(), cloud.begin(), cloud.end());
+                any_points = true;
+                continue;
+            }
             const TriangleMesh mesh =
                 kind == "box" ? read_box(value) : load_mesh_file(value.resolve_path(read_string(value)), value);
             world.obstacles.push_back(mesh.transformed(pose));
         }
     }
-    if (auto o = scene.optional("octree")) read_octree(*o);
+    if (any_points) build_cells(*octree_field, points, world);
 
     if (auto e = scene.optional("expect")) {
         world.expect = read_expect(*e);

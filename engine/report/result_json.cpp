@@ -32,6 +32,20 @@ Json result_to_json(const AnalysisResult& r) {
                      {"mode", mode_name(s.mode)},
                      {"contact_order", order_name(s.contact_order)},
                      {"quality", s.quality}};
+    if (r.capture) {
+        const CaptureSummary& c = *r.capture;
+        Json planes = Json::array();
+        for (const ExtractedPlane& p : c.planes) {
+            Json polygon = Json::array();
+            for (const Vec3& q : p.polygon) polygon.push_back(vec(q));
+            planes.push_back({{"normal", vec(p.normal)}, {"offset", nm(p.offset)}, {"inliers", p.inliers}, {"polygon", polygon}});
+        }
+        j["capture"] = {{"points", c.points}, {"planes", planes}, {"object_points", c.object_points},
+                        {"octree_points", c.octree_points}};
+    }
+    if (r.octree)
+        j["octree"] = {{"points", r.octree->points}, {"leaves", r.octree->leaves}, {"cells", r.octree->cells},
+                       {"cells_per_level", r.octree->cells_per_level}};
     Json dirs = Json::array();
     for (const auto& d : r.directions) {
         Json dj;
@@ -70,6 +84,10 @@ Json result_to_json(const AnalysisResult& r) {
                       {"environment", t.environment_ms}, {"queries", t.query_ms},
                       {"environment_passes", t.environment_passes}, {"query_count", t.queries},
                       {"per_direction", per_direction}};
+    if (r.capture) {
+        j["timing_ms"]["planes"] = t.planes_ms;
+        j["timing_ms"]["objects"] = t.objects_ms;
+    }
     return j;
 }
 

@@ -17,6 +17,7 @@ static Environment environment(const World& world, bool with_target) {
     env.clip = world_clip(world);
     for (const auto& p : world.planes) env.meshes.push_back(&p);
     for (const auto& o : world.obstacles) env.meshes.push_back(&o);
+    if (world.cells && !world.cells->empty()) env.cells = &*world.cells;
     for (std::size_t i = 0; i < world.objects.size(); ++i)
         if (i != world.target || with_target) env.meshes.push_back(&world.objects[i].world);
     return env;

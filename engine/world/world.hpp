@@ -7,6 +7,8 @@
 
 #include "core/error.hpp"
 #include "core/mesh.hpp"
+#include "world/capture.hpp"
+#include "world/octree.hpp"
 
 namespace visaccess {
 
@@ -71,6 +73,19 @@ struct Expectation {
     SourceLocation direction_where;  // of its `direction:` key
 };
 
+// What the capture pipeline (paper III) made of a scene's raw range data.
+struct CaptureSummary {
+    std::size_t points = 0;               // in the cloud
+    std::vector<ExtractedPlane> planes;   // world frame, in the order found (largest first)
+    std::size_t object_points = 0;        // removed as points of recognised objects
+    std::size_t octree_points = 0;        // left for the octree
+};
+
+// Time spent building the world from range data (parts of loading).
+struct WorldBuildTiming {
+    double planes_ms = 0, objects_ms = 0, octree_ms = 0;
+};
+
 struct World {
     std::string name;
     std::string source;  // the scene file
@@ -78,6 +93,10 @@ struct World {
     AnalysisSettings settings;
     std::vector<TriangleMesh> planes;     // triangulated, two-sided
     std::vector<TriangleMesh> obstacles;  // boxes and meshes, world frame
+    std::optional<OctreeSettings> octree; // the scene's `octree` block
+    std::optional<CellSet> cells;         // the emitted octree cells, when the scene has point clouds
+    std::optional<CaptureSummary> capture;
+    WorldBuildTiming build_timing;
     std::vector<Object> objects;
     std::size_t target = 0;  // index into objects
     Gripper gripper;
@@ -104,6 +123,7 @@ struct Clip {
 
 struct Environment {
     std::vector<const TriangleMesh*> meshes;
+    const CellSet* cells = nullptr;  // octree cells (solid cubes), or none
     Clip clip;
 };
 

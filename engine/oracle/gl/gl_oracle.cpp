@@ -3,6 +3,7 @@
 #include <glad/gl.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
@@ -34,6 +36,19 @@ uniform vec4 sphere;  // centre, radius; radius < 0: no sphere
 void main() {
     if (any(lessThan(world, clip_min)) || any(greaterThan(world, clip_max))) discard;
     if (sphere.w >= 0.0 && distance(world, sphere.xyz) > sphere.w) discard;
+})";
+
+// Octree cells: one unit cube drawn once per cell (instanced), placed by the cell's centre
+// and edge. corner is in {-0.5, 0.5}^3, so centre + edge * corner is exact in float, and the
+// ray caster builds the same float boxes.
+const char* cell_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec3 corner;
+layout(location = 1) in vec4 cell;
+uniform mat4 clip_from_model;
+out vec3 world;
+void main() {
+    world = cell.xyz + cell.w * corner;
+    gl_Position = clip_from_model * vec4(world, 1.0);
 })";
 
 // The same without clipping, for meshes wholly inside the clip region: without a discard
@@ -156,6 +171,12 @@ struct GpuMesh {
     GLsizei index_count = 0;
 };
 
+// The unit cube of the octree cells and the per-cell instance buffer of the latest pass.
+struct GpuCells {
+    GLuint vao = 0, vbo = 0, ebo = 0, instances = 0;
+    GLsizei instance_capacity = 0;
+};
+
 void set_matrix(GLint location, const Eigen::Matrix4d& m) {
     const Eigen::Matrix4f f = m.cast<float>();
     glUniformMatrix4fv(location, 1, GL_FALSE, f.data());  // Eigen is column-major, as GL
@@ -167,6 +188,8 @@ public:
         enable_debug_output();
         env_.build(env_vertex_shader, env_fragment_shader);
         env_unclipped_.build(env_vertex_shader, env_unclipped_fragment_shader);
+        cells_clipped_.build(cell_vertex_shader, env_fragment_shader);
+        cells_unclipped_.build(cell_vertex_shader, env_unclipped_fragment_shader);
         body_.build(body_vertex_shader, body_fragment_shader);
         glGenQueries(1, &query_);
         glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
@@ -182,6 +205,12 @@ public:
             glDeleteBuffers(1, &gpu.vbo);
             glDeleteBuffers(1, &gpu.ebo);
         }
+        glDeleteVertexArrays(1, &cells_.vao);
+        glDeleteBuffers(1, &cells_.vbo);
+        glDeleteBuffers(1, &cells_.ebo);
+        glDeleteBuffers(1, &cells_.instances);
+        glDeleteProgram(cells_clipped_.id);
+        glDeleteProgram(cells_unclipped_.id);
         glDeleteQueries(1, &query_);
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
@@ -213,6 +242,7 @@ public:
             glClear(GL_DEPTH_BUFFER_BIT);
             check_gl("environment clear");
             for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+            if (env.cells) draw_cells(*env.cells);
             finish();
         } catch (...) {
             view_.reset();  // no query may run on a half-drawn environment
@@ -351,14 +381,7 @@ private:
         const Program& program = clipped ? env_ : env_unclipped_;
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
-        if (clipped) {
-            const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
-            glUniform3f(env_.clip_min, float(lo.x()), float(lo.y()), float(lo.z()));
-            glUniform3f(env_.clip_max, float(hi.x()), float(hi.y()), float(hi.z()));
-            const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
-            const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
-            glUniform4f(env_.sphere, float(c.x()), float(c.y()), float(c.z()), float(r));
-        }
+        if (clipped) set_clip_uniforms(env_);
         glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -367,6 +390,87 @@ private:
         glBindVertexArray(gpu.vao);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         check_gl("environment pass");
+    }
+
+    void set_clip_uniforms(const Program& program) const {
+        const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
+        glUniform3f(program.clip_min, float(lo.x()), float(lo.y()), float(lo.z()));
+        glUniform3f(program.clip_max, float(hi.x()), float(hi.y()), float(hi.z()));
+        const Vec3 c = clip_.sphere_centre.value_or(Vec3::Zero());
+        const double r = clip_.sphere_centre ? clip_.sphere_radius + Clip::slack : -1.0;
+        glUniform4f(program.sphere, float(c.x()), float(c.y()), float(c.z()), float(r));
+    }
+
+    // The cells this view can see, in two instanced draws: those wholly inside the clip
+    // region without the discarding shader, the others clipped per fragment.
+    void draw_cells(const CellSet& cells) {
+        if (!selector_ || selector_->fingerprint() != cells.fingerprint) selector_.emplace(cells);
+        const CellSelection selection = selector_->select(*view_, clip_);
+        if (selection.size() == 0) return;
+        ensure_cell_buffers(static_cast<GLsizei>(selection.size()));
+        std::vector<float> instances;
+        instances.reserve(4 * selection.size());
+        for (const auto* list : {&selection.inside_clip, &selection.straddling})
+            for (const std::uint32_t i : *list) {
+                const Cell& c = cells.cells[i];
+                instances.insert(instances.end(), {float(c.centre.x()), float(c.centre.y()), float(c.centre.z()), float(c.edge)});
+            }
+        glBindVertexArray(cells_.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(instances.size() * sizeof(float)), instances.data());
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDrawBuffer(GL_NONE);
+        GLsizei first = 0;
+        for (const bool clipped : {false, true}) {
+            const auto count = static_cast<GLsizei>(clipped ? selection.straddling.size() : selection.inside_clip.size());
+            if (count > 0) {
+                const Program& program = clipped ? cells_clipped_ : cells_unclipped_;
+                glUseProgram(program.id);
+                set_matrix(program.clip_from_model, view_->clip_from_world());
+                if (clipped) set_clip_uniforms(program);
+                // GL 3.3 has no base instance: the attribute starts at this draw's first cell instead.
+                glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                                      reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4 * sizeof(float)));
+                glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr, count);
+            }
+            first += count;
+        }
+        check_gl("octree cells");
+    }
+
+    void ensure_cell_buffers(GLsizei count) {
+        if (!cells_.vao) {
+            const float corners[] = {-0.5f, -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, -0.5f, -0.5f, 0.5f, -0.5f,
+                                     -0.5f, -0.5f, 0.5f,  0.5f, -0.5f, 0.5f,  0.5f, 0.5f, 0.5f,  -0.5f, 0.5f, 0.5f};
+            const GLuint faces[] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                    1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+            glGenVertexArrays(1, &cells_.vao);
+            glBindVertexArray(cells_.vao);
+            glGenBuffers(1, &cells_.vbo);
+            glBindBuffer(GL_ARRAY_BUFFER, cells_.vbo);
+            glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+            glEnableVertexAttribArray(0);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+            glGenBuffers(1, &cells_.ebo);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cells_.ebo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof faces, faces, GL_STATIC_DRAW);
+            glGenBuffers(1, &cells_.instances);
+            glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
+            glEnableVertexAttribArray(1);
+            glVertexAttribDivisor(1, 1);
+            check_gl("octree cell buffers");
+        }
+        if (count > cells_.instance_capacity) {
+            glBindVertexArray(cells_.vao);
+            glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count) * 4 * static_cast<GLsizeiptr>(sizeof(float)), nullptr,
+                         GL_DYNAMIC_DRAW);
+            check_gl("octree cell buffers");
+            cells_.instance_capacity = count;
+        }
     }
 
     QueryPicture empty_picture(const PixelRect& rect) const {
@@ -426,7 +530,9 @@ private:
     }
 
     std::unique_ptr<GlContext> context_;
-    Program env_, env_unclipped_, body_;
+    Program env_, env_unclipped_, cells_clipped_, cells_unclipped_, body_;
+    GpuCells cells_;
+    std::optional<CellSelector> selector_;  // of the latest cell set drawn
     GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;

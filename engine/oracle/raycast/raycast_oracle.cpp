@@ -13,10 +13,12 @@
 #include <string>
 #include <thread>
 #include <type_traits>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
 #include "core/error.hpp"
+#include "oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
@@ -127,6 +129,74 @@ void keep_inside_clip(const RTCFilterFunctionNArguments* args) {
     }
 }
 
+// Octree cells as one Embree user geometry: float boxes built exactly as the GL vertex
+// shader places a cell's cube (centre + edge * corner, corner in {-0.5, 0.5}^3).
+struct CellBoxes {
+    std::vector<float> lo, hi;  // 3 floats per box
+    const Clip* clip = nullptr;
+    void add(const Cell& c) {
+        const float e = static_cast<float>(c.edge);
+        for (int k = 0; k < 3; ++k) {
+            const float centre = static_cast<float>(c.centre[k]);
+            lo.push_back(centre + e * -0.5f);
+            hi.push_back(centre + e * 0.5f);
+        }
+    }
+    std::size_t size() const { return lo.size() / 3; }
+};
+
+void cell_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto& boxes = *static_cast<const CellBoxes*>(args->geometryUserPtr);
+    const std::size_t i = 3 * std::size_t{args->primID};
+    RTCBounds& b = *args->bounds_o;
+    b.lower_x = boxes.lo[i], b.lower_y = boxes.lo[i + 1], b.lower_z = boxes.lo[i + 2];
+    b.upper_x = boxes.hi[i], b.upper_y = boxes.hi[i + 1], b.upper_z = boxes.hi[i + 2];
+}
+
+// The nearest of a box's entry and exit points that lies inside the clip: GL draws both
+// faces of a cell and discards fragments outside the clip, so the one behind may show.
+void cell_intersect(const RTCIntersectFunctionNArguments* args) {
+    const auto& boxes = *static_cast<const CellBoxes*>(args->geometryUserPtr);
+    const std::size_t b = 3 * std::size_t{args->primID};
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] == 0) continue;
+        const Vec3 o(RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i), RTCRayN_org_z(ray, args->N, i));
+        const Vec3 d(RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i), RTCRayN_dir_z(ray, args->N, i));
+        double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+        int entry_axis = 0, exit_axis = 0;
+        bool miss = false;
+        for (int k = 0; k < 3 && !miss; ++k) {
+            const double lo = boxes.lo[b + k], hi = boxes.hi[b + k];
+            if (d[k] == 0.0) {
+                miss = o[k] < lo || o[k] > hi;
+                continue;
+            }
+            double near = (lo - o[k]) / d[k], far = (hi - o[k]) / d[k];
+            if (near > far) std::swap(near, far);
+            if (near > t0) t0 = near, entry_axis = k;
+            if (far < t1) t1 = far, exit_axis = k;
+        }
+        if (miss || t0 > t1) continue;
+        const double tnear = RTCRayN_tnear(ray, args->N, i);
+        float& tfar = RTCRayN_tfar(ray, args->N, i);
+        for (const auto& [t, axis] : {std::pair{t0, entry_axis}, std::pair{t1, exit_axis}}) {
+            if (t < tnear || t > double(tfar) || !boxes.clip->contains(o + t * d)) continue;
+            tfar = static_cast<float>(t);
+            RTCHitN_Ng_x(hit, args->N, i) = axis == 0 ? 1.0f : 0.0f;
+            RTCHitN_Ng_y(hit, args->N, i) = axis == 1 ? 1.0f : 0.0f;
+            RTCHitN_Ng_z(hit, args->N, i) = axis == 2 ? 1.0f : 0.0f;
+            RTCHitN_u(hit, args->N, i) = 0.0f;
+            RTCHitN_v(hit, args->N, i) = 0.0f;
+            RTCHitN_primID(hit, args->N, i) = args->primID;
+            RTCHitN_geomID(hit, args->N, i) = args->geomID;
+            RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+            break;
+        }
+    }
+}
+
 RTCRayHit make_ray(const Vec3& origin, const Vec3& direction, float tfar) {
     RTCRayHit r{};
     r.ray.org_x = static_cast<float>(origin.x());
@@ -185,6 +255,7 @@ public:
         layer_merge_ = kLayerMergeUlps * FLT_EPSILON * view.depth_range();
         SceneHandle scene = new_scene();
         for (const TriangleMesh* mesh : env.meshes) attach(scene.get(), *mesh, &keep_inside_clip, &clip_);
+        if (env.cells) attach_cells(scene.get(), *env.cells);
         commit_environment(scene.get());
         env_scene_ = std::move(scene);
     }
@@ -297,6 +368,27 @@ private:
         errors_.check(device_.get(), "geometry set-up");
     }
 
+    // The cells this view can see (the same selection as the GL oracle's) as one user geometry.
+    void attach_cells(RTCScene scene, const CellSet& cells) {
+        if (!selector_ || selector_->fingerprint() != cells.fingerprint) selector_.emplace(cells);
+        const CellSelection selection = selector_->select(*view_, clip_);
+        cell_boxes_ = CellBoxes{};
+        cell_boxes_.clip = &clip_;
+        for (const auto* list : {&selection.inside_clip, &selection.straddling})
+            for (const std::uint32_t i : *list) cell_boxes_.add(cells.cells[i]);
+        if (cell_boxes_.size() == 0) return;
+        RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_USER);
+        errors_.check(device_.get(), "cell geometry creation");
+        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(cell_boxes_.size()));
+        rtcSetGeometryUserData(g, &cell_boxes_);
+        rtcSetGeometryBoundsFunction(g, &cell_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(g, &cell_intersect);
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(scene, g);
+        rtcReleaseGeometry(g);
+        errors_.check(device_.get(), "cell geometry set-up");
+    }
+
     // Builds the environment's BVH and forgets every memoised depth.
     void commit_environment(RTCScene scene) {
         rtcCommitScene(scene);
@@ -389,6 +481,8 @@ private:
     DeviceHandle device_;
     std::unordered_map<std::uint64_t, Body> bodies_;  // by fingerprint()
     SceneHandle env_scene_;
+    std::optional<CellSelector> selector_;  // of the latest cell set prepared
+    CellBoxes cell_boxes_;                  // the environment's cells; its user geometry reads them
     std::optional<View> view_;
     Clip clip_;
     double tolerance_ = 0.0;

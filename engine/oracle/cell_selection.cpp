@@ -1,0 +1,79 @@
+#include "oracle/cell_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace visaccess {
+namespace {
+
+// Does a box (centre, half extents) cover any pixel centre of the view's region? Pixel i's
+// centre is at grid coordinate i + 0.5; one pixel of slack, as View::footprint keeps.
+bool may_cover_region(const View& view, const Vec3& centre, const Vec3& half) {
+    const Eigen::Vector3d g = view.to_grid(centre);
+    const Vec3 u = view.right().cwiseAbs(), v = view.up().cwiseAbs();
+    const double hu = u.dot(half) / view.resolution(), hv = v.dot(half) / view.resolution();
+    const PixelRect& r = view.region();
+    constexpr double slack = 1.0;
+    return g.x() + hu >= r.x0 + 0.5 - slack && g.x() - hu <= r.x1 - 0.5 + slack &&  //
+           g.y() + hv >= r.y0 + 0.5 - slack && g.y() - hv <= r.y1 - 0.5 + slack;
+}
+
+// Does a box reach into the clip region (workspace box and locality sphere)?
+bool reaches_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
+    const double s = Clip::slack;
+    if ((hi.array() < clip.workspace.min.array() - s).any() || (lo.array() > clip.workspace.max.array() + s).any())
+        return false;
+    if (!clip.sphere_centre) return true;
+    const Vec3 nearest = clip.sphere_centre->cwiseMax(lo).cwiseMin(hi);
+    return (nearest - *clip.sphere_centre).norm() <= clip.sphere_radius + s;
+}
+
+// Is a box wholly inside the clip region? Both regions are convex: its corners decide.
+bool inside_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
+    AlignedBox b;
+    b.min = lo;
+    b.max = hi;
+    for (const Vec3& c : b.corners())
+        if (!clip.contains(c)) return false;
+    return true;
+}
+
+}  // namespace
+
+CellSelector::CellSelector(const CellSet& cells) : cells_(&cells), fingerprint_(cells.fingerprint) {
+    chunks_.reserve((cells.cells.size() + chunk_size - 1) / chunk_size);
+    for (std::size_t begin = 0; begin < cells.cells.size(); begin += chunk_size) {
+        AlignedBox b;
+        for (std::size_t i = begin; i < std::min(begin + chunk_size, cells.cells.size()); ++i) {
+            const Cell& c = cells.cells[i];
+            b.extend(c.centre - Vec3::Constant(0.5 * c.edge));
+            b.extend(c.centre + Vec3::Constant(0.5 * c.edge));
+        }
+        chunks_.push_back(b);
+    }
+}
+
+CellSelection CellSelector::select(const View& view, const Clip& clip) const {
+    CellSelection s;
+    const auto& cells = cells_->cells;
+    for (std::size_t k = 0; k < chunks_.size(); ++k) {
+        const AlignedBox& chunk = chunks_[k];
+        if (!may_cover_region(view, chunk.centre(), 0.5 * (chunk.max - chunk.min)) ||
+            !reaches_clip(clip, chunk.min, chunk.max))
+            continue;
+        const bool chunk_inside = inside_clip(clip, chunk.min, chunk.max);
+        const std::size_t end = std::min((k + 1) * chunk_size, cells.size());
+        for (std::size_t i = k * chunk_size; i < end; ++i) {
+            const Cell& c = cells[i];
+            const Vec3 half = Vec3::Constant(0.5 * c.edge);
+            if (!may_cover_region(view, c.centre, half)) continue;
+            const Vec3 lo = c.centre - half, hi = c.centre + half;
+            const auto index = static_cast<std::uint32_t>(i);
+            if (chunk_inside || inside_clip(clip, lo, hi)) s.inside_clip.push_back(index);
+            else if (reaches_clip(clip, lo, hi)) s.straddling.push_back(index);
+        }
+    }
+    return s;
+}
+
+}  // namespace visaccess

@@ -1,0 +1,36 @@
+#pragma once
+// Which octree cells one environment pass must draw. A cell whose cube cannot cover a pixel
+// centre of the view's region, or that lies wholly outside the clip region, cannot change
+// any count of that view's queries: both oracles drop it before drawing, so work grows with
+// what the sweeps touch, not with the scene. The test is conservative (a pixel of slack),
+// so dropping never changes an answer.
+#include <cstdint>
+#include <vector>
+
+#include "oracle/view.hpp"
+#include "world/world.hpp"
+
+namespace visaccess {
+
+struct CellSelection {
+    std::vector<std::uint32_t> inside_clip;  // wholly inside the clip region: drawn without per-fragment clipping
+    std::vector<std::uint32_t> straddling;   // crossing the clip boundary: clipped per fragment (GL) or per hit (ray caster)
+    std::size_t size() const { return inside_clip.size() + straddling.size(); }
+};
+
+class CellSelector {
+public:
+    // Groups consecutive cells (the octree visit keeps them close in space) into chunks with
+    // bounds, so a view skips whole chunks. Built once per cell set.
+    explicit CellSelector(const CellSet& cells);
+    std::uint64_t fingerprint() const { return fingerprint_; }
+    CellSelection select(const View& view, const Clip& clip) const;
+
+private:
+    static constexpr std::size_t chunk_size = 64;
+    const CellSet* cells_;
+    std::uint64_t fingerprint_;
+    std::vector<AlignedBox> chunks_;
+};
+
+}  // namespace visaccess
