@@ -1,0 +1,31 @@
+format: visaccess/scene-1
+# The truth behind captured_open_box (the paper's Fig. 12, a refrigerator): a block inside
+# a box open toward +x (floor, ceiling, back wall, two side walls), as solids.
+# `visaccess capture` of this scene through the opening (scripts/make-fixture-clouds)
+# gives scenes/clouds/captured_open_box.ply.
+name: open_box_truth
+workspace:
+  min: [-0.25, -0.25, -0.04]
+  max: [ 0.30,  0.25,  0.30]
+gripper: ../grippers/small_parallel.yaml
+target: block
+objects:
+  - id: block
+    model: ../objects/five_way_block.yaml
+    pose: {position: [0, 0, 0.06]}
+obstacles:
+  - id: floor           # top face at z = 0
+    box: {size: [0.32, 0.32, 0.02]}
+    pose: {position: [0, 0, -0.01]}
+  - id: ceiling         # z in [0.20, 0.22]
+    box: {size: [0.32, 0.32, 0.02]}
+    pose: {position: [0, 0, 0.21]}
+  - id: back_wall       # inner face at x = -0.14
+    box: {size: [0.02, 0.32, 0.24]}
+    pose: {position: [-0.15, 0, 0.10]}
+  - id: left_wall       # inner face at y = 0.14
+    box: {size: [0.32, 0.02, 0.24]}
+    pose: {position: [0, 0.15, 0.10]}
+  - id: right_wall      # inner face at y = -0.14
+    box: {size: [0.32, 0.02, 0.24]}
+    pose: {position: [0, -0.15, 0.10]}
