@@ -1,8 +1,9 @@
 #include "core/mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <map>
+#include <stdexcept>
 #include <sstream>
 #include <tuple>
 
@@ -109,14 +110,34 @@ std::uint64_t fingerprint(const TriangleMesh& mesh) {
 }
 
 TriangleMesh weld_vertices(const TriangleMesh& mesh) {
+    const std::size_t n = mesh.vertices.size();
+    for (const auto& t : mesh.triangles)
+        for (const std::uint32_t i : t)
+            if (i >= n)
+                throw std::out_of_range("weld_vertices: a triangle names vertex " + std::to_string(i) + " of " + std::to_string(n));
+    // Sorted indices instead of a map of positions: 4 bytes a vertex rather than a tree node
+    // (a 10-million-vertex mesh would need gigabytes). Equal positions (0 and -0 included,
+    // as the map's ordering had it) end up adjacent, the lowest index first.
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+    const auto key = [&](std::uint32_t i) {
+        const Vec3& v = mesh.vertices[i];
+        return std::make_tuple(v.x(), v.y(), v.z());
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+    std::vector<std::uint32_t> first(n);  // the lowest index at the same position
+    for (std::size_t k = 0; k < n; ++k)
+        first[order[k]] = (k > 0 && !(key(order[k - 1]) < key(order[k]))) ? first[order[k - 1]] : order[k];
+    // Output vertices in the order of their first occurrence, as before.
     TriangleMesh out;
-    std::map<std::tuple<double, double, double>, std::uint32_t> index;
-    std::vector<std::uint32_t> remap(mesh.vertices.size());
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const auto& v = mesh.vertices[i];
-        auto [it, inserted] = index.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(out.vertices.size()));
-        if (inserted) out.vertices.push_back(v);
-        remap[i] = it->second;
+    std::vector<std::uint32_t> remap(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (first[i] == i) {
+            remap[i] = static_cast<std::uint32_t>(out.vertices.size());
+            out.vertices.push_back(mesh.vertices[i]);
+        } else {
+            remap[i] = remap[first[i]];
+        }
     }
     for (const auto& t : mesh.triangles) {
         const std::array<std::uint32_t, 3> w{remap[t[0]], remap[t[1]], remap[t[2]]};
@@ -134,17 +155,21 @@ static std::string point_text(const Vec3& p) {
 std::optional<std::string> closed_mesh_defect(const TriangleMesh& mesh) {
     if (mesh.triangles.empty()) return "it has no triangles";
     // Each directed edge must appear once, and its reverse once: closed and consistently wound.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    // A sorted vector of 64-bit edge keys (from << 32 | to) rather than a map: 8 bytes an
+    // edge, and the same order, so the same edge is reported first.
+    std::vector<std::uint64_t> directed;
+    directed.reserve(3 * mesh.triangles.size());
     for (const auto& t : mesh.triangles)
-        for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
-    for (const auto& [edge, count] : directed) {
-        const Vec3& a = mesh.vertices[edge.first];
-        const Vec3& b = mesh.vertices[edge.second];
-        if (count > 1)
+        for (int e = 0; e < 3; ++e) directed.push_back(std::uint64_t{t[e]} << 32 | t[(e + 1) % 3]);
+    std::sort(directed.begin(), directed.end());
+    for (std::size_t k = 0; k < directed.size(); ++k) {
+        const auto from = static_cast<std::uint32_t>(directed[k] >> 32), to = static_cast<std::uint32_t>(directed[k]);
+        const Vec3& a = mesh.vertices[from];
+        const Vec3& b = mesh.vertices[to];
+        if (k + 1 < directed.size() && directed[k + 1] == directed[k])
             return "inconsistent winding: edge " + point_text(a) + " - " + point_text(b) +
                    " is used twice in the same direction";
-        const auto reverse = directed.find({edge.second, edge.first});
-        if (reverse == directed.end())
+        if (!std::binary_search(directed.begin(), directed.end(), std::uint64_t{to} << 32 | from))
             return "it is not closed: open edge " + point_text(a) + " - " + point_text(b);
     }
     if (mesh.signed_volume() <= 0.0) return "it is wound inward (its signed volume is not positive)";

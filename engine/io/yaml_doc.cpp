@@ -1,5 +1,6 @@
 #include "io/yaml_doc.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,32 @@
 #include "core/pose.hpp"
 
 namespace visaccess {
+
+namespace {
+
+constexpr std::size_t shown_length = 60;
+
+}  // namespace
+
+std::string shown(const std::string& value) {
+    std::size_t end = std::min(value.size(), shown_length);
+    // Never cut inside a UTF-8 sequence (continuation bytes are 10xxxxxx).
+    while (end < value.size() && end > 0 && (static_cast<unsigned char>(value[end]) & 0xC0) == 0x80) --end;
+    std::string out;
+    for (std::size_t i = 0; i < end; ++i) {
+        const auto c = static_cast<unsigned char>(value[i]);
+        if (c < 0x20 || c == 0x7F) {
+            static constexpr char hex[] = "0123456789ABCDEF";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 0xF];
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    if (end < value.size()) out += "... (" + std::to_string(value.size()) + " characters)";
+    return out;
+}
 
 static SourceLocation at(const std::string& file, const YAML::Mark& m) {
     // yaml-cpp marks are 0-based; a node without a mark (-1) is reported at line 1.

@@ -14,6 +14,17 @@
 
 namespace visaccess {
 
+// The largest magnitude (metres) of any coordinate, size or length an input may give. Scenes
+// are a robot's reach across; far beyond it the oracles' float geometry loses all precision
+// (a float's step at 1e4 is 1 mm) and huge values overflow it (Embree refuses rays
+// through 1e19, GL silently answers nonsense), so anything larger is refused on load.
+inline constexpr double max_coordinate = 1e4;
+
+// A value as error messages show it (inside the message's own quotes): control characters,
+// NUL included, escaped as \xHH, and cut after 60 characters with "..." so that a
+// megabyte-long bad value does not flood the terminal.
+std::string shown(const std::string& value);
+
 // A value and where it stands (the location of its key, or of itself in a sequence).
 struct Field {
     YAML::Node node;
