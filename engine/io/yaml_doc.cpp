@@ -13,7 +13,13 @@ namespace visaccess {
 
 namespace {
 
+constexpr std::size_t max_yaml_bytes = 64u << 20;  // far above any scene; yaml-cpp needs ~10x in memory
 constexpr std::size_t shown_length = 60;
+
+const char* const tag_float = "tag:yaml.org,2002:float";
+const char* const tag_int = "tag:yaml.org,2002:int";
+const char* const tag_bool = "tag:yaml.org,2002:bool";
+const char* const tag_str = "tag:yaml.org,2002:str";
 
 }  // namespace
 
@@ -52,14 +58,27 @@ Field load_yaml_file(const std::filesystem::path& path, const SourceLocation& na
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(named_at, "file '" + path.string() + "' does not exist or is not a regular file");
-    std::ifstream in(path);
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_yaml_bytes)
+        throw InputError(named_at, "file '" + path.string() + "' is " + std::to_string(size) + " bytes; the limit on a YAML input is " +
+                                       std::to_string(max_yaml_bytes) + " bytes (64 MiB)");
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(named_at, "cannot read '" + path.string() + "'");
-    std::ostringstream text;
-    text << in.rdbuf();
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
     const std::string file = path.string();
+    // yaml-cpp takes a NUL byte for the end of its input and reports whatever follows as a
+    // bad escape or worse: say what it is, where it is.
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+        const std::size_t line_start = text.rfind('\n', nul);
+        const auto line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+        const std::size_t column = nul - (line_start == std::string::npos ? 0 : line_start + 1);
+        throw InputError({file, line + 1, column + 1}, "a NUL byte: YAML text cannot contain one (is this a binary file?)");
+    }
     try {
         // One document per file: a second one (after ---) would otherwise be ignored silently.
-        const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
+        const std::vector<YAML::Node> documents = YAML::LoadAll(text);
         if (documents.size() > 1)
             throw InputError(at(file, documents[1].Mark()), "expected one YAML document, found " + std::to_string(documents.size()));
         const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
@@ -81,9 +100,9 @@ MapReader::MapReader(const Field& field, std::initializer_list<const char*> allo
         if (!known) {
             std::string list;
             for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            throw InputError(where, "unknown key '" + key + "' (expected one of: " + list + ")");
+            throw InputError(where, "unknown key '" + shown(key) + "' (expected one of: " + list + ")");
         }
-        if (find(key.c_str())) throw InputError(where, "duplicate key '" + key + "'");
+        if (find(key.c_str())) throw InputError(where, "duplicate key '" + shown(key) + "'");
         entries_.push_back({key, Field{it->second, where}});
     }
 }
@@ -125,7 +144,7 @@ std::vector<NamedField> read_named_fields(const Field& f) {
         const SourceLocation where = at(f.file(), it->first.Mark());
         if (!it->first.IsScalar()) throw InputError(where, "keys must be plain names");
         for (const auto& e : out)
-            if (e.key == it->first.Scalar()) throw InputError(where, "duplicate key '" + e.key + "'");
+            if (e.key == it->first.Scalar()) throw InputError(where, "duplicate key '" + shown(e.key) + "'");
         out.push_back({it->first.Scalar(), Field{it->second, where}});
     }
     return out;
@@ -136,10 +155,21 @@ static const std::string& scalar(const Field& f, const char* what) {
     return f.node.Scalar();
 }
 
+// A scalar of a typed value must be plain (tag "?") or carry its type's own tag: a quoted
+// value (tag "!") or a `!!str` one is a string however it reads, and a custom tag is
+// nothing this format knows.
+static void check_tag(const Field& f, const char* what, std::initializer_list<const char*> own) {
+    const std::string& tag = f.node.Tag();
+    if (tag == "?") return;
+    for (const char* t : own)
+        if (tag == t) return;
+    if (tag == "!" || tag == tag_str) f.fail(std::string("expected ") + what + ", got the string \"" + shown(f.node.Scalar()) + "\"");
+    f.fail(std::string("expected ") + what + ", got a value tagged '" + shown(tag) + "'");
+}
+
 double read_number(const Field& f) {
     const std::string& s = scalar(f, "a number");
-    // A quoted scalar is a string, not a number.
-    if (f.node.Tag() == "!") f.fail("expected a number, got the string \"" + s + "\"");
+    check_tag(f, "a number", {tag_float, tag_int});
     // YAML 1.2's own spellings of the non-finite values (strtod does not read them).
     for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf",
                                 "-.Inf", "-.INF"})
@@ -148,44 +178,66 @@ double read_number(const Field& f) {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(begin, &end);
-    if (end == begin || *end != '\0') f.fail("expected a number, got '" + s + "'");
+    // end != begin + size also catches an embedded NUL ("1\0junk").
+    if (end == begin || end != begin + s.size()) f.fail("expected a number, got '" + shown(s) + "'");
     // ERANGE also flags underflow (1e-400 reads as 0 or a subnormal): only overflow is refused.
-    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL)) f.fail("expected a finite number, got '" + s + "'");
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
+        f.fail("expected a finite number, got '" + shown(s) + "'");
+    return v;
+}
+
+static std::string coordinate_limit() {
+    return "at most " + std::to_string(static_cast<long long>(max_coordinate)) + " m (the limit on every coordinate and length)";
+}
+
+double read_coordinate(const Field& f) {
+    const double v = read_number(f);
+    if (std::abs(v) > max_coordinate)
+        f.fail("expected a coordinate of " + coordinate_limit() + " in magnitude, got " + shown(f.node.Scalar()));
     return v;
 }
 
 double read_positive(const Field& f) {
     const double v = read_number(f);
-    if (!(v > 0)) f.fail("expected a value above zero, got " + f.node.Scalar());
+    if (!(v > 0)) f.fail("expected a value above zero, got " + shown(f.node.Scalar()));
+    if (v > max_coordinate) f.fail("expected a length of " + coordinate_limit() + ", got " + shown(f.node.Scalar()));
     return v;
 }
 
 double read_non_negative(const Field& f) {
     const double v = read_number(f);
-    if (v < 0) f.fail("expected a value of zero or more, got " + f.node.Scalar());
+    if (v < 0) f.fail("expected a value of zero or more, got " + shown(f.node.Scalar()));
+    if (v > max_coordinate) f.fail("expected a length of " + coordinate_limit() + ", got " + shown(f.node.Scalar()));
     return v;
 }
 
 long long read_integer(const Field& f, long long min, long long max) {
     const std::string& s = scalar(f, "an integer");
+    check_tag(f, "an integer", {tag_int});
     char* end = nullptr;
     errno = 0;
     const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (f.node.Tag() == "!" || s.empty() || *end != '\0' || errno == ERANGE) f.fail("expected an integer, got '" + s + "'");
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) f.fail("expected an integer, got '" + shown(s) + "'");
     if (v < min || v > max)
-        f.fail("expected an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + s);
+        f.fail("expected an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + shown(s));
     return v;
 }
 
 bool read_bool(const Field& f) {
     const std::string& s = scalar(f, "true or false");
-    if (f.node.Tag() == "!") f.fail("expected true or false, got the string \"" + s + "\"");
-    if (s == "true") return true;
-    if (s == "false") return false;
-    f.fail("expected true or false, got '" + s + "'");
+    check_tag(f, "true or false", {tag_bool});
+    // The YAML 1.2 core schema's spellings; 1.1's yes/no/on/off are not booleans there.
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+    f.fail("expected true or false, got '" + shown(s) + "'");
 }
 
-std::string read_string(const Field& f) { return scalar(f, "a string"); }
+std::string read_string(const Field& f) {
+    const std::string& s = scalar(f, "a string");
+    // A NUL (from a "\0" escape) would cut the string short wherever it becomes a path.
+    if (s.find('\0') != std::string::npos) f.fail("a string must not contain a NUL character, got \"" + shown(s) + "\"");
+    return s;
+}
 
 std::vector<Field> read_sequence(const Field& f, std::size_t min_items) {
     if (!f.node.IsSequence()) f.fail("expected a list");
@@ -198,14 +250,24 @@ std::vector<Field> read_sequence(const Field& f, std::size_t min_items) {
     return items;
 }
 
-Vec3 read_vec3(const Field& f) {
+static std::vector<Field> three_numbers(const Field& f) {
     if (!f.node.IsSequence() || f.node.size() != 3) f.fail("expected a list of 3 numbers [x, y, z]");
-    const auto items = read_sequence(f, 3);
+    return read_sequence(f, 3);
+}
+
+Vec3 read_vec3(const Field& f) {
+    const auto items = three_numbers(f);
+    return {read_coordinate(items[0]), read_coordinate(items[1]), read_coordinate(items[2])};
+}
+
+// Any finite vector: only its direction is kept, so its scale needs no bound.
+static Vec3 read_any_vec3(const Field& f) {
+    const auto items = three_numbers(f);
     return {read_number(items[0]), read_number(items[1]), read_number(items[2])};
 }
 
 Vec3 read_direction(const Field& f) {
-    const Vec3 v = read_vec3(f);
+    const Vec3 v = read_any_vec3(f);
     // Scaled by the largest component first, so that neither 1e-200 nor 1e200 under- or overflows.
     const double scale = v.cwiseAbs().maxCoeff();
     if (scale == 0) f.fail("a direction must not have zero length");
@@ -219,7 +281,7 @@ std::string read_choice(const Field& f, std::initializer_list<const char*> choic
         if (s == c) return s;
         list += std::string(list.empty() ? "" : ", ") + c;
     }
-    f.fail("expected one of " + list + ", got '" + s + "'");
+    f.fail("expected one of " + list + ", got '" + shown(s) + "'");
 }
 
 Pose read_pose(const Field& f) {
@@ -239,7 +301,8 @@ Pose read_pose(const Field& f) {
             if (scale == 0) value.fail("a quaternion must not be zero");
             q = quaternion_from_xyzw(xyzw / scale);
         } else {
-            const Vec3 rpy = read_vec3(value);
+            // Angles in radians: any finite value is a rotation, so no length bound applies.
+            const Vec3 rpy = read_any_vec3(value);
             q = quaternion_from_rpy(rpy.x(), rpy.y(), rpy.z());
         }
     }
@@ -251,11 +314,11 @@ void check_format(const Field& document, const char* expected) {
     const auto first = root.begin();
     if (first == root.end()) document.fail(std::string("the file is empty; its first key must be 'format: ") + expected + "'");
     if (first->first.Scalar() != "format")
-        throw InputError(at(document.file(), first->first.Mark()),
-                         std::string("the first key must be 'format: ") + expected + "', not '" + first->first.Scalar() + "'");
+        throw InputError(at(document.file(), first->first.Mark()), std::string("the first key must be 'format: ") + expected +
+                                                                       "', not '" + shown(first->first.Scalar()) + "'");
     const Field value{first->second, at(document.file(), first->first.Mark())};
     const std::string got = read_string(value);
-    if (got != expected) value.fail("expected 'format: " + std::string(expected) + "', got '" + got + "'");
+    if (got != expected) value.fail("expected 'format: " + std::string(expected) + "', got '" + shown(got) + "'");
 }
 
 }  // namespace visaccess

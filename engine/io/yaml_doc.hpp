@@ -68,14 +68,17 @@ struct NamedField {
 };
 std::vector<NamedField> read_named_fields(const Field& f);
 
-double read_number(const Field& f);
-double read_positive(const Field& f);     // > 0
-double read_non_negative(const Field& f);  // >= 0
+// Scalars are untagged plain values (or carry the tag of their type, `!!float 1`); a quoted
+// or `!!str` value is a string, never a number or a bool.
+double read_number(const Field& f);       // any finite number (a priority, a ratio)
+double read_coordinate(const Field& f);   // |x| <= max_coordinate
+double read_positive(const Field& f);     // a length: > 0 and <= max_coordinate
+double read_non_negative(const Field& f);  // a length: >= 0 and <= max_coordinate
 long long read_integer(const Field& f, long long min, long long max);
-bool read_bool(const Field& f);
-std::string read_string(const Field& f);
-Vec3 read_vec3(const Field& f);
-Vec3 read_direction(const Field& f);  // non-zero; returned normalised
+bool read_bool(const Field& f);           // true | True | TRUE | false | False | FALSE (YAML 1.2 core)
+std::string read_string(const Field& f);  // no NUL characters
+Vec3 read_vec3(const Field& f);           // a point or a size: each coordinate as read_coordinate
+Vec3 read_direction(const Field& f);  // non-zero, any finite scale; returned normalised
 std::vector<Field> read_sequence(const Field& f, std::size_t min_items);
 // One of `choices`, else an error listing them.
 std::string read_choice(const Field& f, std::initializer_list<const char*> choices);

@@ -1273,4 +1273,188 @@ objects:
     CHECK_MATRIX_NEAR(w.objects[0].pose.linear() * Vec3::UnitX(), Vec3::UnitY(), 1e-12);
 }
 
+// ---------------------------------------------------------------------------------------
+// Huge numbers, tags, YAML 1.2 spellings, long values, NUL bytes (issue 11, defects 5 and 9)
+
+TEST_CASE(contact_point_beyond_the_coordinate_limit) {
+    // 1e19 made the ray caster abort (Embree's ray.valid()) and GL answer "accessible".
+    const fs::path o = write("huge_point/object.yaml", R"(format: visaccess/object-1
+id: box
+shape: {box: {size: [0.1, 0.1, 0.1]}}
+accessibility:
+  - name: "-x"
+    direction: [-1, 0, 0]
+    contact_curve: {points: [[1e19, 0, 0]], closing: [0, 0, 1]}    # <- line 7, column 31
+)");
+    const fs::path s = write("huge_point/scene.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: object.yaml}
+)");
+    expect_error(s, "huge_point/object.yaml", 7, 31,
+                 "expected a coordinate of at most 10000 m (the limit on every coordinate and length) in magnitude, got 1e19");
+}
+
+TEST_CASE(workspace_beyond_the_coordinate_limit) {
+    const fs::path s = write("huge_workspace.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-1e19, -0.3, -0.3], max: [0.3, 0.3, 0.3]}    # <- line 2, column 19
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "huge_workspace.yaml", 2, 19, "at most 10000 m");
+}
+
+TEST_CASE(resolution_beyond_the_length_limit) {
+    const fs::path s = write("huge_resolution.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  resolution: 1e308    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "huge_resolution.yaml", 4, 3, "expected a length of at most 10000 m (the limit on every coordinate and length), got 1e308");
+}
+
+TEST_CASE(gripper_opening_beyond_the_length_limit) {
+    const fs::path s = write("huge_opening.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper:
+  id: wide
+  parallel_jaw:
+    opening: 1e308    # <- line 6
+    finger: {length: 0.04, width: 0.01, thickness: 0.01}
+    palm: {size: [0.06, 0.02, 0.02]}
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "huge_opening.yaml", 6, 5, "expected a length of at most 10000 m");
+}
+
+TEST_CASE(the_coordinate_limit_itself_is_accepted) {
+    // Exactly 1e4 m loads (an obstacle far outside the workspace takes no part); one
+    // millimetre more does not. Directions and angles are not lengths: any finite scale.
+    const std::string head = R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml, pose: {orientation: {rpy: [0, 0, 1e6]}}}
+obstacles:
+)";
+    const World w = load_scene(write("limit_ok.yaml", head + "  - {box: {size: [0.1, 0.1, 0.1]}, pose: {position: [10000, -1e4, 0]}}\n"));
+    CHECK_EQ(w.obstacles.size(), 1u);
+    expect_error(write("limit_past.yaml", head + "  - {box: {size: [0.1, 0.1, 0.1]}, pose: {position: [10000.001, 0, 0]}}    # <- line 8\n"),
+                 "limit_past.yaml", 8, 54, "got 10000.001");
+}
+
+TEST_CASE(str_tag_is_a_string_not_a_number) {
+    const fs::path s = write("str_tag.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  contact_tolerance: !!str 0.001    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "str_tag.yaml", 4, 3, "expected a number, got the string \"0.001\"");
+}
+
+TEST_CASE(unknown_tag_is_refused_and_own_type_tags_are_read) {
+    const fs::path s = write("custom_tag.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  resolution: !metres 0.001    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "custom_tag.yaml", 4, 3, "expected a number, got a value tagged '!metres'");
+    const World w = load_scene(write("own_tags.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis: {resolution: !!float 0.001, contact_tolerance: !!int 0, mode: far, quality: !!bool false}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)"));
+    CHECK_EQ(w.settings.resolution, 0.001);
+    CHECK_EQ(w.settings.contact_tolerance, 0.0);
+    expect_error(write("bool_tag_on_a_number.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis: {resolution: !!bool 0.001}    # <- line 3
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)"),
+                 "bool_tag_on_a_number.yaml", 3, 12, "tagged 'tag:yaml.org,2002:bool'");
+}
+
+TEST_CASE(yaml_1_2_capitalised_booleans_are_booleans) {
+    const std::string head = R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)";
+    for (const auto& [text, value] : {std::pair{"True", true}, {"TRUE", true}, {"False", false}, {"FALSE", false}}) {
+        const World w = load_scene(write(std::string("bool_") + text + ".yaml", head + "expect: {accessible: " + text + "}\n"));
+        REQUIRE(w.expect.has_value());
+        CHECK(w.expect->accessible == std::optional<bool>(value));
+    }
+    // YAML 1.1's yes/no/on/off are strings in 1.2's core schema, and so is tRUE.
+    expect_error(write("bool_tRUE.yaml", head + "expect: {accessible: tRUE}    # <- line 7\n"), "bool_tRUE.yaml", 7, 10,
+                 "expected true or false, got 'tRUE'");
+}
+
+TEST_CASE(a_long_bad_value_is_cut_in_the_message) {
+    const std::string value(100000, '7');
+    const fs::path s = write("long_value.yaml", "format: visaccess/scene-1\n"
+                                                "workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}\n"
+                                                "analysis:\n"
+                                                "  mode: x" + value + "    # <- line 4\n"
+                                                "gripper: $DATA/grippers/small.yaml\n"
+                                                "target: box\n"
+                                                "objects:\n"
+                                                "  - {id: box, model: $DATA/objects/box.yaml}\n");
+    expect_error(s, "long_value.yaml", 4, 3, "got 'x" + value.substr(0, 59) + "... (100001 characters)'");
+    try {
+        load_scene(s);
+    } catch (const InputError& e) {
+        CHECK(e.message().size() < 200);
+    }
+    // A long unknown key too (an explicit key: YAML caps implicit ones at 1024 characters).
+    expect_error(write("long_key.yaml", "format: visaccess/scene-1\n? " + value + "    # <- line 2, column 3\n: 1\n"),
+                 "long_key.yaml", 2, 3, "unknown key '" + value.substr(0, 60) + "... (100000 characters)'");
+}
+
+TEST_CASE(a_nul_byte_is_reported_as_such_where_it_stands) {
+    const fs::path s = write("nul.yaml", std::string("format: visaccess/scene-1\n"
+                                                     "workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}\n"
+                                                     "gripper: $DATA/grip\0pers/small.yaml    # <- line 3, column 20\n",
+                                                     static_cast<std::size_t>(129)) +
+                                             "target: box\n");
+    expect_error(s, "nul.yaml", 3, any_column, "a NUL byte: YAML text cannot contain one");
+    // A "\0" escape is legal YAML, but a NUL in a name or a path would cut it short.
+    expect_error(write("nul_escape.yaml", R"(format: visaccess/scene-1
+name: "paper\0cereal"    # <- line 2
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)"),
+                 "nul_escape.yaml", 2, 1, "a string must not contain a NUL character, got \"paper\\x00cereal\"");
+}
+
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
