@@ -7,3 +7,11 @@ set_target_properties(visaccess-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 file(GLOB bench_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
 add_test(NAME bench.runs_and_oracles_agree COMMAND visaccess-bench --repeat 1 ${bench_scenes})
 set_tests_properties(bench.runs_and_oracles_agree PROPERTIES LABELS bench)
+
+# The world model from range data (clouds, octree, planes, cells in and out of the sweeps).
+add_executable(visaccess-bench-world world_bench.cpp)
+target_link_libraries(visaccess-bench-world PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(visaccess-bench-world PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(visaccess-bench-world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
+set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)

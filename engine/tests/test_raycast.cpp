@@ -35,7 +35,7 @@ Clip workspace_clip() {
 }
 
 Environment environment(std::vector<const TriangleMesh*> meshes, Clip clip = workspace_clip()) {
-    return {std::move(meshes), clip};
+    return {std::move(meshes), nullptr, clip};
 }
 
 Pose at(const Vec3& t) {

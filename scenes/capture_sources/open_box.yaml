@@ -14,18 +14,20 @@ objects:
     model: ../objects/five_way_block.yaml
     pose: {position: [0, 0, 0.06]}
 obstacles:
-  - id: floor           # top face at z = 0
-    box: {size: [0.32, 0.32, 0.02]}
-    pose: {position: [0, 0, -0.01]}
-  - id: ceiling         # z in [0.20, 0.22]
-    box: {size: [0.32, 0.32, 0.02]}
-    pose: {position: [0, 0, 0.21]}
+  # The walls end at different depths toward the opening, as a refrigerator's do: their
+  # front edges are not one plane (which RANSAC would take for a wall across the opening).
+  - id: floor           # top face at z = 0, x in [-0.16, 0.20]
+    box: {size: [0.36, 0.32, 0.02]}
+    pose: {position: [0.02, 0, -0.01]}
+  - id: ceiling         # z in [0.20, 0.22], x in [-0.16, 0.14]
+    box: {size: [0.30, 0.32, 0.02]}
+    pose: {position: [-0.01, 0, 0.21]}
   - id: back_wall       # inner face at x = -0.14
     box: {size: [0.02, 0.32, 0.24]}
     pose: {position: [-0.15, 0, 0.10]}
-  - id: left_wall       # inner face at y = 0.14
-    box: {size: [0.32, 0.02, 0.24]}
-    pose: {position: [0, 0.15, 0.10]}
-  - id: right_wall      # inner face at y = -0.14
-    box: {size: [0.32, 0.02, 0.24]}
-    pose: {position: [0, -0.15, 0.10]}
+  - id: left_wall       # inner face at y = 0.14, x in [-0.16, 0.17]
+    box: {size: [0.33, 0.02, 0.24]}
+    pose: {position: [0.005, 0.15, 0.10]}
+  - id: right_wall      # inner face at y = -0.14, x in [-0.16, 0.17]
+    box: {size: [0.33, 0.02, 0.24]}
+    pose: {position: [0.005, -0.15, 0.10]}

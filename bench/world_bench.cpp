@@ -1,0 +1,237 @@
+// visaccess-bench-world: the world model from range data (paper III) measured, as ratios in
+// one run on one machine: point-cloud loading, octree construction (the paper: 60 ms),
+// plane extraction (the paper: 19 ms), the GL analysis against the number of emitted cells,
+// what cells outside every sweep cost, and GL against the ray caster on a point-cloud scene.
+// Every cloud is generated here from a fixed seed. Timings are reported, never asserted.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "core/error.hpp"
+#include "core/stopwatch.hpp"
+#include "io/point_cloud.hpp"
+#include "io/scene_loader.hpp"
+#include "oracle/cell_selection.hpp"
+#include "oracle/gl/gl_oracle.hpp"
+#include "oracle/raycast/raycast_oracle.hpp"
+#include "world/capture.hpp"
+#include "world/octree.hpp"
+
+using namespace visaccess;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* help = R"(usage: visaccess-bench-world [--repeat N] [--quick] [--scene PAPER_SCENE]
+
+Measures the world model from range data with generated clouds (fixed seeds):
+  load      a 3M-point binary PLY read
+  octree    300k points into the multi-resolution octree, at 4 mm and at 1 mm (paper: 60 ms)
+  planes    RANSAC plane extraction on 300k points, 2 planes (paper: 19 ms)
+  cells     GL analysis of the paper fixture against emitted cells (1k to 1M)
+  outside   the same analysis with 3x the points placed where no sweep passes (goal: <= 1.3x)
+  raycast   GL against the ray caster on the paper fixture with about 100k points (goal: GL >= 10x faster)
+Medians of N runs (default 5) after a warm-up, interleaved where two things are compared.
+--quick runs fewer sizes and repeats. The paper scene defaults to scenes/paper_cereal_box.yaml.
+)";
+
+// splitmix64: the same clouds on every machine and library.
+struct Random {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+template <class F>
+double median_ms(int repeat, F&& f) {
+    f();  // warm-up
+    std::vector<double> t;
+    for (int i = 0; i < repeat; ++i) {
+        const Stopwatch s;
+        f();
+        t.push_back(s.elapsed_ms());
+    }
+    return median(t);
+}
+
+// Points on the surfaces of random boxes in a box region: what a range sensor sees of clutter.
+std::vector<Vec3> clutter_points(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed) {
+    Random rng{seed};
+    std::vector<Vec3> pts;
+    pts.reserve(n);
+    while (pts.size() < n) {
+        const Vec3 size(rng.uniform(0.01, 0.06), rng.uniform(0.01, 0.06), rng.uniform(0.01, 0.08));
+        const Vec3 c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(lo.z(), hi.z()));
+        for (int k = 0; k < 400 && pts.size() < n; ++k) {
+            Vec3 p(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
+            p[static_cast<int>(rng.next() % 3)] = rng.next() % 2 ? 0.5 : -0.5;  // onto a face
+            pts.push_back((c + p.cwiseProduct(size)).cwiseMax(lo).cwiseMin(hi));
+        }
+    }
+    return pts;
+}
+
+OctreeSettings levels(double resolution) {
+    OctreeSettings s;
+    s.resolution = resolution;
+    s.levels = {{0.10, resolution}, {0.25, 2 * resolution}, {std::nullopt, 4 * resolution}};
+    return s;
+}
+
+// The paper scene with point-cloud obstacles in place of nothing: its sweeps stay the same.
+World with_points(const World& base, const std::vector<Vec3>& points, const OctreeSettings& settings) {
+    World w = base;
+    w.octree = settings;
+    w.cells = build_octree_cells(points, settings, w.target_object().centre, w.workspace);
+    return w;
+}
+
+// Share of the emitted cells that no view of the analysis draws.
+double share_outside(const World& w) {
+    if (!w.cells || w.cells->empty()) return 0.0;
+    const CellSelector selector(*w.cells);
+    std::vector<bool> drawn(w.cells->cells.size(), false);
+    for (const AccessInstance& a : w.target_object().access) {
+        const CellSelection s = selector.select(access_view(w, a), world_clip(w));
+        for (const auto* list : {&s.inside_clip, &s.straddling})
+            for (const std::uint32_t i : *list) drawn[i] = true;
+    }
+    return 1.0 - double(std::count(drawn.begin(), drawn.end(), true)) / double(drawn.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+    int repeat = 5;
+    bool quick = false;
+    std::string scene = (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string();
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
+        if (a == "--quick") quick = true;
+        else if (a == "--repeat" && i + 1 < argc) {
+            char* end = nullptr;
+            const long r = std::strtol(argv[++i], &end, 10);
+            if (*end || r < 1 || r > 1000) throw UsageError("--repeat must be a whole number from 1 to 1000");
+            repeat = static_cast<int>(r);
+        } else if (a == "--scene" && i + 1 < argc) scene = argv[++i];
+        else throw UsageError("unknown or incomplete option '" + a + "' (try --help)");
+    }
+    if (quick) repeat = std::min(repeat, 3);
+    const World paper = load_scene(scene);
+    auto gl = make_gl_oracle(default_gl_backend());
+    auto rc = make_raycast_oracle();
+    std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; all times in ms\n\n",
+                gl_renderer(*gl).c_str(), repeat);
+
+    {  // load
+        const std::size_t n = quick ? 1'000'000 : 3'000'000;
+        const fs::path file = fs::temp_directory_path() / "visaccess-bench-world-cloud.ply";
+        write_ply_points(file, clutter_points(n, {-0.3, -0.3, 0}, {0.3, 0.3, 0.5}, 1));
+        const double ms = median_ms(repeat, [&] { read_point_cloud(file, {scene, 0, 0}); });
+        std::printf("load     %zu-point binary PLY (%.1f MB): %.1f ms\n", n, double(fs::file_size(file)) / 1e6, ms);
+        fs::remove(file);
+    }
+    {  // octree
+        const auto pts = clutter_points(300'000, {-0.3, -0.3, 0}, {0.3, 0.3, 0.5}, 2);
+        for (const double res : {0.004, 0.001}) {
+            std::size_t cells = 0;
+            const double ms = median_ms(repeat, [&] {
+                cells = build_octree_cells(pts, levels(res), {0, 0, 0.15}, paper.workspace).cells.size();
+            });
+            std::printf("octree   300k points at %.0f mm (levels x1 within 0.10 m, x2 within 0.25 m, x4 beyond): "
+                        "%.1f ms, %zu cells   (paper: 60 ms)\n", res * 1e3, ms, cells);
+        }
+    }
+    {  // planes
+        Random rng{3};
+        std::vector<Vec3> pts;
+        for (int i = 0; i < 180'000; ++i) pts.emplace_back(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.001, 0.001));
+        for (int i = 0; i < 60'000; ++i) pts.emplace_back(rng.uniform(-0.3, 0.3), 0.3 + rng.uniform(-0.001, 0.001), rng.uniform(0, 0.5));
+        const auto clutter = clutter_points(60'000, {-0.2, -0.2, 0.01}, {0.2, 0.2, 0.3}, 4);
+        pts.insert(pts.end(), clutter.begin(), clutter.end());
+        PlaneExtractionSettings s;
+        s.max = 2;
+        s.distance = 0.004;
+        s.min_points = 5000;
+        std::size_t found = 0;
+        const double ms = median_ms(repeat, [&] {
+            std::vector<Vec3> copy = pts;
+            found = extract_planes(copy, s).size();
+        });
+        std::printf("planes   RANSAC on 300k points (table, wall, clutter; 2 planes): %.1f ms, %zu planes   (paper: 19 ms)\n\n",
+                    ms, found);
+    }
+    {  // cells
+        std::printf("cells    GL analysis of %s with clutter in its sweeps (one 4 mm level)\n", paper.name.c_str());
+        std::printf("         %10s %10s %12s %12s\n", "points", "cells", "analysis", "not drawn");
+        OctreeSettings fine;
+        fine.resolution = 0.004;
+        fine.levels = {{std::nullopt, 0.004}};
+        std::vector<std::size_t> sizes = {1'000, 10'000, 100'000, 1'000'000};
+        if (quick) sizes = {1'000, 10'000, 100'000};
+        for (const std::size_t n : sizes) {
+            // Clutter all over the workspace above the table: part of it in the sweeps.
+            const World w = with_points(paper, clutter_points(n, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 5), fine);
+            const double ms = median_ms(repeat, [&] { analyse(w, *gl); });
+            std::printf("         %10zu %10zu %10.2f ms %11.0f %%\n", n, w.cells->cells.size(), ms, 100 * share_outside(w));
+        }
+    }
+    {  // outside
+        std::printf("\noutside  the same analysis with 3x the points placed where no sweep passes (y in [0.15, 0.28])\n");
+        const auto inside = clutter_points(30'000, {-0.13, -0.08, 0.0}, {0.13, 0.08, 0.50}, 6);
+        const auto outside = clutter_points(90'000, {-0.28, 0.15, 0.0}, {0.28, 0.28, 0.50}, 7);
+        std::vector<Vec3> both = inside;
+        both.insert(both.end(), outside.begin(), outside.end());
+        const World a = with_points(paper, inside, levels(0.004)), b = with_points(paper, both, levels(0.004));
+        for (Oracle* o : {gl.get(), rc.get()}) {
+            std::vector<double> ta, tb;
+            analyse(a, *o), analyse(b, *o);
+            for (int i = 0; i < repeat; ++i) {  // interleaved
+                const Stopwatch s1;
+                analyse(a, *o);
+                ta.push_back(s1.elapsed_ms());
+                const Stopwatch s2;
+                analyse(b, *o);
+                tb.push_back(s2.elapsed_ms());
+            }
+            std::printf("         %-8s %zu cells: %.2f ms; with %zu cells (%.0f %% not drawn): %.2f ms; ratio %.2f (goal <= 1.3)\n",
+                        o->name().c_str(), a.cells->cells.size(), median(ta), b.cells->cells.size(), 100 * share_outside(b),
+                        median(tb), median(tb) / median(ta));
+        }
+    }
+    {  // raycast
+        const World w = with_points(paper, clutter_points(100'000, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 8), levels(0.004));
+        std::vector<double> tg, tr;
+        analyse(w, *gl), analyse(w, *rc);
+        for (int i = 0; i < repeat; ++i) {
+            const Stopwatch s1;
+            analyse(w, *gl);
+            tg.push_back(s1.elapsed_ms());
+            const Stopwatch s2;
+            analyse(w, *rc);
+            tr.push_back(s2.elapsed_ms());
+        }
+        std::printf("\nraycast  %s with 100k points (%zu cells): GL %.2f ms, ray caster %.2f ms: GL %.1fx faster (goal >= 10x)\n",
+                    paper.name.c_str(), w.cells->cells.size(), median(tg), median(tr), median(tr) / median(tg));
+    }
+    return 0;
+} catch (...) {
+    return report_current_error("visaccess-bench-world");
+}
