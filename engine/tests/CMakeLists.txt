@@ -16,6 +16,7 @@ visaccess_unit_test(test_point_cloud)
 visaccess_unit_test(test_octree)
 visaccess_unit_test(test_capture)
 visaccess_unit_test(test_range_sensor visaccess_raycast)
+visaccess_unit_test(test_world_loading)
 
 # Every oracle on one table of hand-counted cases; each GL backend in its own process.
 add_executable(test_oracles test_oracles.cpp)
