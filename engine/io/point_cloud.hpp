@@ -22,7 +22,9 @@ struct PointCloud {
 // unreadable file or unknown extension is an InputError at `named_at` (the key that named
 // it); an error inside the file is an InputError at that file's line (column 1 or the
 // offending token's), or, in a binary body, "byte offset N" in the message with line 0.
-// Non-finite coordinates are errors. Points of other properties (normals, colours) are ignored.
+// Non-finite coordinates are errors, except in an organised PCD (HEIGHT > 1), where such a
+// point is a pixel without a return and is skipped, as PCL's removeNaNFromPointCloud does.
+// Points of other properties (normals, colours) are ignored.
 PointCloud read_point_cloud(const std::filesystem::path& file, const SourceLocation& named_at);
 
 // Extra per-vertex properties for write_ply_points: each empty, or one entry per point.
