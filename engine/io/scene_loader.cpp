@@ -192,7 +192,10 @@ OctreeSettings read_octree(const Field& f) {
     const MapReader o(f, {"resolution", "levels"});
     OctreeSettings settings;
     settings.resolution = read_positive(o.required("resolution"));
-    const auto levels = read_sequence(o.required("levels"), 1);
+    const Field levels_field = o.required("levels");
+    const auto levels = read_sequence(levels_field, 1);
+    // Cells are resolution * 2^k with k <= 16 and `within` grows: more levels cannot differ.
+    if (levels.size() > 17) levels_field.fail("at most 17 octree levels (cells resolution * 2^0 to 2^16)");
     for (std::size_t i = 0; i < levels.size(); ++i) {
         const MapReader level(levels[i], {"within", "cell"});
         if (level.has("within") == (i + 1 == levels.size()))
