@@ -27,11 +27,22 @@ struct ExtractedPlane {
     std::vector<Vec3> polygon;       // convex hull of the inliers projected on the plane, counter-clockwise about normal
 };
 
-// Extracts planes from `points` (world frame) and removes their inliers from it.
+// Extracts planes from `points` (world frame) and removes their inliers from it, keeping
+// the order of the rest. Per plane: RANSAC hypotheses through 3 distinct points drawn by
+// splitmix64 (seeded from `seed` and the plane's index), each scored by its inliers among
+// at most 8192 points drawn likewise (every point of a smaller cloud); the first of equal
+// scores wins. `iterations` 0 is adaptive: after each better hypothesis, the least N with
+// (1 - w^3)^N <= 0.001 (99.9 % that one hypothesis was all inliers; w its sampled inlier
+// share), clamped to [50, 1000]. The best is refined by least squares (PCA of its inliers
+// over all points); the refined plane's inliers, counted exactly over all points, are the
+// plane's. Its polygon is their convex hull on the plane (snapped to extent / 2^30 for exact
+// orientation tests; vertices within 0.1 um of their neighbours' line dropped).
 std::vector<ExtractedPlane> extract_planes(std::vector<Vec3>& points, const PlaneExtractionSettings& settings);
 
 // Removes every point inside any of the closed meshes (world frame) or within `margin` of
-// its surface; returns how many were removed.
+// its surface (exact point-triangle distance); returns how many were removed. Inside is the
+// parity of a ray's crossings, along fixed directions off every axis and coordinate plane,
+// the first ray that passes clear of edges and vertices deciding. The rest keep their order.
 std::size_t remove_object_points(std::vector<Vec3>& points, const std::vector<const TriangleMesh*>& objects_world,
                                  double margin);
 
