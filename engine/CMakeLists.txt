@@ -3,6 +3,7 @@ add_library(visaccess_engine STATIC
   core/error.cpp
   core/mesh.cpp
   core/pose.cpp
+  core/safe_write.cpp
   io/yaml_doc.cpp
   io/mesh_file.cpp
   io/point_cloud.cpp

@@ -18,6 +18,7 @@
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
+#include "core/safe_write.hpp"
 #include "core/stopwatch.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
@@ -192,17 +193,9 @@ OracleHandle make_oracle(const Options& o) {
     return {std::move(gl), renderer};
 }
 
-// Writes next to the target, then renames: a reader never sees half a file.
-void write_atomically(const fs::path& path, const std::string& text) {
-    if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    const fs::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out) throw std::runtime_error("cannot write '" + tmp.string() + "'");
-    }
-    fs::rename(tmp, path);
-}
+// A unique temporary beside the target, synced, then renamed (core/safe_write.hpp): a
+// reader never sees half a file, and no temporary is left behind.
+void write_atomically(const fs::path& path, const std::string& text) { write_file_atomically(path, text); }
 
 double load(const Options& o, World& world) {
     const Stopwatch t;
@@ -222,17 +215,14 @@ AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOption
 
 std::string sample_suffix(const QueryId& id) { return id.sample ? "_s" + std::to_string(*id.sample) : ""; }
 
-Json read_json(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw UsageError("cannot read '" + path + "'");
-    try {
-        return Json::parse(in);
-    } catch (const Json::exception& e) {
-        throw UsageError("'" + path + "' is not JSON: " + std::string(e.what()));
-    }
-}
+// Depth-limited (compare/result_diff.hpp): a file nested 100000 deep is bad input, not a
+// stack overflow.
+Json read_json(const std::string& path) { return read_result_file(path); }
 
 int cmd_analyze(const Options& o) {
+    // Refused before the analysis runs, not after it.
+    if (o.json_out && *o.json_out != "-" && fs::is_directory(*o.json_out))
+        throw UsageError("--json " + *o.json_out + ": it is a folder; name a file to write the result to");
     World world;
     AnalysisOptions options;
     std::size_t pictures = 0;
@@ -275,10 +265,13 @@ int cmd_check(const Options& o) {
         header.settings = world.settings;
         const Json own = result_to_json(header);
         for (const char* key : {"format", "scene", "target", "settings"})
-            if (!result.contains(key) || result[key] != own[key])
+            if (!result.contains(key) || !same_json(result[key], own[key]))
                 throw UsageError("'" + *o.result_in + "' is not a result of " + o.scene + " with these settings (its '" +
                                  key + "' is " + (result.contains(key) ? result[key].dump() : "missing") + ", expected " +
                                  own[key].dump() + ")");
+        // A file that looks like this scene's result but lacks what the checks read.
+        if (const auto defect = result_document_defect(result))
+            throw UsageError("'" + *o.result_in + "' is not a complete visaccess/result-1 result: " + *defect);
     } else {
         result = result_to_json(run_analysis(o, world));
     }
@@ -303,7 +296,8 @@ int cmd_compare(const Options& o) {
     OracleHandle gl = make_oracle(gl_options);
     auto raycast = make_raycast_oracle(o.threads);
     PairedOracle paired(*gl.oracle, *raycast, oracle_agreement);
-    const fs::path dir = o.images ? fs::path(*o.images) : fs::path("visaccess-compare") / world.name;
+    // The scene's name is the user's text: made a safe file name, it cannot climb out.
+    const fs::path dir = o.images ? fs::path(*o.images) : fs::path("visaccess-compare") / safe_file_name(world.name);
     std::printf("%-5s %-10s %-8s %6s %10s %10s %8s %9s  %s\n", "query", "direction", "body", "sample", "gl", "raycast",
                 "diff", "allowed", "verdict");
     std::size_t queries = 0, disagreements = 0;

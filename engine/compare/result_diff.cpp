@@ -1,9 +1,26 @@
 #include "compare/result_diff.hpp"
 
+#include <fstream>
+#include <stdexcept>
+#include <utility>
+
+#include "core/error.hpp"
+
 namespace visaccess {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+// A value as a difference line shows it: a golden holding a megabyte string must not print
+// a megabyte line.
+std::string shown_json(const Json& v) {
+    // Replacing bad UTF-8 instead of throwing: a line about a difference must always print.
+    std::string text = v.dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (text.size() > 200) text = text.substr(0, 200) + "... (" + std::to_string(text.size()) + " characters)";
+    return text;
+}
+
+struct TooDeep {};
 
 class Differ {
 public:
@@ -11,7 +28,7 @@ public:
     std::vector<std::string> lines;
 
     void exact(const std::string& where, const Json& e, const Json& a) {
-        if (e != a) lines.push_back(where + ": expected " + e.dump() + ", got " + a.dump());
+        if (!same_json(e, a)) lines.push_back(where + ": expected " + shown_json(e) + ", got " + shown_json(a));
     }
     void count(const std::string& where, const Json& e, const Json& a) {
         const auto is_count = [](const Json& v) { return v.is_number_integer() && v.get<long long>() >= 0; };
@@ -33,9 +50,73 @@ private:
 
 }  // namespace
 
+Json read_result_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError("cannot read '" + path + "'");
+    // nlohmann's parser keeps its own stack (no recursion); the callback stops it at the
+    // first value nested too deep, before such a tree exists.
+    const Json::parser_callback_t depth_guard = [](int depth, Json::parse_event_t event, Json&) {
+        if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
+            static_cast<std::size_t>(depth) >= max_result_depth)
+            throw TooDeep{};
+        return true;
+    };
+    try {
+        return Json::parse(in, depth_guard);
+    } catch (const TooDeep&) {
+        throw UsageError("'" + path + "' nests deeper than " + std::to_string(max_result_depth) +
+                         " levels; a visaccess/result-1 document is 5 deep");
+    } catch (const Json::exception& e) {
+        throw UsageError("'" + path + "' is not JSON: " + std::string(e.what()));
+    }
+}
+
+bool same_json(const Json& a, const Json& b) {
+    if (a == b) return true;  // the common case, and cheap
+    if (!a.is_structured() || !b.is_structured()) return false;
+    // nlohmann::json keeps objects in a std::map: equal whatever the order of the keys.
+    const auto unordered = [](const Json& j) {
+        return nlohmann::json::parse(j.dump(-1, ' ', false, Json::error_handler_t::replace));
+    };
+    return unordered(a) == unordered(b);
+}
+
+std::size_t json_depth(const Json& j) {
+    std::size_t deepest = 0;
+    std::vector<std::pair<const Json*, std::size_t>> todo{{&j, 0}};
+    while (!todo.empty()) {
+        const auto [v, depth] = todo.back();
+        todo.pop_back();
+        if (!v->is_structured()) continue;
+        deepest = std::max(deepest, depth + 1);
+        for (const auto& child : *v) todo.push_back({&child, depth + 1});
+    }
+    return deepest;
+}
+
+std::optional<std::string> result_document_defect(const Json& j) {
+    if (!j.is_object()) return "it is not a JSON object";
+    if (!j.contains("result")) return "it has no 'result'";
+    const Json& r = j.at("result");
+    if (!r.is_object()) return "its 'result' is not an object";
+    if (!r.contains("accessible") || !r.at("accessible").is_boolean()) return "its 'result' has no boolean 'accessible'";
+    if (!j.contains("directions") || !j.at("directions").is_array()) return "it has no 'directions' list";
+    std::size_t i = 0;
+    for (const Json& d : j.at("directions")) {
+        if (!d.is_object() || !d.contains("name") || !d.at("name").is_string())
+            return "its directions[" + std::to_string(i) + "] is not an object with a string 'name'";
+        ++i;
+    }
+    return std::nullopt;
+}
+
 std::vector<std::string> diff_results(const Json& expected, const Json& actual, const CountTolerance& tolerance) {
+    // Bounded depth keeps the recursive comparisons and dumps below within a small stack.
+    for (const Json* doc : {&expected, &actual})
+        if (json_depth(*doc) > max_result_depth)
+            throw std::invalid_argument("diff_results: a document nests deeper than " + std::to_string(max_result_depth) + " levels");
     Differ d(tolerance);
-    for (const char* key : {"format", "scene", "target", "settings", "result"})
+    for (const char* key : {"format", "scene", "target", "settings", "result", "capture", "octree"})
         d.exact(key, Differ::at(expected, key), Differ::at(actual, key));
     const Json ed = Differ::at(expected, "directions"), ad = Differ::at(actual, "directions");
     if (!ed.is_array() || !ad.is_array() || ed.size() != ad.size()) {
@@ -45,7 +126,7 @@ std::vector<std::string> diff_results(const Json& expected, const Json& actual, 
     for (std::size_t i = 0; i < ed.size(); ++i) {
         const Json& e = ed[i];
         const Json& a = ad[i];
-        const std::string name = "directions[" + Differ::at(e, "name").dump() + "]";
+        const std::string name = "directions[" + shown_json(Differ::at(e, "name")) + "]";
         for (const char* key : {"name", "priority", "direction", "evaluated", "grid", "accessible"})
             d.exact(name + "." + key, Differ::at(e, key), Differ::at(a, key));
         const Json eo = Differ::at(e, "object"), ao = Differ::at(a, "object");

@@ -85,3 +85,59 @@ configure_file(${data}/obstacle_mesh.yaml.in ${scenes}/sparse_stl.yaml @ONLY)
 reliability_test(mesh.sparse_stl_beyond_the_default_limit RC 2
   STDERR "sparse_stl.yaml:11:5: error: mesh file '[^']*sparse_300MiB.stl' is 314572800 bytes \\(300 MiB\\); the limit is 268435456 bytes \\(256 MiB\\)"
   COMMAND sh -c "mkdir -p '${out}' && truncate -s 300M '${MESH}' && exec '$<TARGET_FILE:visaccess>' analyze '${scenes}/sparse_stl.yaml' --oracle raycast")
+
+# --- Safe writes (defects 7, 8): core/safe_write ---------------------------------------------
+add_executable(test_safe_write test_safe_write.cpp)
+target_link_libraries(test_safe_write PRIVATE visaccess_engine visaccess_warnings Threads::Threads)
+target_include_directories(test_safe_write PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_test(NAME reliability.test_safe_write COMMAND test_safe_write)
+set_tests_properties(reliability.test_safe_write PROPERTIES LABELS reliability TIMEOUT 60)
+
+# --- Huge numbers (defect 5): refused on load, the limit in the message ----------------------
+reliability_test(huge_contact_point RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/huge_contact_point.yaml --oracle raycast
+  STDERR "huge_contact_point_object.yaml:8:31: error: expected a coordinate of at most 10000 m \\(the limit on every coordinate and length\\) in magnitude, got 1e19")
+reliability_test(huge_gripper_opening RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/huge_gripper_opening.yaml --oracle raycast
+  STDERR "huge_gripper_opening.yaml:8:5: error: expected a length of at most 10000 m \\(the limit on every coordinate and length\\), got 1e308")
+
+# --- Result JSON (defect 6): depth-limited reading, incomplete results are bad input ---------
+set(paper ${PROJECT_SOURCE_DIR}/scenes/paper_cereal_box.yaml)
+string(REPEAT "[" 100000 open)
+string(REPEAT "]" 100000 close)
+file(WRITE ${out}/nested_100000.json "${open}${close}\n")
+reliability_test(diff_of_json_nested_100000_deep RC 2
+  COMMAND $<TARGET_FILE:visaccess> diff ${out}/nested_100000.json ${out}/nested_100000.json
+  STDERR "visaccess: error: '[^']*nested_100000.json' nests deeper than 64 levels")
+reliability_test(check_result_nested_100000_deep RC 2
+  COMMAND $<TARGET_FILE:visaccess> check ${paper} --result ${out}/nested_100000.json
+  STDERR "visaccess: error: '[^']*nested_100000.json' nests deeper than 64 levels")
+add_test(NAME reliability.check_result_without_result
+  COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DSCENE=${paper} -DOUT=${out}/without_result.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_result_without_result.cmake)
+set_tests_properties(reliability.check_result_without_result PROPERTIES LABELS reliability TIMEOUT 120)
+
+# --- compare's folder (defect 7): the scene's name made a safe file name ---------------------
+# Run from a folder two levels down: the old code wrote ${out}/escaped/q00_-z_object_diff.png.
+file(MAKE_DIRECTORY ${out}/compare/cwd/here)
+reliability_test(compare_name_cannot_climb_out RC 1
+  COMMAND $<TARGET_FILE:visaccess> compare ${data}/compare_name_escapes.yaml
+  CLEAN ${out}/compare/cwd/here/visaccess-compare
+  GLOB ${out}/compare/cwd/here/visaccess-compare/_.._.._escaped/q00_-z_object_diff.png GLOB_COUNT 1
+  STDOUT "COUNTS DIFFER -> visaccess-compare/_.._.._escaped/q00_-z_object_diff.png")
+set_tests_properties(reliability.compare_name_cannot_climb_out PROPERTIES WORKING_DIRECTORY ${out}/compare/cwd/here)
+reliability_test(compare_name_wrote_nothing_outside RC 0
+  COMMAND ${CMAKE_COMMAND} -E true
+  GLOB ${out}/compare/escaped GLOB_COUNT 0)
+set_tests_properties(reliability.compare_name_wrote_nothing_outside PROPERTIES DEPENDS reliability.compare_name_cannot_climb_out)
+
+# --- --json (defect 8): unique temporary, never through a symlink, a folder is bad input -----
+file(MAKE_DIRECTORY ${out}/json/a_folder)
+reliability_test(json_to_a_folder RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --oracle raycast --json ${out}/json/a_folder
+  STDERR "visaccess: error: --json [^ ]*a_folder: it is a folder; name a file to write the result to"
+  GLOB ${out}/json/*.tmp GLOB_COUNT 0)
+add_test(NAME reliability.json_through_a_planted_symlink
+  COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DSCENE=${paper} -DDIR=${out}/json/planted
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/json_through_a_planted_symlink.cmake)
+set_tests_properties(reliability.json_through_a_planted_symlink PROPERTIES LABELS reliability TIMEOUT 120)
