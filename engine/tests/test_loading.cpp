@@ -933,7 +933,7 @@ expect:
 // ---------------------------------------------------------------------------------------
 // Not yet supported
 
-TEST_CASE(points_obstacle_not_yet_supported) {
+TEST_CASE(points_obstacle_missing_cloud_at_its_key) {
     const fs::path s = write("points.yaml", R"(format: visaccess/scene-1
 workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
 gripper: $DATA/grippers/small.yaml
@@ -947,7 +947,7 @@ octree:
   levels:
     - {cell: 0.004}
 )");
-    expect_error(s, "points.yaml", 8, 5, "not yet supported");
+    expect_error(s, "points.yaml", 8, 5, "cannot read point cloud");
 }
 
 TEST_CASE(quality_true_not_yet_supported) {
