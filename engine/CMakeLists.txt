@@ -39,3 +39,9 @@ target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_
 set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(tests)
+
+# libFuzzer targets (clang only; scripts/fuzz builds them in build/fuzz).
+option(VISACCESS_FUZZ "Build the libFuzzer targets in engine/fuzz (needs clang)" OFF)
+if(VISACCESS_FUZZ)
+  add_subdirectory(fuzz)
+endif()

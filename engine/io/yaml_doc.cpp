@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include "core/pose.hpp"
 
 namespace visaccess {
@@ -43,6 +46,21 @@ std::string shown(const std::string& value) {
     return out;
 }
 
+// Records where each document starts; the rest of the parser's events are not needed.
+class DocumentStarts : public YAML::EventHandler {
+public:
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+};
+
 static SourceLocation at(const std::string& file, const YAML::Mark& m) {
     // yaml-cpp marks are 0-based; a node without a mark (-1) is reported at line 1.
     return {file, static_cast<std::size_t>(std::max(m.line, 0)) + 1, static_cast<std::size_t>(std::max(m.column, 0)) + 1};
@@ -77,11 +95,24 @@ Field load_yaml_file(const std::filesystem::path& path, const SourceLocation& na
         throw InputError({file, line + 1, column + 1}, "a NUL byte: YAML text cannot contain one (is this a binary file?)");
     }
     try {
+        const YAML::Node root = YAML::Load(text);  // the first document only
         // One document per file: a second one (after ---) would otherwise be ignored silently.
-        const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-        if (documents.size() > 1)
-            throw InputError(at(file, documents[1].Mark()), "expected one YAML document, found " + std::to_string(documents.size()));
-        const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+        // Counted through the parser's events, two at most: yaml-cpp 0.7 leaves a ',' that
+        // stands where a document should start unread, so LoadAll (and any loop over the
+        // documents) would go on forever, yielding an empty document at the same place: three
+        // document starts are enough to tell a second document from that.
+        std::istringstream stream(text);
+        YAML::Parser parser(stream);
+        DocumentStarts starts;
+        for (int k = 0; k < 3 && parser.HandleNextDocument(starts); ++k) {}
+        const auto& m = starts.marks;
+        // Two documents starting at the same place: the parser is stuck on that token.
+        for (std::size_t k = 1; k < m.size(); ++k)
+            if (m[k].pos == m[k - 1].pos) {
+                const auto pos = static_cast<std::size_t>(std::max(m[k].pos, 0));
+                throw InputError(at(file, m[k]), "YAML: unexpected '" + shown(text.substr(pos, 1)) + "' where a document should start");
+            }
+        if (m.size() > 1) throw InputError(at(file, m[1]), "expected one YAML document, found a second one here");
         if (!root.IsMap()) throw InputError({file, 1, 1}, "expected a mapping at the top of the file");
         return Field{root, {file, 1, 1}};
     } catch (const YAML::Exception& e) {

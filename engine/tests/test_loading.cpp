@@ -1457,4 +1457,21 @@ objects:
                  "nul_escape.yaml", 2, 1, "a string must not contain a NUL character, got \"paper\\x00cereal\"");
 }
 
+TEST_CASE(a_comma_where_a_document_starts_is_an_error_not_a_hang) {
+    // Found by fuzz_gripper: yaml-cpp 0.7 never ends LoadAll on a file that is just ",".
+    const std::string head = R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: comma_gripper.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)";
+    write("comma_gripper.yaml", ",");
+    expect_error(write("comma.yaml", head), "comma_gripper.yaml", 1, 1, "YAML: unexpected ',' where a document should start");
+    write("comma_gripper.yaml", "--- ,");
+    expect_error(write("comma.yaml", head), "comma_gripper.yaml", 1, 5, "YAML: unexpected ','");
+    write("comma_gripper.yaml", "format: visaccess/gripper-1\n---\nformat: visaccess/gripper-1\n");
+    expect_error(write("comma.yaml", head), "comma_gripper.yaml", 2, 1, "expected one YAML document, found a second one here");
+}
+
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -141,3 +141,25 @@ add_test(NAME reliability.json_through_a_planted_symlink
   COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DSCENE=${paper} -DDIR=${out}/json/planted
           -P ${CMAKE_CURRENT_SOURCE_DIR}/json_through_a_planted_symlink.cmake)
 set_tests_properties(reliability.json_through_a_planted_symlink PROPERTIES LABELS reliability TIMEOUT 120)
+
+# --- Fuzz findings (engine/fuzz, scripts/fuzz): every finding, and the seeds, replayed --------
+# The libFuzzer targets' own sources, run without libFuzzer by replay_main.cpp: a finding
+# aborts again, as it did under the fuzzer (and, under the sanitize preset, leaks and
+# undefined behaviour are caught too). data/fuzz/README.md lists what each input did.
+set(fuzz_sources ${PROJECT_SOURCE_DIR}/engine/fuzz)
+set(fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes ${test_data}/scenes)
+set(fuzz_seeds_object ${PROJECT_SOURCE_DIR}/scenes/objects ${test_data}/objects)
+set(fuzz_seeds_gripper ${PROJECT_SOURCE_DIR}/scenes/grippers ${test_data}/grippers)
+set(fuzz_seeds_mesh ${PROJECT_SOURCE_DIR}/scenes/meshes ${data})
+set(fuzz_seeds_point_cloud ${fuzz_sources}/seeds/point_cloud)
+foreach(target scene object gripper mesh point_cloud)
+  add_executable(fuzz_replay_${target} ${fuzz_sources}/fuzz_${target}.cpp ${fuzz_sources}/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE visaccess_engine visaccess_warnings yaml-cpp)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(inputs ${fuzz_seeds_${target}})
+  if(EXISTS ${data}/fuzz/${target})
+    list(APPEND inputs ${data}/fuzz/${target})
+  endif()
+  add_test(NAME reliability.fuzz_replay.${target} COMMAND fuzz_replay_${target} ${inputs})
+  set_tests_properties(reliability.fuzz_replay.${target} PROPERTIES LABELS reliability TIMEOUT 120)
+endforeach()
