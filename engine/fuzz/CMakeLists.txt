@@ -1,13 +1,20 @@
 # libFuzzer targets (issue 11), built only with -DVISACCESS_FUZZ=ON and clang (scripts/fuzz
-# configures build/fuzz so). The engine library is instrumented for coverage and built with
-# ASan and UBSan in that build folder; every executable there links the sanitizer runtimes.
-# The same sources are replayed under ctest in every build (engine/tests/reliability).
+# configures build/fuzz/address and build/fuzz/undefined so). The engine library is
+# instrumented for coverage and built with the sanitizers of VISACCESS_FUZZ_SANITIZERS in
+# that build folder; every executable there links their runtimes. The same sources are
+# replayed under ctest in every build (engine/tests/reliability).
+#
+# Two variants, because assimp's OBJ reader fills a fresh 16 MiB buffer on every file, which
+# under ASan (large blocks always newly mapped) costs ~80 ms a run: "address,undefined" finds
+# memory errors, "undefined" alone runs ~10x faster to grow the shared corpus, and the ASan
+# variant then replays all of that corpus.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VISACCESS_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
 endif()
-set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(VISACCESS_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build: address,undefined or undefined")
+set(sanitizers -fsanitize=${VISACCESS_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_compile_options(visaccess_engine PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
-target_link_options(visaccess_engine INTERFACE -fsanitize=address,undefined)
+target_link_options(visaccess_engine INTERFACE -fsanitize=${VISACCESS_FUZZ_SANITIZERS})
 
 foreach(target scene object gripper mesh point_cloud)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
