@@ -13,7 +13,7 @@
 #include "analysis/analysis.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
-#include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -31,12 +31,7 @@ median of each timer per oracle and the ray-cast / GL ratio. The two oracles' an
 are compared on every run (oracle-agreement tolerance); any difference exits 1.
 )";
 
-double median(std::vector<double> v) {
-    if (v.empty()) throw std::logic_error("median of no samples");
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double median(std::vector<double> v) { return summarize(std::move(v)).median; }
 
 struct Samples {
     std::vector<double> load, analysis, environment, queries;

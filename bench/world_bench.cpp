@@ -14,7 +14,7 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 #include "io/point_cloud.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/cell_selection.hpp"
@@ -53,22 +53,10 @@ struct Random {
     double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
 };
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+double median(std::vector<double> v) { return summarize(std::move(v)).median; }
 
 template <class F>
-double median_ms(int repeat, F&& f) {
-    f();  // warm-up
-    std::vector<double> t;
-    for (int i = 0; i < repeat; ++i) {
-        const Stopwatch s;
-        f();
-        t.push_back(s.elapsed_ms());
-    }
-    return median(t);
-}
+double median_ms(int repeat, F&& f) { return measure({1, repeat}, f).summary().median; }
 
 // Points on the surfaces of random boxes in a box region: what a range sensor sees of clutter.
 std::vector<Vec3> clutter_points(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed) {

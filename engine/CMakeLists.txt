@@ -4,6 +4,7 @@ add_library(visaccess_engine STATIC
   core/mesh.cpp
   core/pose.cpp
   core/safe_write.cpp
+  core/timers.cpp
   io/yaml_doc.cpp
   io/mesh_file.cpp
   io/point_cloud.cpp

@@ -3,10 +3,14 @@
 #include <algorithm>
 
 #include "analysis/contact_order.hpp"
-#include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 
 namespace visaccess {
 namespace {
+
+// Registered where they happen (core/timers.hpp); the result's timing_ms is booked from the same scopes.
+Stage analysis_stage("analysis"), environment_stage("analysis.environment"), query_stage("analysis.queries");
+Counter passes_counter("analysis.environment_passes"), queries_counter("analysis.queries");
 
 // Runs oracle calls and keeps the split between environment passes and queries.
 class TimedOracle {
@@ -15,22 +19,24 @@ public:
         : oracle_(oracle), timing_(timing), options_(options) {}
 
     void prepare(const View& view, const Environment& env, double tolerance) {
-        const Stopwatch t;
+        Stage::Scope t(environment_stage);
         oracle_.prepare(view, env, tolerance);
-        timing_.environment_ms += t.elapsed_ms();
+        timing_.environment_ms += t.stop();
         ++timing_.environment_passes;
+        passes_counter.add();
     }
     void add(const TriangleMesh& mesh) {
-        const Stopwatch t;
+        Stage::Scope t(environment_stage);
         oracle_.add_to_environment(mesh);
-        timing_.environment_ms += t.elapsed_ms();
+        timing_.environment_ms += t.stop();
     }
     std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
         QueryPicture picture;
-        const Stopwatch t;
+        Stage::Scope t(query_stage);
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
-        timing_.query_ms += t.elapsed_ms();
+        timing_.query_ms += t.stop();
         ++timing_.queries;
+        queries_counter.add();
         if (options_.observer) options_.observer(id, view, n, options_.pictures ? &picture : nullptr);
         return n;
     }
@@ -73,7 +79,7 @@ View access_view(const World& world, const AccessInstance& access) {
 }
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
-    const Stopwatch analysis;
+    Stage::Scope analysis(analysis_stage);
     const Object& target = world.target_object();
     const AnalysisSettings& s = world.settings;
     AnalysisResult result;
@@ -141,7 +147,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.analysis_ms = direction.elapsed_ms();
         result.directions.push_back(std::move(d));
     }
-    result.timing.analysis_ms = analysis.elapsed_ms();
+    result.timing.analysis_ms = analysis.stop();
     return result;
 }
 

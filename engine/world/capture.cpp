@@ -7,6 +7,8 @@
 #include <iterator>
 #include <utility>
 
+#include "core/timers.hpp"
+
 namespace visaccess {
 
 namespace {
@@ -394,7 +396,11 @@ private:
 
 }  // namespace
 
+// Registered where it happens (core/timers.hpp).
+static Stage planes_stage("world.planes");
+
 std::vector<ExtractedPlane> extract_planes(std::vector<Vec3>& points, const PlaneExtractionSettings& settings) {
+    const Stage::Scope timed(planes_stage);
     std::vector<ExtractedPlane> planes;
     const std::size_t needed = std::max<std::size_t>(settings.min_points, 3);
     for (int index = 0; index < settings.max; ++index) {

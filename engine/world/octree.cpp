@@ -7,6 +7,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "core/timers.hpp"
+
 namespace visaccess {
 
 namespace {
@@ -171,8 +173,13 @@ std::optional<std::string> octree_range_defect(const std::vector<Vec3>& points_w
     return std::nullopt;
 }
 
+// Registered where they happen (core/timers.hpp).
+static Stage octree_stage("world.octree");
+static Counter cells_emitted("octree.cells_emitted");
+
 CellSet build_octree_cells(const std::vector<Vec3>& points_world, const OctreeSettings& settings,
                            const Vec3& target_centre, const AlignedBox& workspace) {
+    const Stage::Scope timed(octree_stage);
     CellSet out;
     out.points = points_world.size();
     octomap::OcTree tree(settings.resolution);
@@ -209,6 +216,7 @@ CellSet build_octree_cells(const std::vector<Vec3>& points_world, const OctreeSe
         out.bounds.extend(c.centre + Vec3::Constant(0.5 * c.edge));
     }
     out.fingerprint = cells_fingerprint(out.cells);
+    cells_emitted.add(out.cells.size());
     return out;
 }
 

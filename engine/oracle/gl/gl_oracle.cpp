@@ -12,10 +12,15 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/timers.hpp"
 #include "oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
+
+// Triangles sent to the rasterizer by environment passes and queries (pictures not counted).
+Counter triangles_drawn("gl.triangles_drawn");
+
 
 // The environment: world positions in, fragments outside the workspace or the locality
 // sphere discarded (per fragment, so a body straddling the boundary is cut exactly).
@@ -281,6 +286,7 @@ public:
         glBindVertexArray(gpu.vao);
         glBeginQuery(GL_SAMPLES_PASSED, query_);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
         glEndQuery(GL_SAMPLES_PASSED);
         GLuint64 samples = 0;
         glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
@@ -389,6 +395,7 @@ private:
         glDrawBuffer(GL_NONE);
         glBindVertexArray(gpu.vao);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
         check_gl("environment pass");
     }
 
@@ -435,6 +442,7 @@ private:
                 glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
                                       reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4 * sizeof(float)));
                 glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr, count);
+                triangles_drawn.add(12 * static_cast<std::uint64_t>(count));
             }
             first += count;
         }

@@ -18,10 +18,15 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/timers.hpp"
 #include "oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
+
+// Rays cast by queries: one per body pixel, and one per environment pixel the first time it is needed.
+Counter rays_cast("raycast.rays_cast");
+
 
 constexpr float kNoHit = std::numeric_limits<float>::infinity();
 constexpr float kNotCast = std::numeric_limits<float>::quiet_NaN();
@@ -296,7 +301,7 @@ public:
         const Vec3 direction = pose.linear().transpose() * view.forward();
         const auto range = static_cast<float>(view.depth_range());
         const std::uint64_t total = for_rows(rect, [&](int y, std::vector<Hit>& hits) {
-            std::uint64_t row_total = 0;
+            std::uint64_t row_total = 0, rays = static_cast<std::uint64_t>(rect.width());
             for (int x = rect.x0; x < rect.x1; ++x) {
                 const Vec3 origin = view.pixel_ray_origin(x, y);
                 hits.clear();
@@ -306,7 +311,7 @@ public:
                 rtcIntersect1(b.scene.get(), &ray.embree, &rh);
                 to_layers(hits, layer_merge_);
                 if (hits.empty() && !picture) continue;
-                const float env = environment_depth(x, y, origin);
+                const float env = environment_depth(x, y, origin, rays);
                 std::uint32_t occluded = 0;
                 for (const Hit& h : hits)
                     if (double(h.t) > double(env) + tolerance_) ++occluded;
@@ -318,6 +323,7 @@ public:
                     picture->occluded[i] = occluded;
                 }
             }
+            rays_cast.add(rays);
             return row_total;
         });
         errors_.check(device_.get(), "a query");
@@ -434,13 +440,14 @@ private:
 
     // The nearest environment hit inside the clip, cast once per pixel and prepare().
     // Each pixel belongs to one row, each row to one worker: no two threads share a slot.
-    float environment_depth(int x, int y, const Vec3& origin) {
+    float environment_depth(int x, int y, const Vec3& origin, std::uint64_t& rays) {
         float& slot = tiles_[static_cast<std::size_t>(y / kTile) * tiles_x_ + x / kTile][(y % kTile) * kTile + x % kTile];
         if (std::isnan(slot)) {
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
             RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
             rtcIntersect1(env_scene_.get(), &context, &rh);
+            ++rays;
             slot = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
         }
         return slot;
