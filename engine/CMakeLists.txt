@@ -22,6 +22,8 @@ add_library(visaccess_engine STATIC
   report/result_json.cpp
   report/summary.cpp
   report/png.cpp
+  report/bitmap_font.cpp
+  report/drawing.cpp
   report/query_picture.cpp
   compare/paired_oracle.cpp
   compare/result_diff.cpp

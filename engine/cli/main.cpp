@@ -233,9 +233,9 @@ int cmd_analyze(const Options& o) {
         for (const auto& entry : fs::directory_iterator(*o.images))
             if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), ours)) fs::remove(entry.path());
         options.pictures = true;
-        options.observer = [&](const QueryId& id, const View&, std::uint64_t, const QueryPicture* picture) {
+        options.observer = [&](const QueryId& id, const View& view, std::uint64_t, const QueryPicture* picture) {
             write_png(fs::path(*o.images) / query_picture_name(pictures++, id.direction, id.body, sample_suffix(id)),
-                      render_query_picture(*picture));
+                      render_query_picture(*picture, {world.name, id.direction, id.body, id.sample, view.resolution()}));
         };
     }
     const AnalysisResult r = run_analysis(o, world, options);

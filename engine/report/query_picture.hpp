@@ -1,18 +1,44 @@
 #pragma once
-// Pictures of queries, like the paper's Figs. 4 and 5: three panels over the query's
-// footprint, seen along the access direction (image up = the view's up):
-//   1. the environment's depth (near bright, far dark; no environment: dark blue),
+// Pictures of queries a person can read, like the paper's Figs. 4 and 5. A query picture
+// has a caption strip (scene, direction, body, sample, occluded count, verdict), three
+// titled panels over the query's footprint seen along the access direction (image up =
+// the view's up):
+//   1. the environment's depth (near bright, far dark; no environment: dark blue), with
+//      the tested body's outline in yellow,
 //   2. the tested body's back faces, by depth,
-//   3. both, with the back-face samples behind the environment in red.
-#include <filesystem>
+//   3. both, with the back-face samples behind the environment in red (free ones green),
+// and a scale bar in cm. Small footprints are scaled up (nearest neighbour) to a minimum
+// size. An overview shows every direction of one analysis side by side.
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "oracle/oracle.hpp"
 #include "report/png.hpp"
 
 namespace visaccess {
 
-RgbImage render_query_picture(const QueryPicture& picture);
+// What a query picture says in words.
+struct PictureLabels {
+    std::string scene, direction, body;  // body: "object" or "gripper"
+    std::optional<std::size_t> sample;   // the gripper's contact sample
+    double resolution = 0;               // metres per grid pixel, for the scale bar
+};
+
+RgbImage render_query_picture(const QueryPicture& picture, const PictureLabels& labels);
+
+// One direction of an overview: the target's query picture and what the analysis said.
+struct OverviewPanel {
+    std::string direction;
+    QueryPicture picture;  // of the object query
+    double resolution = 0;
+    std::uint64_t occluded = 0;
+    std::string verdict;  // "accessible", "blocked: 84000 occluded", ...
+};
+
+// Every direction's environment seen along it, the target outlined, its verdict beneath.
+RgbImage render_overview(const std::string& scene, const std::vector<OverviewPanel>& panels);
 
 // Where two oracles differ over the same footprint, per pixel over environment grey:
 // occluded for `a` only (magenta), for `b` only (cyan), for both with equal counts (red),
