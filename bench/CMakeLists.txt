@@ -15,3 +15,15 @@ target_compile_definitions(visaccess-bench-world PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-bench-world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
+
+# visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
+# world_bench shares the generated scenes.
+add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
+target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
+target_link_libraries(visaccess-bench-world PRIVATE visaccess_bench_common)
+if(TARGET visaccess_exact)
+  add_executable(visaccess-report report_main.cpp fcl_peer.cpp)
+  target_link_libraries(visaccess-report PRIVATE visaccess_bench_common visaccess_exact visaccess_gl visaccess_raycast visaccess_warnings)
+  target_compile_definitions(visaccess-report PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

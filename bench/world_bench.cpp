@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "bench_scenes.hpp"
 #include "core/error.hpp"
 #include "core/timers.hpp"
 #include "io/point_cloud.hpp"
@@ -24,6 +25,7 @@
 #include "world/octree.hpp"
 
 using namespace visaccess;
+using namespace visaccess::bench;
 namespace fs = std::filesystem;
 
 namespace {
@@ -41,54 +43,10 @@ Medians of N runs (default 5) after a warm-up, interleaved where two things are 
 --quick runs fewer sizes and repeats. The paper scene defaults to scenes/paper_cereal_box.yaml.
 )";
 
-// splitmix64: the same clouds on every machine and library.
-struct Random {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
-};
-
 double median(std::vector<double> v) { return summarize(std::move(v)).median; }
 
 template <class F>
 double median_ms(int repeat, F&& f) { return measure({1, repeat}, f).summary().median; }
-
-// Points on the surfaces of random boxes in a box region: what a range sensor sees of clutter.
-std::vector<Vec3> clutter_points(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed) {
-    Random rng{seed};
-    std::vector<Vec3> pts;
-    pts.reserve(n);
-    while (pts.size() < n) {
-        const Vec3 size(rng.uniform(0.01, 0.06), rng.uniform(0.01, 0.06), rng.uniform(0.01, 0.08));
-        const Vec3 c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(lo.z(), hi.z()));
-        for (int k = 0; k < 400 && pts.size() < n; ++k) {
-            Vec3 p(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
-            p[static_cast<int>(rng.next() % 3)] = rng.next() % 2 ? 0.5 : -0.5;  // onto a face
-            pts.push_back((c + p.cwiseProduct(size)).cwiseMax(lo).cwiseMin(hi));
-        }
-    }
-    return pts;
-}
-
-OctreeSettings levels(double resolution) {
-    OctreeSettings s;
-    s.resolution = resolution;
-    s.levels = {{0.10, resolution}, {0.25, 2 * resolution}, {std::nullopt, 4 * resolution}};
-    return s;
-}
-
-// The paper scene with point-cloud obstacles in place of nothing: its sweeps stay the same.
-World with_points(const World& base, const std::vector<Vec3>& points, const OctreeSettings& settings) {
-    World w = base;
-    w.octree = settings;
-    w.cells = build_octree_cells(points, settings, w.target_object().centre, w.workspace);
-    return w;
-}
 
 // Share of the emitted cells that no view of the analysis draws.
 double share_outside(const World& w) {
@@ -141,7 +99,7 @@ int main(int argc, char** argv) try {
         for (const double res : {0.004, 0.001}) {
             std::size_t cells = 0;
             const double ms = median_ms(repeat, [&] {
-                cells = build_octree_cells(pts, levels(res), {0, 0, 0.15}, paper.workspace).cells.size();
+                cells = build_octree_cells(pts, octree_levels(res), {0, 0, 0.15}, paper.workspace).cells.size();
             });
             std::printf("octree   300k points at %.0f mm (levels x1 within 0.10 m, x2 within 0.25 m, x4 beyond): "
                         "%.1f ms, %zu cells   (paper: 60 ms)\n", res * 1e3, ms, cells);
@@ -187,7 +145,7 @@ int main(int argc, char** argv) try {
         const auto outside = clutter_points(90'000, {-0.28, 0.15, 0.0}, {0.28, 0.28, 0.50}, 7);
         std::vector<Vec3> both = inside;
         both.insert(both.end(), outside.begin(), outside.end());
-        const World a = with_points(paper, inside, levels(0.004)), b = with_points(paper, both, levels(0.004));
+        const World a = with_points(paper, inside, octree_levels(0.004)), b = with_points(paper, both, octree_levels(0.004));
         for (Oracle* o : {gl.get(), rc.get()}) {
             std::vector<double> ta, tb;
             analyse(a, *o), analyse(b, *o);
@@ -205,7 +163,7 @@ int main(int argc, char** argv) try {
         }
     }
     {  // raycast
-        const World w = with_points(paper, clutter_points(100'000, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 8), levels(0.004));
+        const World w = with_points(paper, clutter_points(100'000, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 8), octree_levels(0.004));
         std::vector<double> tg, tr;
         analyse(w, *gl), analyse(w, *rc);
         for (int i = 0; i < repeat; ++i) {

@@ -1,0 +1,575 @@
+// visaccess-report: the paper's Table I reproduced and extended, in one run on one
+// machine: GL on OSMesa and on EGL, the Embree ray caster and the FCL peer side by side,
+// the method's floor, scaling sweeps with plots, and overview pictures. Writes
+// table1.md, table1.csv, table1.json, plots/*.svg and overviews/*.png. Timings are
+// reported, never asserted.
+//
+// One GL context per process: the EGL column and each LP_NUM_THREADS point of the sweep
+// are measured by this program run again as a child (--part), which writes JSON.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "bench_scenes.hpp"
+#include "core/error.hpp"
+#include "core/safe_write.hpp"
+#include "core/timers.hpp"
+#include "fcl_peer.hpp"
+#include "floor.hpp"
+#include "io/scene_loader.hpp"
+#include "machine_info.hpp"
+#include "oracle/gl/gl_oracle.hpp"
+#include "oracle/raycast/raycast_oracle.hpp"
+#include "report/query_picture.hpp"
+#include "report_writers.hpp"
+#include "svg_plot.hpp"
+
+using namespace visaccess;
+using namespace visaccess::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* help = R"(usage: visaccess-report [--quick] [--repeat N] [--out DIR] [--scenes DIR]
+
+Measures the paper's Table I on this machine and writes, into DIR (default out/report):
+  table1.md, table1.csv, table1.json   the table: rows as the paper's, columns GL on OSMesa and
+                                       on EGL, the ray caster, the FCL peer (continuous, discrete)
+  plots/*.svg                          time against resolution, scene size, octree cells, LP_NUM_THREADS
+  overviews/*.png                      every direction of an analysis, as the paper's Figs. 4 and 5
+Each column is run once to warm up, then N times (default 15; --quick: 5, and fewer sweep
+points), interleaved. A progress line per step goes to stderr. SCENES defaults to the
+source tree's scenes/.
+)";
+
+struct Args {
+    bool quick = false;
+    int repeat = 15;
+    fs::path out = "out/report";
+    fs::path scenes = fs::path(VISACCESS_SOURCE_DIR) / "scenes";
+    std::string part;  // internal: "egl" or "threads"
+    fs::path part_json;
+    unsigned threads = 0;
+};
+
+// One progress line per step on stderr.
+struct Progress {
+    int step = 0, total = 0;
+    std::string part;  // " egl" in a child
+    void operator()(const std::string& what) {
+        ++step;
+        std::fprintf(stderr, "[visaccess-report%s %2d/%d] %s\n", part.c_str(), step, total, what.c_str());
+    }
+};
+
+// An oracle the report times, and how to make one.
+struct Contender {
+    std::string key, title;
+    std::function<std::unique_ptr<Oracle>()> make;
+};
+
+Contender gl_contender(GlBackend b) {
+    return {b == GlBackend::osmesa ? "gl_osmesa" : "gl_egl", b == GlBackend::osmesa ? "GL, OSMesa" : "GL, EGL",
+            [b] { return make_gl_oracle(b); }};
+}
+Contender raycast_contender(unsigned threads = 0) {
+    return {"raycast", "ray caster", [threads] { return make_raycast_oracle(threads); }};
+}
+Contender fcl_contender(SweepMethod m) {
+    const bool c = m == SweepMethod::continuous;
+    return {c ? "fcl_continuous" : "fcl_discrete", c ? "FCL, continuous" : "FCL, discrete",
+            [m] { return std::make_unique<FclPeerOracle>(m); }};
+}
+
+// The worlds every part measures, at the paper's setting.
+struct Worlds {
+    fs::path paper_path, cloud_path;
+    World paper, paper_quality, clutter, cloud;
+};
+
+Worlds load_worlds(const Args& a) {
+    Worlds w;
+    w.paper_path = a.scenes / "paper_cereal_box.yaml";
+    w.cloud_path = a.scenes / "captured_shelf.yaml";
+    w.paper = load_scene(w.paper_path);
+    // The loader refuses quality: true until the quality analysis exists; set in code here.
+    w.paper_quality = w.paper;
+    w.paper_quality.settings.quality = true;
+    w.clutter = with_boxes(w.paper, 1000, Placement::in_sweeps, 11);
+    w.clutter.name = "paper_cereal_box + 1000 boxes";
+    w.cloud = load_scene(w.cloud_path);
+    w.cloud.settings.resolution = w.paper.settings.resolution;  // the paper's 0.05 cm
+    return w;
+}
+
+// Rows measured on oracles, each contender's cells: {row: {contender: cell}}.
+Json measure_oracle_rows(const std::vector<Contender>& contenders, const Worlds& w, const RepeatPlan& plan, Progress& progress) {
+    Json rows = Json::object();
+    for (const Contender& c : contenders) {
+        progress("context creation and cold analysis: " + c.title);
+        // Creation alone, then a fresh oracle's first analysis (shaders, JIT, buffers, BVHs).
+        std::vector<double> create, cold;
+        double first_create = 0;
+        for (int i = 0; i < plan.warmup + plan.repeat; ++i) {
+            const Stopwatch t;
+            auto o = c.make();
+            const double ms = t.elapsed_ms();
+            const Stopwatch t2;
+            analyse(w.paper, *o);
+            if (i == 0) first_create = ms;
+            if (i >= plan.warmup) create.push_back(ms), cold.push_back(t2.elapsed_ms());
+        }
+        rows["context"][c.key] = timing_cell(summarize(create), {});
+        rows["context"][c.key]["first_in_process_ms"] = first_create;
+        rows["cold"][c.key] = timing_cell(summarize(cold), {});
+    }
+    std::vector<std::unique_ptr<Oracle>> oracles;
+    for (const Contender& c : contenders) oracles.push_back(c.make());
+    const auto interleaved = [&](const std::string& row, const std::string& what, const std::function<void(Oracle&)>& work) {
+        progress(what);
+        std::vector<std::function<void()>> runs;
+        for (auto& o : oracles) runs.push_back([&work, &o] { work(*o); });
+        const auto m = measure_interleaved(plan, runs);
+        for (std::size_t k = 0; k < contenders.size(); ++k) rows[row][contenders[k].key] = timing_cell(m[k].summary(), m[k].last_run);
+    };
+    interleaved("analysis", "accessibility test (paper fixture)", [&](Oracle& o) { analyse(w.paper, o); });
+    interleaved("quality", "accessibility test with quality: true", [&](Oracle& o) { analyse(w.paper_quality, o); });
+    interleaved("floor", "the floor (paper fixture)", [&](Oracle& o) { run_floor(w.paper, o); });
+    interleaved("clutter", "1000 boxes: analysis", [&](Oracle& o) { analyse(w.clutter, o); });
+    interleaved("clutter_floor", "1000 boxes: floor", [&](Oracle& o) { run_floor(w.clutter, o); });
+    interleaved("cloud", "point-cloud scene: analysis", [&](Oracle& o) { analyse(w.cloud, o); });
+    interleaved("cloud_floor", "point-cloud scene: floor", [&](Oracle& o) { run_floor(w.cloud, o); });
+    return rows;
+}
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// This program again, as a child with its own GL context; its JSON back.
+Json run_part(const Args& a, const std::string& part, const std::string& env, unsigned threads = 0) {
+    const fs::path json = fs::temp_directory_path() / ("visaccess-report-" + part + "-" + std::to_string(::getpid()) + "-" +
+                                                        std::to_string(threads) + ".json");
+    std::string cmd = env + " " + quoted(fs::read_symlink("/proc/self/exe").string()) + " --part " + part + " --part-json " +
+                      quoted(json.string()) + " --scenes " + quoted(a.scenes.string()) + " --repeat " +
+                      std::to_string(a.repeat) + (a.quick ? " --quick" : "");
+    if (threads) cmd += " --threads " + std::to_string(threads);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) throw OracleFailure("the " + part + " part (" + env + ") failed, exit status " + std::to_string(rc));
+    std::ifstream in(json);
+    Json j = Json::parse(in);
+    fs::remove(json);
+    return j;
+}
+
+double median_of(const Json& rows, const std::string& row, const std::string& col) {
+    return rows[row][col]["median"].get<double>();
+}
+
+// The analysis time of each contender on each world: one plot series per contender.
+std::vector<Series> sweep(const std::vector<Contender>& contenders, std::vector<std::unique_ptr<Oracle>>& oracles,
+                          const std::vector<std::pair<double, World>>& points, const RepeatPlan& plan,
+                          Progress& progress, const std::string& what) {
+    std::vector<Series> series;
+    for (const Contender& c : contenders) series.push_back({c.title, {}});
+    for (const auto& [x, world] : points) {
+        char label[64];
+        std::snprintf(label, sizeof label, "%g", x);
+        progress(what + " " + label);
+        std::vector<std::function<void()>> runs;
+        for (auto& o : oracles) runs.push_back([&o, &world] { analyse(world, *o); });
+        const auto m = measure_interleaved(plan, runs);
+        for (std::size_t k = 0; k < contenders.size(); ++k) series[k].points.push_back({x, m[k].summary().median});
+    }
+    return series;
+}
+
+Json plot_entry(const fs::path& out, const std::string& file, const Plot& plot, const std::string& caption) {
+    fs::create_directories(out / "plots");
+    write_file_atomically(out / "plots" / file, render_svg(plot));
+    Json series = Json::array();
+    for (const Series& s : plot.series) series.push_back({{"name", s.name}, {"points", s.points}});
+    return {{"title", plot.title}, {"file", "plots/" + file}, {"caption", caption}, {"series", series}};
+}
+
+// An overview of an analysis: every direction's object query picture (environment with
+// the target outlined and its verdict), as the paper's Figs. 4 and 5.
+Json write_overview(const fs::path& out, const World& world, Oracle& oracle, const std::string& file) {
+    std::vector<OverviewPanel> panels;
+    AnalysisOptions options;
+    options.pictures = true;
+    options.observer = [&](const QueryId& id, const View& view, std::uint64_t occluded, const QueryPicture* picture) {
+        if (id.body == "object") panels.push_back({id.direction, *picture, view.resolution(), occluded, ""});
+    };
+    const AnalysisResult r = analyse(world, oracle, options);
+    for (OverviewPanel& p : panels)
+        for (const DirectionResult& d : r.directions) {
+            if (d.name != p.direction) continue;
+            std::size_t fits = 0;
+            for (const GripperTrial& t : d.gripper) fits += t.accessible;
+            const std::string tried = std::to_string(fits) + " of " + std::to_string(d.gripper.size()) + " samples";
+            p.verdict = !d.retrievable ? "blocked: " + std::to_string(p.occluded) + " samples occluded"
+                        : d.accessible ? "accessible: gripper fits at " + tried
+                                       : "retrievable; gripper blocked at " + tried;
+        }
+    fs::create_directories(out / "overviews");
+    write_png(out / "overviews" / file, render_overview(world.name, panels));
+    return {{"scene", world.name}, {"file", "overviews/" + file}};
+}
+
+int run_egl_part(const Args& a) {
+    Progress progress{0, 8, " egl"};
+    const Worlds w = load_worlds(a);
+    const RepeatPlan plan{1, a.repeat};
+    Json j;
+    j["rows"] = measure_oracle_rows({gl_contender(GlBackend::egl)}, w, plan, progress);
+    j["renderer"] = gl_renderer(*make_gl_oracle(GlBackend::egl));
+    write_file_atomically(a.part_json, j.dump());
+    return 0;
+}
+
+// GL (its llvmpipe threads from LP_NUM_THREADS, set by the parent) and the ray caster with as many threads.
+int run_threads_part(const Args& a) {
+    const World paper = load_scene(a.scenes / "paper_cereal_box.yaml");
+    auto gl = make_gl_oracle(GlBackend::osmesa);
+    auto rc = make_raycast_oracle(a.threads);
+    const auto m = measure_interleaved({1, a.quick ? 3 : 7}, {[&] { analyse(paper, *gl); }, [&] { analyse(paper, *rc); }});
+    const Json j = {{"gl", m[0].summary().median}, {"raycast", m[1].summary().median}};
+    write_file_atomically(a.part_json, j.dump());
+    return 0;
+}
+
+Json row(const std::string& key, const std::string& label, std::optional<double> paper) {
+    return {{"key", key}, {"label", label}, {"paper_ms", paper ? Json(*paper) : Json(nullptr)}, {"cells", Json::object()}};
+}
+
+std::string ratio_text(const std::string& what, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s %.2f", what.c_str(), v);
+    return buf;
+}
+
+int run_report(const Args& a) {
+    const bool quick = a.quick;
+    const RepeatPlan plan{1, a.repeat};
+    const RepeatPlan sweep_plan{1, quick ? 2 : 5};
+    Progress progress{0, quick ? 31 : 36, ""};
+    progress("loading the scenes");
+    const Worlds w = load_worlds(a);
+
+    // CPU rows: no oracle. Plane extraction and the octree as the loader does them, on a
+    // captured fixture (its build timings are parts of loading).
+    progress("scene load, plane extraction, octree construction");
+    std::vector<double> load_ms, planes_ms, octree_ms;
+    std::size_t cloud_points = 0, cloud_cells = 0, planes_found = 0;
+    measure(plan, [&] { load_scene(w.paper_path); });
+    for (int i = 0; i < plan.warmup + plan.repeat; ++i) {
+        const Stopwatch t;
+        const World world = load_scene(w.paper_path);
+        const double ms = t.elapsed_ms();
+        const World cloud = load_scene(w.cloud_path);
+        if (i < plan.warmup) continue;
+        load_ms.push_back(ms);
+        planes_ms.push_back(cloud.build_timing.planes_ms);
+        octree_ms.push_back(cloud.build_timing.octree_ms);
+        cloud_points = cloud.capture->points;
+        cloud_cells = cloud.cells ? cloud.cells->cells.size() : 0;
+        planes_found = cloud.capture->planes.size();
+    }
+
+    const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
+                                               fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete)};
+    const Json rows = measure_oracle_rows(contenders, w, plan, progress);
+    progress("the EGL column (a child process with its own context)");
+    const Json egl = run_part(a, "egl", "");
+    Json all = rows;
+    for (const auto& [key, cells] : egl["rows"].items()) all[key]["gl_egl"] = cells["gl_egl"];
+
+    // One oracle of each contender from here on (one GL context a process); oracles[0] is GL.
+    std::vector<std::unique_ptr<Oracle>> oracles;
+    for (const Contender& c : contenders) oracles.push_back(c.make());
+    Oracle& gl = *oracles[0];
+    const std::string osmesa_renderer = gl_renderer(gl);
+    bool quality_built = false;
+    {
+        // Quality measuring exists once an analysis with quality: true measures overlaps.
+        const Json q = result_to_json(analyse(w.paper_quality, gl));
+        for (const Json& d : q["directions"])
+            for (const Json& t : d["gripper"]) quality_built = quality_built || !t.value("overlap", Json(nullptr)).is_null();
+    }
+    const MachineInfo machine = describe_machine(osmesa_renderer, VISACCESS_SOURCE_DIR);
+    const std::string egl_renderer = egl["renderer"].get<std::string>();
+    const bool egl_software = egl_renderer.find("llvmpipe") != std::string::npos;
+
+    Json report;
+    report["format"] = "visaccess/table1-1";
+    report["machine"] = to_json(machine);
+    report["renderers"] = {
+        {"GL, OSMesa", osmesa_renderer},
+        {"GL, EGL", egl_renderer + (egl_software ? " (EGL's software path: no GPU on this machine)" : "")},
+        {"ray caster", "Embree 3, " + std::to_string(std::thread::hardware_concurrency()) + " threads"},
+        {"FCL", "FCL 0.7 (libfcl-dev), GJK solver GST_INDEP; discrete poses every resolution step"}};
+    const View paper_view = access_view(w.paper, w.paper.target_object().access.front());
+    report["settings"] = {{"scene", w.paper.name},
+                          {"resolution_cm", w.paper.settings.resolution * 100},
+                          {"grid", {paper_view.width(), paper_view.height()}},
+                          {"warmup", plan.warmup},
+                          {"repeat", plan.repeat},
+                          {"quick", quick}};
+    report["columns"] = Json::array({{{"key", "cpu"}, {"title", "no oracle"}},
+                                     {{"key", "gl_osmesa"}, {"title", "GL, OSMesa"}},
+                                     {{"key", "gl_egl"}, {"title", egl_software ? "GL, EGL (software)" : "GL, EGL"}},
+                                     {{"key", "raycast"}, {"title", "ray caster"}},
+                                     {{"key", "fcl_continuous"}, {"title", "FCL, continuous"}},
+                                     {{"key", "fcl_discrete"}, {"title", "FCL, discrete"}}});
+    const std::vector<std::string> oracle_columns = {"gl_osmesa", "gl_egl", "raycast", "fcl_continuous", "fcl_discrete"};
+    const auto oracle_row = [&](const std::string& key, const std::string& label, const std::string& source,
+                                std::optional<double> paper) {
+        Json r = row(key, label, paper);
+        r["cells"]["cpu"] = text_cell("-");
+        for (const std::string& c : oracle_columns) r["cells"][c] = all[source][c];
+        const double gl_ms = median_of(all, source, "gl_osmesa");
+        std::string ratios;
+        if (paper) ratios += ratio_text("GL/paper", gl_ms / *paper) + "; ";
+        ratios += ratio_text("EGL/GL", median_of(all, source, "gl_egl") / gl_ms) + "; ";
+        ratios += ratio_text("ray caster/GL", median_of(all, source, "raycast") / gl_ms) + "; ";
+        ratios += ratio_text("FCL-c/GL", median_of(all, source, "fcl_continuous") / gl_ms) + "; ";
+        ratios += ratio_text("FCL-d/GL", median_of(all, source, "fcl_discrete") / gl_ms);
+        r["ratios"] = ratios;
+        return r;
+    };
+    const auto cpu_row = [&](const std::string& key, const std::string& label, std::optional<double> paper,
+                             const std::vector<double>& ms) {
+        Json r = row(key, label, paper);
+        r["cells"]["cpu"] = timing_cell(summarize(ms), {});
+        for (const std::string& c : oracle_columns) r["cells"][c] = text_cell("-");
+        if (paper) r["ratios"] = ratio_text("ours/paper", summarize(ms).median / *paper);
+        return r;
+    };
+    const auto not_applicable = [&](const std::string& key, const std::string& label, double paper, const std::string& why) {
+        Json r = row(key, label, paper);
+        r["cells"]["cpu"] = text_cell("n/a");
+        for (const std::string& c : oracle_columns) r["cells"][c] = text_cell("n/a");
+        r["note"] = why;
+        return r;
+    };
+    const std::string outside = "not applicable: visaccess starts from recognised objects and their poses (the scene's "
+                                "objects); stereo images, SIFT features and recognition are outside it (README, World model)";
+    Json table = Json::array();
+    table.push_back(not_applicable("sift", "SIFT feature calculation", 188, outside));
+    table.push_back(cpu_row("planes", "Plane extraction", 19, planes_ms));
+    table.back()["note"] = "RANSAC in the capture pipeline on the captured_shelf fixture's cloud: " +
+                           std::to_string(cloud_points) + " points, " + std::to_string(planes_found) + " planes found";
+    table.push_back(not_applicable("recognition", "Object recognition (3 object models)", 350, outside));
+    table.push_back(cpu_row("octree", "Multi-resolution octree construction", 60, octree_ms));
+    table.back()["note"] = "the captured_shelf fixture's obstacle points into the octree, " + std::to_string(cloud_cells) +
+                           " cells emitted over its levels";
+    table.push_back(oracle_row("analysis", "Accessibility test without quality measuring", "analysis", 13));
+    if (quality_built) {
+        table.push_back(oracle_row("quality", "Accessibility test with quality measuring", "quality", 20));
+    } else {
+        Json r = row("quality", "Accessibility test with quality measuring", 20);
+        r["cells"]["cpu"] = text_cell("-");
+        for (const std::string& c : oracle_columns) r["cells"][c] = text_cell("not built yet");
+        r["note"] = "not built yet: with quality: true the analysis measures no gripper-object overlap (issue 8 adds it); "
+                    "measured as the paper fixture with settings.quality = true, this row fills itself once it does";
+        table.push_back(r);
+    }
+    table.push_back(cpu_row("load", "Scene load (paper fixture)", std::nullopt, load_ms));
+    table.push_back(oracle_row("context", "Context creation (oracle made, warm process)", "context", std::nullopt));
+    {
+        std::string firsts = "the first creation in a process (driver load, LLVM start-up) took";
+        for (const std::string& c : oracle_columns) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, " %s %.1f ms;", c.c_str(), all["context"][c]["first_in_process_ms"].get<double>());
+            firsts += buf;
+        }
+        table.back()["note"] = firsts + " the FCL peer builds its FCL world (BVH models, cell boxes) at its first prepare(), "
+                                        "inside the cold analysis, and keeps it for the analyses after it";
+    }
+    table.push_back(oracle_row("cold", "First (cold) analysis on a fresh oracle", "cold", std::nullopt));
+    table.push_back(oracle_row("floor", "The floor: one environment pass and one query per direction", "floor", std::nullopt));
+    Json floor_ratios = Json::object();  // analysis / floor of each column, for the JSON
+    {
+        std::string text;
+        for (const std::string& c : oracle_columns) {
+            const double r = median_of(all, "analysis", c) / median_of(all, "floor", c);
+            floor_ratios[c] = r;
+            if (c.rfind("fcl", 0) != 0) text += (text.empty() ? "" : "; ") + ratio_text(c + " analysis/floor", r);
+        }
+        table.back()["ratios"] = text;
+        table.back()["note"] = "for the FCL peer the floor is the target's sweep per direction against an FCL world built "
+                               "once: no environment pass to pay, so its analysis/floor (the gripper's sweeps) is no "
+                               "measure of overhead";
+    }
+    report["rows"] = table;
+    report["analysis_over_floor"] = floor_ratios;
+
+    // Figures to reach: the same ratios on three scenes.
+    progress("figures and FCL verdicts");
+    Json figures = Json::array(), verdicts = Json::array();
+    const struct { const World* world; std::string analysis, floor; } scenes[] = {
+        {&w.paper, "analysis", "floor"}, {&w.clutter, "clutter", "clutter_floor"}, {&w.cloud, "cloud", "cloud_floor"}};
+    for (const auto& s : scenes) {
+        const View v = access_view(*s.world, s.world->target_object().access.front());
+        const double g = median_of(all, s.analysis, "gl_osmesa");
+        Json f = {{"scene", s.world->name},
+                  {"grid", std::to_string(v.width()) + " x " + std::to_string(v.height())},
+                  {"gl_ms", g},
+                  {"egl_over_gl", median_of(all, s.analysis, "gl_egl") / g},
+                  {"raycast_over_gl", median_of(all, s.analysis, "raycast") / g},
+                  {"fcl_continuous_over_gl", median_of(all, s.analysis, "fcl_continuous") / g},
+                  {"fcl_discrete_over_gl", median_of(all, s.analysis, "fcl_discrete") / g},
+                  {"gl_over_floor", g / median_of(all, s.floor, "gl_osmesa")},
+                  {"raycast_over_floor", median_of(all, s.analysis, "raycast") / median_of(all, s.floor, "raycast")}};
+        if (s.world == &w.paper) {
+            f["gl_over_13"] = g / 13;
+            f["gl_over_20"] = quality_built ? Json(median_of(all, "quality", "gl_osmesa") / 20) : Json("not built yet");
+        }
+        figures.push_back(f);
+        const VerdictComparison c = compare_with_exact(*s.world, record_queries(*s.world, gl));
+        verdicts.push_back({{"scene", s.world->name}, {"queries", c.queries}, {"agree", c.agree},
+                            {"subpixel_misses", c.subpixel_misses}, {"coarse_steps", c.coarse_steps}, {"other", c.other},
+                            {"details", c.details}});
+    }
+    report["figures"] = figures;
+    report["verdicts"] = verdicts;
+
+    // Sweeps, each point interleaved between the contenders.
+    Json plots = Json::array();
+    const std::string runs_note = "medians of " + std::to_string(sweep_plan.repeat) + " interleaved runs after a warm-up; " +
+                                  machine.cpu;
+    {
+        std::vector<std::pair<double, World>> points;
+        for (const double cm : {0.2, 0.1, 0.05, 0.025}) {
+            World x = w.paper;
+            x.settings.resolution = cm / 100;
+            points.push_back({cm, std::move(x)});
+        }
+        const Plot p{"Analysis time against resolution (paper fixture)", "resolution (cm per pixel)", "analysis time (ms)",
+                     true, true, sweep(contenders, oracles, points, sweep_plan, progress, "resolution (cm)"), runs_note};
+        plots.push_back(plot_entry(a.out, "resolution.svg", p,
+                                   "0.2 cm (300 x 300 pixels) down to 0.025 cm (2400 x 2400); the paper ran 0.05 cm. "
+                                   "FCL's discrete poses are one resolution step apart."));
+    }
+    {
+        const std::vector<std::size_t> counts = quick ? std::vector<std::size_t>{10, 1000} : std::vector<std::size_t>{10, 100, 1000};
+        for (const Placement placement : {Placement::in_sweeps, Placement::out_of_sweeps}) {
+            const bool in = placement == Placement::in_sweeps;
+            std::vector<std::pair<double, World>> points;
+            for (const std::size_t n : counts) points.push_back({double(n), with_boxes(w.paper, n, placement, 20 + n)});
+            const Plot p{std::string("Analysis time against obstacles ") + (in ? "in" : "out of") + " the sweeps",
+                         "box obstacles added to the paper fixture (12 triangles each)", "analysis time (ms)", true, true,
+                         sweep(contenders, oracles, points, sweep_plan, progress, in ? "boxes in sweeps" : "boxes out of sweeps"),
+                         runs_note};
+            plots.push_back(plot_entry(a.out, in ? "boxes_in_sweeps.svg" : "boxes_out_of_sweeps.svg", p,
+                                       in ? "Boxes of 1-4 cm placed where some access view's region sees them (clear of the target)."
+                                          : "Boxes placed where no access view's region reaches: what nothing draws should cost nothing."));
+        }
+    }
+    {
+        const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1'000, 30'000}
+                                                     : std::vector<std::size_t>{1'000, 10'000, 100'000};
+        std::vector<std::pair<double, World>> points;
+        for (const std::size_t n : sizes) {
+            World x = with_points(w.paper, clutter_points(n, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 5), octree_levels(0.004));
+            points.push_back({double(x.cells->cells.size()), std::move(x)});
+        }
+        const Plot p{"Analysis time against emitted octree cells", "octree cells emitted (4 / 8 / 16 mm levels)",
+                     "analysis time (ms)", true, true, sweep(contenders, oracles, points, sweep_plan, progress, "octree cells"),
+                     runs_note};
+        plots.push_back(plot_entry(a.out, "octree_cells.svg", p,
+                                   "Clutter points all over the paper fixture's workspace, part of them in the sweeps."));
+    }
+    {
+        Series g{"GL, OSMesa (LP_NUM_THREADS)", {}}, r{"ray caster (as many threads)", {}};
+        for (const unsigned t : quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4}) {
+            progress("LP_NUM_THREADS=" + std::to_string(t) + " (a child process)");
+            const Json j = run_part(a, "threads", "LP_NUM_THREADS=" + std::to_string(t), t);
+            g.points.push_back({double(t), j["gl"].get<double>()});
+            r.points.push_back({double(t), j["raycast"].get<double>()});
+        }
+        Series fc{"FCL, continuous (one thread)", {}}, fd{"FCL, discrete (one thread)", {}};
+        for (const auto& [x, y] : g.points) {
+            fc.points.push_back({x, median_of(all, "analysis", "fcl_continuous")});
+            fd.points.push_back({x, median_of(all, "analysis", "fcl_discrete")});
+        }
+        const Plot p{"Analysis time against threads (paper fixture)", "LP_NUM_THREADS (llvmpipe) / ray-caster threads",
+                     "analysis time (ms)", false, true, {g, r, fc, fd},
+                     "GL and ray caster: medians of a child process each; FCL runs on one thread (its Table I time)"};
+        plots.push_back(plot_entry(a.out, "threads.svg", p,
+                                   "This machine has " + std::to_string(machine.cores) +
+                                       " hardware threads: points past it share cores."));
+    }
+    report["plots"] = plots;
+
+    progress("overview pictures");
+    Json overviews = Json::array();
+    overviews.push_back(write_overview(a.out, w.paper, gl, "paper_cereal_box.png"));
+    overviews.push_back(write_overview(a.out, w.cloud, gl, "captured_shelf.png"));
+    report["overviews"] = overviews;
+
+    fs::create_directories(a.out);
+    write_file_atomically(a.out / "table1.json", report.dump(2) + "\n");
+    write_file_atomically(a.out / "table1.md", report_markdown(report));
+    write_file_atomically(a.out / "table1.csv", report_csv(report));
+    std::printf("wrote %s/table1.md, table1.csv, table1.json, plots/ and overviews/\n", a.out.c_str());
+    return 0;
+}
+
+Args parse(int argc, char** argv) {
+    Args a;
+    bool repeat_given = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string s = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(s + " needs a value");
+            return argv[++i];
+        };
+        const auto whole = [&](long lo, long hi) {
+            const std::string v = value();
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            if (v.empty() || *end || n < lo || n > hi)
+                throw UsageError(s + " must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+            return n;
+        };
+        if (s == "--help" || s == "-h") {
+            std::cout << help;
+            std::exit(0);
+        } else if (s == "--quick") a.quick = true;
+        else if (s == "--repeat") a.repeat = static_cast<int>(whole(1, 1000)), repeat_given = true;
+        else if (s == "--out") a.out = value();
+        else if (s == "--scenes") a.scenes = value();
+        else if (s == "--part") a.part = value();
+        else if (s == "--part-json") a.part_json = value();
+        else if (s == "--threads") a.threads = static_cast<unsigned>(whole(1, 256));
+        else throw UsageError("unknown option '" + s + "' (try --help)");
+    }
+    if (a.quick && !repeat_given) a.repeat = 5;
+    if (!a.part.empty() && (a.part != "egl" && a.part != "threads")) throw UsageError("--part must be egl or threads");
+    if (!a.part.empty() && a.part_json.empty()) throw UsageError("--part needs --part-json");
+    return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+    const Args a = parse(argc, argv);
+    if (a.part == "egl") return run_egl_part(a);
+    if (a.part == "threads") return run_threads_part(a);
+    return run_report(a);
+} catch (...) {
+    return report_current_error("visaccess-report");
+}

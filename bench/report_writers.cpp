@@ -1,0 +1,183 @@
+#include "report_writers.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace visaccess::bench {
+namespace {
+
+std::string ms(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, v >= 100 ? "%.0f" : v >= 10 ? "%.1f" : "%.2f", v);
+    return buf;
+}
+
+std::string ratio(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, v >= 10 ? "%.0fx" : "%.1fx", v);
+    return buf;
+}
+
+std::string thousands(std::uint64_t n) {
+    char buf[32];
+    if (n >= 10'000'000) std::snprintf(buf, sizeof buf, "%.0fM", double(n) / 1e6);
+    else if (n >= 10'000) std::snprintf(buf, sizeof buf, "%.0fk", double(n) / 1e3);
+    else std::snprintf(buf, sizeof buf, "%llu", static_cast<unsigned long long>(n));
+    return buf;
+}
+
+// "5.41 / 6.02" (median / p95), or the cell's reason.
+std::string cell_text(const Json& cell) {
+    if (cell.contains("text")) return cell["text"].get<std::string>();
+    return ms(cell["median"].get<double>()) + " / " + ms(cell["p95"].get<double>());
+}
+
+// What a cell's run did, in a few words: "13 queries, 5 passes, 1.4k triangles".
+std::string counters_text(const Json& cell) {
+    if (!cell.contains("counters")) return "";
+    std::string out;
+    const auto add = [&](const char* key, const char* what) {
+        const auto n = cell["counters"].value(key, std::uint64_t{0});
+        if (n) out += (out.empty() ? "" : ", ") + thousands(n) + " " + what;
+    };
+    add("analysis.queries", "queries");
+    add("analysis.environment_passes", "passes");
+    add("gl.triangles_drawn", "triangles");
+    add("raycast.rays_cast", "rays");
+    add("octree.cells_emitted", "cells");
+    return out;
+}
+
+std::string md_escape(std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+}
+
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+}  // namespace
+
+Json timing_cell(const Summary& s, const StatsSnapshot& counted) {
+    Json counters = Json::object();
+    for (const auto& [name, n] : counted.counters)
+        if (n) counters[name] = n;
+    return {{"runs", s.runs}, {"min", s.min}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}, {"counters", counters}};
+}
+
+Json text_cell(const std::string& why) { return {{"text", why}}; }
+
+std::string report_markdown(const Json& r) {
+    std::ostringstream o;
+    const Json& m = r["machine"];
+    const Json& s = r["settings"];
+    o << "# visaccess: Table I of the paper, reproduced and extended\n\n";
+    o << "| | |\n| --- | --- |\n";
+    o << "| CPU | " << m["cpu"].get<std::string>() << ", " << m["cores"].get<unsigned>() << " hardware threads |\n";
+    o << "| Mesa / LLVM | " << m["mesa"].get<std::string>() << " / " << m["llvm"].get<std::string>() << " |\n";
+    o << "| LP_NUM_THREADS | " << m["lp_num_threads"].get<std::string>() << " |\n";
+    for (const auto& [key, text] : r["renderers"].items()) o << "| " << key << " | " << md_escape(text.get<std::string>()) << " |\n";
+    o << "| scene, resolution | " << s["scene"].get<std::string>() << ", " << s["resolution_cm"].get<double>() << " cm ("
+      << s["grid"][0].get<int>() << " x " << s["grid"][1].get<int>() << " pixels over the workspace) |\n";
+    o << "| runs | " << s["warmup"].get<int>() << " warm-up, then " << s["repeat"].get<int>()
+      << " timed runs of each column, interleaved" << (s["quick"].get<bool>() ? " (--quick)" : "") << " |\n";
+    o << "| commit | " << m["commit"].get<std::string>() << " |\n\n";
+    o << "Times in ms, **median / p95**. The paper's figures are from a Pentium 4 2.8 GHz with a GeForce 6600GT.\n\n";
+
+    o << "## Table I\n\n| row |";
+    for (const Json& c : r["columns"]) o << " " << c["title"].get<std::string>() << " |";
+    o << " paper | ratios |\n| --- |";
+    for (std::size_t i = 0; i < r["columns"].size(); ++i) o << " ---: |";
+    o << " ---: | --- |\n";
+    for (const Json& row : r["rows"]) {
+        o << "| " << md_escape(row["label"].get<std::string>()) << " |";
+        for (const Json& c : r["columns"]) {
+            const std::string key = c["key"].get<std::string>();
+            o << " " << (row["cells"].contains(key) ? md_escape(cell_text(row["cells"][key])) : "") << " |";
+        }
+        o << " " << (row["paper_ms"].is_null() ? "" : ms(row["paper_ms"].get<double>())) << " | "
+          << md_escape(row.value("ratios", "")) << " |\n";
+    }
+    o << "\n";
+    for (const Json& row : r["rows"])
+        if (row.contains("note")) o << "- **" << row["label"].get<std::string>() << "**: " << row["note"].get<std::string>() << "\n";
+    o << "\nWhat one run of each column did (the timers' counters):\n\n";
+    for (const Json& row : r["rows"])
+        for (const Json& c : r["columns"]) {
+            const std::string key = c["key"].get<std::string>();
+            if (!row["cells"].contains(key)) continue;
+            const std::string t = counters_text(row["cells"][key]);
+            if (!t.empty()) o << "- " << row["label"].get<std::string>() << ", " << c["title"].get<std::string>() << ": " << t << "\n";
+        }
+
+    o << "\n## Figures to reach\n\nGL (OSMesa) analysis time on each scene, and how the others compare with it "
+         "(ratios of medians; > 1: slower than GL). The floor is one environment pass and one query of the "
+         "target per direction, nothing else.\n\n";
+    o << "| scene | grid | GL median | GL / paper 13 ms | GL / paper 20 ms | EGL / GL | ray caster / GL | FCL continuous / GL "
+         "| FCL discrete / GL | GL analysis / floor | ray caster analysis / floor |\n";
+    o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const Json& f : r["figures"]) {
+        const auto cell = [&](const char* key) {
+            return f.contains(key) && f[key].is_number() ? ratio(f[key].get<double>()) : f.value(key, Json("")).is_string() ? f.value(key, std::string()) : std::string();
+        };
+        o << "| " << f["scene"].get<std::string>() << " | " << f["grid"].get<std::string>() << " | "
+          << ms(f["gl_ms"].get<double>()) << " | " << cell("gl_over_13") << " | " << cell("gl_over_20") << " | "
+          << cell("egl_over_gl") << " | " << cell("raycast_over_gl") << " | " << cell("fcl_continuous_over_gl") << " | "
+          << cell("fcl_discrete_over_gl") << " | " << cell("gl_over_floor") << " | " << cell("raycast_over_floor") << " |\n";
+    }
+
+    o << "\n## FCL's verdicts beside ours\n\nEvery query of the GL analysis decided again on exact geometry (FCL, "
+         "GST_INDEP), continuously and as discrete poses every resolution step. FCL sees exact geometry: a "
+         "disagreement is a sub-pixel miss of ours (we say free, the continuous check collides) or a step too coarse "
+         "of its discrete poses (we and the continuous check say blocked).\n\n";
+    o << "| scene | queries | all agree | sub-pixel misses of ours | discrete step too coarse | other |\n";
+    o << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const Json& v : r["verdicts"])
+        o << "| " << v["scene"].get<std::string>() << " | " << v["queries"] << " | " << v["agree"] << " | "
+          << v["subpixel_misses"] << " | " << v["coarse_steps"] << " | " << v["other"] << " |\n";
+    for (const Json& v : r["verdicts"])
+        for (const Json& d : v["details"]) o << "- " << v["scene"].get<std::string>() << ": " << d.get<std::string>() << "\n";
+
+    if (r.contains("plots") && !r["plots"].empty()) {
+        o << "\n## Sweeps\n\n";
+        for (const Json& p : r["plots"])
+            o << "### " << p["title"].get<std::string>() << "\n\n![" << p["title"].get<std::string>() << "]("
+              << p["file"].get<std::string>() << ")\n\n" << p["caption"].get<std::string>() << "\n\n";
+    }
+    if (r.contains("overviews") && !r["overviews"].empty()) {
+        o << "## Overviews (as the paper's Figs. 4 and 5)\n\nEach direction's environment seen along it, the target "
+             "outlined in yellow, its verdict beneath.\n\n";
+        for (const Json& p : r["overviews"])
+            o << "- [" << p["scene"].get<std::string>() << "](" << p["file"].get<std::string>() << ")\n";
+        o << "\n";
+        for (const Json& p : r["overviews"])
+            o << "![" << p["scene"].get<std::string>() << "](" << p["file"].get<std::string>() << ")\n\n";
+    }
+    return o.str();
+}
+
+std::string report_csv(const Json& r) {
+    std::ostringstream o;
+    o << "row,column,median_ms,p95_ms,min_ms,max_ms,runs,paper_ms,text\n";
+    for (const Json& row : r["rows"])
+        for (const Json& c : r["columns"]) {
+            const std::string key = c["key"].get<std::string>();
+            if (!row["cells"].contains(key)) continue;
+            const Json& cell = row["cells"][key];
+            o << csv_field(row["label"].get<std::string>()) << "," << csv_field(c["title"].get<std::string>()) << ",";
+            if (cell.contains("text")) o << ",,,,,";
+            else
+                o << cell["median"].get<double>() << "," << cell["p95"].get<double>() << "," << cell["min"].get<double>() << ","
+                  << cell["max"].get<double>() << "," << cell["runs"].get<std::size_t>() << ",";
+            o << (row["paper_ms"].is_null() ? "" : std::to_string(row["paper_ms"].get<double>())) << ","
+              << csv_field(cell.value("text", "")) << "\n";
+        }
+    return o.str();
+}
+
+}  // namespace visaccess::bench
