@@ -21,9 +21,19 @@ set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
 add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
 target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
 target_link_libraries(visaccess-bench-world PRIVATE visaccess_bench_common)
-if(TARGET visaccess_exact)
-  add_executable(visaccess-report report_main.cpp fcl_peer.cpp)
-  target_link_libraries(visaccess-report PRIVATE visaccess_bench_common visaccess_exact visaccess_gl visaccess_raycast visaccess_warnings)
-  target_compile_definitions(visaccess-report PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-endif()
+add_executable(visaccess-report report_main.cpp fcl_peer.cpp)
+target_link_libraries(visaccess-report PRIVATE visaccess_bench_common visaccess_exact visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(visaccess-report PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The report's plots and writers (label unit), and the whole report once, quickly (label bench).
+add_executable(test_report test_report.cpp)
+target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
+add_test(NAME unit.test_report COMMAND test_report)
+set_tests_properties(unit.test_report PROPERTIES LABELS unit)
+add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=$<TARGET_FILE:visaccess-report>|--quick|--repeat|1|--out|${PROJECT_BINARY_DIR}/bench-report"
+  -DRC=0 "-DSTDOUT=Accessibility test without quality measuring: GL/OSMesa [0-9]"
+  -DCLEAN=${PROJECT_BINARY_DIR}/bench-report "-DGLOB=${PROJECT_BINARY_DIR}/bench-report/plots/*.svg" -DGLOB_COUNT=5
+  -P ${PROJECT_SOURCE_DIR}/engine/tests/cli/run_cli.cmake)
+set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)

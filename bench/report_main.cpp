@@ -6,6 +6,7 @@
 //
 // One GL context per process: the EGL column and each LP_NUM_THREADS point of the sweep
 // are measured by this program run again as a child (--part), which writes JSON.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -20,6 +22,7 @@
 
 #include "analysis/analysis.hpp"
 #include "bench_scenes.hpp"
+#include "compare/result_diff.hpp"
 #include "core/error.hpp"
 #include "core/safe_write.hpp"
 #include "core/timers.hpp"
@@ -39,7 +42,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-report [--quick] [--repeat N] [--out DIR] [--scenes DIR]
+const char* help = R"(usage: visaccess-report [--quick] [--repeat N] [--out DIR] [--scenes DIR] [--fixtures DIR]
 
 Measures the paper's Table I on this machine and writes, into DIR (default out/report):
   table1.md, table1.csv, table1.json   the table: rows as the paper's, columns GL on OSMesa and
@@ -47,8 +50,9 @@ Measures the paper's Table I on this machine and writes, into DIR (default out/r
   plots/*.svg                          time against resolution, scene size, octree cells, LP_NUM_THREADS
   overviews/*.png                      every direction of an analysis, as the paper's Figs. 4 and 5
 Each column is run once to warm up, then N times (default 15; --quick: 5, and fewer sweep
-points), interleaved. A progress line per step goes to stderr. SCENES defaults to the
-source tree's scenes/.
+points), interleaved. A progress line per step goes to stderr; the headline rows go to
+stdout at the end. SCENES defaults to the source tree's scenes/. --fixtures DIR adds a
+table of the result JSONs there (visaccess analyze --json of every bundled scene).
 )";
 
 struct Args {
@@ -59,6 +63,7 @@ struct Args {
     std::string part;  // internal: "egl" or "threads"
     fs::path part_json;
     unsigned threads = 0;
+    std::optional<fs::path> fixtures;  // result JSONs of the bundled scenes
 };
 
 // One progress line per step on stderr.
@@ -228,6 +233,34 @@ Json write_overview(const fs::path& out, const World& world, Oracle& oracle, con
     return {{"scene", world.name}, {"file", "overviews/" + file}};
 }
 
+// One line per bundled scene's result (visaccess analyze --json), in file-name order.
+Json fixture_summaries(const fs::path& dir) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    Json out = Json::array();
+    for (const fs::path& f : files) {
+        const Json r = read_result_file(f.string());
+        const Json& res = r.at("result");
+        std::string grid = "-";
+        for (const Json& d : r.at("directions"))
+            if (d.value("evaluated", false) && d.contains("grid")) {
+                grid = std::to_string(d["grid"][0].get<int>()) + " x " + std::to_string(d["grid"][1].get<int>());
+                break;
+            }
+        const bool accessible = res.at("accessible").get<bool>();
+        out.push_back({{"scene", r.at("scene").get<std::string>()},
+                       {"grid", grid},
+                       {"accessible", accessible},
+                       {"direction", accessible ? res.at("direction").get<std::string>() : "-"},
+                       {"sample", accessible ? std::to_string(res.at("sample_index").get<int>()) : "-"},
+                       {"queries", r.at("timing_ms").at("query_count")},
+                       {"analysis_ms", r.at("timing_ms").at("analysis")}});
+    }
+    return out;
+}
+
 int run_egl_part(const Args& a) {
     Progress progress{0, 8, " egl"};
     const Worlds w = load_worlds(a);
@@ -264,7 +297,7 @@ int run_report(const Args& a) {
     const bool quick = a.quick;
     const RepeatPlan plan{1, a.repeat};
     const RepeatPlan sweep_plan{1, quick ? 2 : 5};
-    Progress progress{0, quick ? 31 : 36, ""};
+    Progress progress{0, quick ? 28 : 32, ""};
     progress("loading the scenes");
     const Worlds w = load_worlds(a);
 
@@ -520,10 +553,13 @@ int run_report(const Args& a) {
     overviews.push_back(write_overview(a.out, w.cloud, gl, "captured_shelf.png"));
     report["overviews"] = overviews;
 
+    if (a.fixtures) report["fixtures"] = fixture_summaries(*a.fixtures);
+
     fs::create_directories(a.out);
     write_file_atomically(a.out / "table1.json", report.dump(2) + "\n");
     write_file_atomically(a.out / "table1.md", report_markdown(report));
     write_file_atomically(a.out / "table1.csv", report_csv(report));
+    std::printf("%s", report_headlines(report).c_str());
     std::printf("wrote %s/table1.md, table1.csv, table1.json, plots/ and overviews/\n", a.out.c_str());
     return 0;
 }
@@ -552,6 +588,7 @@ Args parse(int argc, char** argv) {
         else if (s == "--repeat") a.repeat = static_cast<int>(whole(1, 1000)), repeat_given = true;
         else if (s == "--out") a.out = value();
         else if (s == "--scenes") a.scenes = value();
+        else if (s == "--fixtures") a.fixtures = value();
         else if (s == "--part") a.part = value();
         else if (s == "--part-json") a.part_json = value();
         else if (s == "--threads") a.threads = static_cast<unsigned>(whole(1, 256));

@@ -143,6 +143,16 @@ std::string report_markdown(const Json& r) {
     for (const Json& v : r["verdicts"])
         for (const Json& d : v["details"]) o << "- " << v["scene"].get<std::string>() << ": " << d.get<std::string>() << "\n";
 
+    if (r.contains("fixtures") && !r["fixtures"].empty()) {
+        o << "\n## Bundled fixtures\n\nEvery scene in `scenes/`, analysed once by `visaccess analyze` (GL, OSMesa, "
+             "each scene's own resolution; one process each, so the times include no warm-up).\n\n";
+        o << "| scene | grid | accessible | direction | sample | queries | analysis (ms) |\n";
+        o << "| --- | --- | --- | --- | ---: | ---: | ---: |\n";
+        for (const Json& f : r["fixtures"])
+            o << "| " << f["scene"].get<std::string>() << " | " << f["grid"].get<std::string>() << " | "
+              << (f["accessible"].get<bool>() ? "yes" : "no") << " | " << f["direction"].get<std::string>() << " | "
+              << f["sample"].get<std::string>() << " | " << f["queries"] << " | " << ms(f["analysis_ms"].get<double>()) << " |\n";
+    }
     if (r.contains("plots") && !r["plots"].empty()) {
         o << "\n## Sweeps\n\n";
         for (const Json& p : r["plots"])
@@ -158,6 +168,39 @@ std::string report_markdown(const Json& r) {
         for (const Json& p : r["overviews"])
             o << "![" << p["scene"].get<std::string>() << "](" << p["file"].get<std::string>() << ")\n\n";
     }
+    return o.str();
+}
+
+std::string report_headlines(const Json& r) {
+    std::ostringstream o;
+    const auto cell = [&](const Json& row, const char* key) {
+        return row["cells"].contains(key) ? cell_text(row["cells"][key]) : std::string("-");
+    };
+    o << "Table I (ms, median / p95; " << r["settings"]["scene"].get<std::string>() << " at "
+      << r["settings"]["resolution_cm"].get<double>() << " cm):\n";
+    for (const Json& row : r["rows"]) {
+        const std::string key = row["key"].get<std::string>();
+        if (key != "analysis" && key != "quality" && key != "planes" && key != "octree" && key != "floor") continue;
+        o << "  " << row["label"].get<std::string>() << ":";
+        if (key == "planes" || key == "octree") o << " " << cell(row, "cpu");
+        else
+            o << " GL/OSMesa " << cell(row, "gl_osmesa") << ", GL/EGL " << cell(row, "gl_egl") << ", ray caster "
+              << cell(row, "raycast") << ", FCL continuous " << cell(row, "fcl_continuous") << ", discrete "
+              << cell(row, "fcl_discrete");
+        if (!row["paper_ms"].is_null()) o << " (paper: " << ms(row["paper_ms"].get<double>()) << ")";
+        o << "\n";
+    }
+    for (const Json& f : r["figures"]) {
+        o << "  " << f["scene"].get<std::string>() << ": GL " << ms(f["gl_ms"].get<double>()) << " ms";
+        for (const auto& [key, what] : {std::pair{"raycast_over_gl", "ray caster/GL"}, std::pair{"fcl_continuous_over_gl", "FCL-c/GL"},
+                                        std::pair{"fcl_discrete_over_gl", "FCL-d/GL"}, std::pair{"gl_over_floor", "GL/floor"}})
+            o << ", " << what << " " << ratio(f[key].get<double>());
+        o << "\n";
+    }
+    for (const Json& v : r["verdicts"])
+        o << "  FCL verdicts on " << v["scene"].get<std::string>() << ": " << v["agree"] << " of " << v["queries"]
+          << " agree, " << v["subpixel_misses"] << " sub-pixel misses of ours, " << v["coarse_steps"]
+          << " discrete steps too coarse, " << v["other"] << " other\n";
     return o.str();
 }
 

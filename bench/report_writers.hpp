@@ -16,5 +16,7 @@ Json text_cell(const std::string& why);
 
 std::string report_markdown(const Json& report);
 std::string report_csv(const Json& report);
+// The lines a person reads first: the accessibility rows against the paper, and the ratios.
+std::string report_headlines(const Json& report);
 
 }  // namespace visaccess::bench

@@ -29,9 +29,12 @@ struct PanelMap {
     int gy(int dy) const { return rect.y1 - 1 - std::min(rect.height() - 1, int(dy / scale)); }
 };
 
-// Small footprints scaled up (whole pixels) until the panel's shorter edge has `min_edge` pixels.
+// Small footprints scaled up (whole pixels) until the panel's shorter edge has `min_edge`
+// pixels, as long as its longer edge stays within 1600 (a sliver stays a sliver).
 double upscale_for(const PixelRect& r, int min_edge) {
-    return std::clamp(std::ceil(double(min_edge) / std::max(1, std::min(r.width(), r.height()))), 1.0, 16.0);
+    const double wanted = std::ceil(double(min_edge) / std::max(1, std::min(r.width(), r.height())));
+    const double allowed = std::floor(1600.0 / std::max(1, std::max(r.width(), r.height())));
+    return std::max(1.0, std::min(wanted, allowed));
 }
 
 struct DepthShade {
@@ -162,7 +165,7 @@ RgbImage render_overview(const std::string& scene, const std::vector<OverviewPan
     for (const OverviewPanel& p : panels) {
         const PixelRect r = p.picture.rect.empty() ? PixelRect{0, 0, 1, 1} : p.picture.rect;
         maps.emplace_back(r, double(panel_h) / r.height());
-        w += std::max({maps.back().width, text_width(p.verdict, text_scale), text_width("direction " + p.direction, text_scale)}) + 2 * pad;
+        w += std::max({maps.back().width, text_width(p.verdict, text_scale), text_width("direction " + p.direction, text_scale)}) + 4 * pad;
     }
     const std::string title = scene + ": the environment along each access direction, the target outlined";
     w = std::max(w, 2 * pad + text_width(title, text_scale));
@@ -186,7 +189,7 @@ RgbImage render_overview(const std::string& scene, const std::vector<OverviewPan
         frame_rect(img, x - 1, panel_y - 1, m.width + 2, m.height + 2, 1, grey_ink);
         draw_text(img, x, panel_y + panel_h + 6, p.verdict, text_scale, p.occluded ? occluded_red : free_green);
         draw_scale_bar(img, x, panel_y + panel_h + 6 + th + pad, p.resolution / m.scale, std::max(40, m.width / 2));
-        x += std::max({m.width, text_width(p.verdict, text_scale), text_width("direction " + p.direction, text_scale)}) + 2 * pad;
+        x += std::max({m.width, text_width(p.verdict, text_scale), text_width("direction " + p.direction, text_scale)}) + 4 * pad;
     }
     draw_text(img, pad, h - pad - th, "red: the target's back faces behind the environment (occluded)", text_scale, grey_ink);
     return img;

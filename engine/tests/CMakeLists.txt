@@ -9,6 +9,7 @@ endfunction()
 
 visaccess_unit_test(test_geometry)
 visaccess_unit_test(test_timers)
+visaccess_unit_test(test_pictures)
 visaccess_unit_test(test_raycast visaccess_raycast)
 visaccess_unit_test(test_loading)
 visaccess_unit_test(test_compare)

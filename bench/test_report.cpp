@@ -1,0 +1,85 @@
+// The report's own drawing and writing: SVG plots (log and whole-number axes, legend,
+// points a log axis cannot show), and the Markdown and CSV views of a hand-made report.
+#include <string>
+
+#include "report_writers.hpp"
+#include "svg_plot.hpp"
+#include "tests/check.hpp"
+
+using namespace visaccess;
+using namespace visaccess::bench;
+
+namespace {
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE(log_plot_has_decade_ticks_legend_and_skips_non_positive_points) {
+    Plot p;
+    p.title = "time against resolution";
+    p.x_label = "resolution (cm)";
+    p.y_label = "time (ms)";
+    p.log_x = p.log_y = true;
+    p.series = {{"GL", {{0.025, 40}, {0.05, 5}, {0.2, 1.5}}}, {"ray caster", {{0.025, 800}, {0.05, 0}, {0.2, 6}}}};
+    const std::string svg = render_svg(p);
+    CHECK(svg.rfind("<svg ", 0) == 0);
+    CHECK(svg.find("</svg>") != std::string::npos);
+    CHECK(svg.find(">GL</text>") != std::string::npos);          // the legend
+    CHECK(svg.find(">ray caster</text>") != std::string::npos);
+    CHECK(svg.find("time (ms) (log scale)") != std::string::npos);
+    for (const char* tick : {">1</text>", ">10</text>", ">100</text>", ">1000</text>"}) CHECK(svg.find(tick) != std::string::npos);
+    CHECK_EQ(occurrences(svg, "<circle"), 3u + 1u);  // GL's three points and its legend marker
+    CHECK_EQ(occurrences(svg, "<rect x="), 1u + 2u + 1u);  // frame, the ray caster's two positive points, its legend marker
+}
+
+TEST_CASE(counts_get_whole_number_ticks) {
+    Plot p;
+    p.x_label = "threads";
+    p.y_label = "ms";
+    p.series = {{"GL", {{1, 10}, {2, 7}}}};
+    const std::string svg = render_svg(p);
+    CHECK(svg.find(">1.2</text>") == std::string::npos);
+    CHECK(svg.find(">2</text>") != std::string::npos);
+}
+
+TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
+    Json r;
+    r["machine"] = {{"cpu", "Test CPU"}, {"cores", 2}, {"mesa", "22.3.6"}, {"llvm", "15.0.6"},
+                    {"lp_num_threads", "1"}, {"commit", "abc123"}};
+    r["renderers"] = {{"GL, OSMesa", "llvmpipe"}};
+    r["settings"] = {{"scene", "paper"}, {"resolution_cm", 0.05}, {"grid", {1200, 1200}}, {"warmup", 1}, {"repeat", 3}, {"quick", false}};
+    r["columns"] = Json::array({{{"key", "cpu"}, {"title", "no oracle"}}, {{"key", "gl_osmesa"}, {"title", "GL, OSMesa"}}});
+    StatsSnapshot counted;
+    counted.counters["analysis.queries"] = 13;
+    r["rows"] = Json::array(
+        {{{"key", "sift"}, {"label", "SIFT feature calculation"}, {"paper_ms", 188}, {"note", "not applicable: outside"},
+          {"cells", {{"cpu", text_cell("n/a")}, {"gl_osmesa", text_cell("n/a")}}}},
+         {{"key", "analysis"}, {"label", "Accessibility test without quality measuring"}, {"paper_ms", 13},
+          {"ratios", "GL/paper 0.42"},
+          {"cells", {{"cpu", text_cell("-")}, {"gl_osmesa", timing_cell(summarize({5, 6, 7}), counted)}}}}});
+    r["figures"] = Json::array({{{"scene", "paper"}, {"grid", "1200 x 1200"}, {"gl_ms", 6.0}, {"gl_over_13", 6.0 / 13},
+                                 {"raycast_over_gl", 8.0}, {"gl_over_floor", 1.5}, {"raycast_over_floor", 1.2},
+                                 {"egl_over_gl", 1.0}, {"fcl_continuous_over_gl", 0.5}, {"fcl_discrete_over_gl", 3.0}}});
+    r["verdicts"] = Json::array({{{"scene", "paper"}, {"queries", 13}, {"agree", 12}, {"subpixel_misses", 1},
+                                  {"coarse_steps", 0}, {"other", 0}, {"details", {"-y object: sub-pixel miss of ours"}}}});
+    const std::string md = report_markdown(r);
+    CHECK(md.find("| SIFT feature calculation | n/a | n/a | 188 |") != std::string::npos);
+    CHECK(md.find("| Accessibility test without quality measuring | - | 6.00 / 7.00 | 13.0 | GL/paper 0.42 |") != std::string::npos);
+    CHECK(md.find("not applicable: outside") != std::string::npos);
+    CHECK(md.find("13 queries") != std::string::npos);
+    CHECK(md.find("| paper | 13 | 12 | 1 | 0 | 0 |") != std::string::npos);
+    CHECK(md.find("Test CPU, 2 hardware threads") != std::string::npos);
+    const std::string csv = report_csv(r);
+    CHECK_EQ(occurrences(csv, "\n"), 1u + 4u);  // header and two cells of two rows
+    CHECK(csv.find("Accessibility test without quality measuring,\"GL, OSMesa\",6,7,5,7,3,13.000000,") != std::string::npos);
+    const std::string head = report_headlines(r);
+    CHECK(head.find("GL/OSMesa 6.00 / 7.00") != std::string::npos);
+    CHECK(head.find("12 of 13 agree, 1 sub-pixel misses of ours") != std::string::npos);
+}
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
