@@ -13,6 +13,7 @@ add_library(visaccess_engine STATIC
   oracle/cell_selection.cpp
   world/world.cpp
   world/polygon.cpp
+  world/clip_geometry.cpp
   world/contact_curve.cpp
   world/octree.cpp
   world/capture.cpp
