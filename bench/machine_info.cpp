@@ -26,13 +26,13 @@ std::string command_line(const std::string& command) {
     return s;
 }
 
-std::string quoted(const std::string& s) {
+}  // namespace
+
+std::string shell_quoted(const std::string& s) {
     std::string q = "'";
     for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
 }
-
-}  // namespace
 
 MachineInfo describe_machine(const std::string& gl_renderer, const std::string& source_dir) {
     MachineInfo m;
@@ -48,7 +48,7 @@ MachineInfo describe_machine(const std::string& gl_renderer, const std::string& 
     m.llvm = first_match(gl_renderer, std::regex(R"(LLVM ([0-9][0-9.]*))"));
     const char* lp = std::getenv("LP_NUM_THREADS");
     m.lp_num_threads = lp ? lp : "unset (llvmpipe uses one thread per core)";
-    const std::string dir = quoted(source_dir);
+    const std::string dir = shell_quoted(source_dir);
     m.commit = command_line("git -C " + dir + " rev-parse --short HEAD 2>/dev/null");
     if (m.commit.empty()) m.commit = "unknown (not a git checkout)";
     else if (!command_line("git -C " + dir + " status --porcelain --untracked-files=no 2>/dev/null").empty())

@@ -18,4 +18,7 @@ struct MachineInfo {
 MachineInfo describe_machine(const std::string& gl_renderer, const std::string& source_dir);
 Json to_json(const MachineInfo& m);
 
+// `s` as one word for /bin/sh (single-quoted), for the commands the report runs.
+std::string shell_quoted(const std::string& s);
+
 }  // namespace visaccess::bench

@@ -156,18 +156,12 @@ Json measure_oracle_rows(const std::vector<Contender>& contenders, const Worlds&
     return rows;
 }
 
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
 // This program again, as a child with its own GL context; its JSON back.
 Json run_part(const Args& a, const std::string& part, const std::string& env, unsigned threads = 0) {
     const fs::path json = fs::temp_directory_path() / ("visaccess-report-" + part + "-" + std::to_string(::getpid()) + "-" +
                                                         std::to_string(threads) + ".json");
-    std::string cmd = env + " " + quoted(fs::read_symlink("/proc/self/exe").string()) + " --part " + part + " --part-json " +
-                      quoted(json.string()) + " --scenes " + quoted(a.scenes.string()) + " --repeat " +
+    std::string cmd = env + " " + shell_quoted(fs::read_symlink("/proc/self/exe").string()) + " --part " + part + " --part-json " +
+                      shell_quoted(json.string()) + " --scenes " + shell_quoted(a.scenes.string()) + " --repeat " +
                       std::to_string(a.repeat) + (a.quick ? " --quick" : "");
     if (threads) cmd += " --threads " + std::to_string(threads);
     const int rc = std::system(cmd.c_str());
@@ -306,10 +300,9 @@ int run_report(const Args& a) {
     progress("scene load, plane extraction, octree construction");
     std::vector<double> load_ms, planes_ms, octree_ms;
     std::size_t cloud_points = 0, cloud_cells = 0, planes_found = 0;
-    measure(plan, [&] { load_scene(w.paper_path); });
     for (int i = 0; i < plan.warmup + plan.repeat; ++i) {
         const Stopwatch t;
-        const World world = load_scene(w.paper_path);
+        load_scene(w.paper_path);
         const double ms = t.elapsed_ms();
         const World cloud = load_scene(w.cloud_path);
         if (i < plan.warmup) continue;

@@ -14,7 +14,7 @@ std::string ms(double v) {
 
 std::string ratio(double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, v >= 10 ? "%.0fx" : "%.1fx", v);
+    std::snprintf(buf, sizeof buf, v >= 10 ? "%.0fx" : v >= 1 ? "%.1fx" : "%.2fx", v);
     return buf;
 }
 

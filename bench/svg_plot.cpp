@@ -26,9 +26,11 @@ std::string escape(const std::string& s) {
     return out;
 }
 
+// Tick labels: "0.025", "20", "10k", "1M".
 std::string number(double v) {
     char buf[32];
-    if (v != 0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3)) std::snprintf(buf, sizeof buf, "%.0e", v);
+    if (std::abs(v) >= 1e6) std::snprintf(buf, sizeof buf, "%gM", v / 1e6);
+    else if (std::abs(v) >= 1e4) std::snprintf(buf, sizeof buf, "%gk", v / 1e3);
     else std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }

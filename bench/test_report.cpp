@@ -37,6 +37,16 @@ TEST_CASE(log_plot_has_decade_ticks_legend_and_skips_non_positive_points) {
     CHECK_EQ(occurrences(svg, "<rect x="), 1u + 2u + 1u);  // frame, the ray caster's two positive points, its legend marker
 }
 
+TEST_CASE(large_ticks_read_as_thousands) {
+    Plot p;
+    p.log_x = true;
+    p.series = {{"GL", {{136, 6}, {14000, 25}}}};
+    const std::string svg = render_svg(p);
+    CHECK(svg.find(">10k</text>") != std::string::npos);
+    CHECK(svg.find(">100k</text>") != std::string::npos);
+    CHECK(svg.find("e+") == std::string::npos);
+}
+
 TEST_CASE(counts_get_whole_number_ticks) {
     Plot p;
     p.x_label = "threads";
