@@ -86,8 +86,8 @@ Contender gl_contender(GlBackend b) {
     return {b == GlBackend::osmesa ? "gl_osmesa" : "gl_egl", b == GlBackend::osmesa ? "GL, OSMesa" : "GL, EGL",
             [b] { return make_gl_oracle(b); }};
 }
-Contender raycast_contender(unsigned threads = 0) {
-    return {"raycast", "ray caster", [threads] { return make_raycast_oracle(threads); }};
+Contender raycast_contender() {
+    return {"raycast", "ray caster", [] { return make_raycast_oracle(); }};
 }
 Contender fcl_contender(SweepMethod m) {
     const bool c = m == SweepMethod::continuous;
@@ -106,7 +106,7 @@ Worlds load_worlds(const Args& a) {
     w.paper_path = a.scenes / "paper_cereal_box.yaml";
     w.cloud_path = a.scenes / "captured_shelf.yaml";
     w.paper = load_scene(w.paper_path);
-    // The loader refuses quality: true until the quality analysis exists; set in code here.
+    // Set in code: the loader refused quality: true before the quality analysis existed.
     w.paper_quality = w.paper;
     w.paper_quality.settings.quality = true;
     w.clutter = with_boxes(w.paper, 1000, Placement::in_sweeps, 11);

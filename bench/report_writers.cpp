@@ -217,7 +217,8 @@ std::string report_csv(const Json& r) {
             else
                 o << cell["median"].get<double>() << "," << cell["p95"].get<double>() << "," << cell["min"].get<double>() << ","
                   << cell["max"].get<double>() << "," << cell["runs"].get<std::size_t>() << ",";
-            o << (row["paper_ms"].is_null() ? "" : std::to_string(row["paper_ms"].get<double>())) << ","
+            if (!row["paper_ms"].is_null()) o << row["paper_ms"].get<double>();
+            o << ","
               << csv_field(cell.value("text", "")) << "\n";
         }
     return o.str();

@@ -86,7 +86,7 @@ TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
     CHECK(md.find("Test CPU, 2 hardware threads") != std::string::npos);
     const std::string csv = report_csv(r);
     CHECK_EQ(occurrences(csv, "\n"), 1u + 4u);  // header and two cells of two rows
-    CHECK(csv.find("Accessibility test without quality measuring,\"GL, OSMesa\",6,7,5,7,3,13.000000,") != std::string::npos);
+    CHECK(csv.find("Accessibility test without quality measuring,\"GL, OSMesa\",6,7,5,7,3,13,") != std::string::npos);
     const std::string head = report_headlines(r);
     CHECK(head.find("GL/OSMesa 6.00 / 7.00") != std::string::npos);
     CHECK(head.find("12 of 13 agree, 1 sub-pixel misses of ours") != std::string::npos);
