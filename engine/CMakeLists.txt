@@ -16,6 +16,7 @@ add_library(visaccess_engine STATIC
   world/octree.cpp
   world/capture.cpp
   analysis/contact_order.cpp
+  analysis/quality.cpp
   analysis/analysis.cpp
   analysis/expectation.cpp
   report/result_json.cpp

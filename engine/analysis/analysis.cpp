@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis/contact_order.hpp"
+#include "analysis/quality.hpp"
 #include "core/stopwatch.hpp"
 
 namespace visaccess {
@@ -54,23 +55,109 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
 View access_view(const World& world, const AccessInstance& access) {
     // The tested bodies: the target, and the gripper at every sample, by the same
     // (local bounds, pose) boxes whose footprints the oracles query.
+    const AnalysisSettings& s = world.settings;
     const Object& target = world.target_object();
-    const AlignedBox target_box = target.local.bounds(), gripper_box = world.gripper.mesh.bounds();
+    const AlignedBox target_box = target.local.bounds();
+    const AlignedBox gripper_box = s.clearance ? world.gripper.grown(max_clearance).bounds() : world.gripper.mesh.bounds();
     std::vector<Pose> gripper_poses;
-    for (const auto& s : access.samples) gripper_poses.push_back(gripper_pose(s.point, access.direction, s.closing));
+    for (const auto& c : access.samples) {
+        gripper_poses.push_back(gripper_pose(c.point, access.direction, c.closing));
+        // A stand-off moves the gripper along the view: the same footprint, more depth.
+        if (s.quality) gripper_poses.push_back(gripper_pose(c.point - world.gripper.finger_length * access.direction,
+                                                            access.direction, c.closing));
+    }
     AlignedBox bodies;
     for (const auto& c : target_box.corners()) bodies.extend(target.pose * c);
     for (const Pose& p : gripper_poses)
         for (const auto& c : gripper_box.corners()) bodies.extend(p * c);
     // The target lies in the workspace (checked at load), so every body point is within the
     // bodies' diagonal of it: that much depth on each side holds them all.
-    const double margin = (bodies.max - bodies.min).norm() + world.settings.contact_tolerance;
-    View view(access.direction, world.workspace, world.settings.resolution, margin);
+    const double margin = (bodies.max - bodies.min).norm() + s.contact_tolerance;
+    View view(access.direction, world.workspace, s.resolution, margin);
     PixelRect region = view.footprint(target_box, target.pose);
     for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
     view.narrow_region(region);
     return view;
 }
+
+namespace {
+
+// One sample's gripper tests (papers VI, VII-A, IX) on its direction's prepared environment.
+class SampleTester {
+public:
+    SampleTester(const World& world, TimedOracle& timed, const View& view, const DirectionResult& d)
+        : world_(world), s_(world.settings), timed_(timed), view_(view), d_(d) {}
+
+    GripperTrial test(std::size_t k, const ContactSample& sample) {
+        const Vec3 approach = d_.direction;
+        const auto pose_at = [&](double stand_off) {
+            return gripper_pose(sample.point - stand_off * approach, approach, sample.closing);
+        };
+        GripperTrial trial;
+        trial.index = k;
+        trial.point = sample.point;
+        trial.occluded_samples = query(k, world_.gripper.mesh, pose_at(0), 0, 0);
+        bool free = trial.occluded_samples == 0;
+        double stand_off = 0;
+        if (s_.quality) {
+            // Blocked at the contact point: the smallest free stand-off, if a finger length back is free.
+            const double length = world_.gripper.finger_length;
+            if (!free && query(k, world_.gripper.mesh, pose_at(length), length, 0) == 0) {
+                free = true;
+                stand_off = bisect_to_step(0, length, s_.resolution, [&](double so) {
+                    return query(k, world_.gripper.mesh, pose_at(so), so, 0) == 0;
+                });
+            }
+            if (free) trial.stand_off = stand_off;
+            trial.overlap = free ? gripper_overlap(length, stand_off,
+                                                   object_depth(world_.target_object().world, sample.point, approach))
+                                 : 0.0;
+        }
+        trial.accessible = free && (!s_.quality || *trial.overlap > s_.min_overlap);
+        if (trial.accessible && s_.clearance) {
+            // Free at no growth (just tested); the largest growth up to max_clearance still free.
+            const Pose pose = pose_at(stand_off);
+            const auto free_grown = [&](double c) { return query(k, world_.gripper.grown(c), pose, stand_off, c) == 0; };
+            trial.clearance = free_grown(max_clearance) ? max_clearance : bisect_to_step(max_clearance, 0, s_.resolution, free_grown);
+            trial.accessible = *trial.clearance >= s_.min_clearance;
+        }
+        return trial;
+    }
+
+private:
+    std::uint64_t query(std::size_t k, const TriangleMesh& body, const Pose& pose, double stand_off, double grown) {
+        return timed_.query(view_, body, pose, {d_.name, "gripper", k, stand_off, grown});
+    }
+    const World& world_;
+    const AnalysisSettings& s_;
+    TimedOracle& timed_;
+    const View& view_;
+    const DirectionResult& d_;
+};
+
+// The chosen access (formats.md): the highest-priority accessible direction, and in it the
+// first accessible sample tried. With quality, directions of that same priority compete too
+// (paper VII-A: the overlap re-weighs equal priorities), and the highest overlap wins; ties
+// go to the one tried first.
+std::optional<Choice> choose(const std::vector<DirectionResult>& directions, bool quality) {
+    std::optional<Choice> best;
+    double best_overlap = -1;
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+        const DirectionResult& d = directions[i];
+        if (!d.accessible) continue;
+        if (best && (!quality || d.priority != directions[best->direction].priority)) break;
+        for (std::size_t k = 0; k < d.gripper.size(); ++k) {
+            const GripperTrial& t = d.gripper[k];
+            if (!t.accessible) continue;
+            const double overlap = t.overlap.value_or(0);
+            if (!best || (quality && overlap > best_overlap)) best = Choice{i, k}, best_overlap = overlap;
+            if (!quality) break;
+        }
+    }
+    return best;
+}
+
+}  // namespace
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
     const Stopwatch analysis;
@@ -80,6 +167,8 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.scene = world.name;
     result.oracle = oracle.name();
     result.target = target.id;
+    result.gripper = world.gripper.id;
+    result.finger_length = world.gripper.finger_length;
     result.settings = s;
     result.capture = world.capture;
     if (world.cells) {
@@ -98,13 +187,14 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
 
     const Environment object_env = object_test_environment(world);
     const Environment gripper_env = gripper_test_environment(world);
+    bool found = false;
     for (const AccessInstance* access : access_in_priority_order(target)) {
         DirectionResult d;
         d.name = access->name;
         d.priority = access->priority;
         d.direction = access->direction;
         // Far mode (paper VII-C): once one access is found, the rest are not evaluated.
-        if (s.mode == Mode::far && result.choice) {
+        if (s.mode == Mode::far && found) {
             result.directions.push_back(d);
             continue;
         }
@@ -120,20 +210,14 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.retrievable = d.object_occluded_samples == 0;
 
         if (d.retrievable) {
-            // Gripper visibility (paper VI): the target joins the environment.
+            // Gripper visibility (paper VI): the target joins the environment, prepared once
+            // for every sample, stand-off and clearance step of this direction.
             timed.add(target.world);
+            SampleTester tester(world, timed, view, d);
             for (std::size_t k : contact_order(access->samples, s.contact_order)) {
-                const ContactSample& sample = access->samples[k];
-                GripperTrial trial;
-                trial.index = k;
-                trial.point = sample.point;
-                const Pose pose = gripper_pose(sample.point, access->direction, sample.closing);
-                trial.occluded_samples = timed.query(view, world.gripper.mesh, pose, {d.name, "gripper", k});
-                trial.accessible = trial.occluded_samples == 0;
-                d.gripper.push_back(trial);
-                if (trial.accessible && !d.accessible) {
-                    d.accessible = true;
-                    if (!result.choice) result.choice = Choice{result.directions.size(), d.gripper.size() - 1};
+                d.gripper.push_back(tester.test(k, access->samples[k]));
+                if (d.gripper.back().accessible) {
+                    d.accessible = found = true;
                     if (s.mode == Mode::far) break;
                 }
             }
@@ -141,6 +225,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.analysis_ms = direction.elapsed_ms();
         result.directions.push_back(std::move(d));
     }
+    result.choice = choose(result.directions, s.quality);
     result.timing.analysis_ms = analysis.elapsed_ms();
     return result;
 }

@@ -15,8 +15,13 @@ namespace visaccess {
 struct GripperTrial {
     std::size_t index = 0;  // sample index along the contact curve
     Vec3 point;             // world
-    std::uint64_t occluded_samples = 0;
+    std::uint64_t occluded_samples = 0;  // at the contact point (stand-off 0, not grown)
     bool accessible = false;
+    // With quality (paper VII-A): the smallest free stand-off (none when the gripper is
+    // blocked even a finger length back) and the gripper-object overlap it leaves.
+    std::optional<double> stand_off, overlap;
+    // With clearance, on a sample free so far: the largest sideways growth still free.
+    std::optional<double> clearance;
 };
 
 struct DirectionResult {
@@ -52,6 +57,8 @@ struct OctreeSummary {
 
 struct AnalysisResult {
     std::string scene, oracle, target, renderer;
+    std::string gripper;         // its id
+    double finger_length = 0;    // L of the overlap, for comparing overlaps to a pixel
     AnalysisSettings settings;
     std::optional<CaptureSummary> capture;  // for a captured scene
     std::optional<OctreeSummary> octree;    // for a scene with point clouds
@@ -65,6 +72,8 @@ struct QueryId {
     std::string direction;
     std::string body;           // "object" or "gripper"
     std::optional<std::size_t> sample;
+    double stand_off = 0;       // gripper: metres back from the contact point along the approach
+    double grown = 0;           // gripper: metres grown sideways (a clearance step)
 };
 
 // Called after every query with its count, and its picture when pictures are asked for.
@@ -80,7 +89,8 @@ struct AnalysisOptions {
 std::vector<const AccessInstance*> access_in_priority_order(const Object& target);
 
 // The view of one access: the workspace's grid, with depth room for the target and the
-// gripper, its region narrowed to where the target and the gripper at any sample can be.
+// gripper, its region narrowed to where the target and the gripper at any sample can be
+// (with quality, at any stand-off; with clearance, grown by up to max_clearance).
 View access_view(const World& world, const AccessInstance& access);
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options = {});

@@ -21,6 +21,23 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlo
             if (d.at("name") == name) return d;
         return nlohmann::ordered_json();
     };
+    // A bisected value lies within the author's range; absent or null is unmet.
+    const auto in_range = [&](std::string what, const ValueRange& r, const nlohmann::ordered_json& actual) {
+        const nlohmann::ordered_json range = {r.min, r.max};
+        const bool met = actual.is_number() && actual.get<double>() >= r.min && actual.get<double>() <= r.max;
+        out.push_back({std::move(what), "within " + range.dump(), text(actual), met});
+    };
+    if (x.overlap) in_range("result.overlap", *x.overlap, field(chosen, "overlap"));
+    if (x.clearance) in_range("result.clearance", *x.clearance, field(chosen, "clearance"));
+    for (const auto& e : x.direction_overlap) {
+        nlohmann::ordered_json best;  // the highest overlap of the direction's trials
+        const auto trials = field(direction(e.name), "gripper");
+        if (trials.is_array())
+            for (const auto& t : trials)
+                if (const auto o = field(t, "overlap"); o.is_number() && (best.is_null() || o.get<double>() > best.get<double>()))
+                    best = o;
+        in_range("direction_overlap[" + e.name + "]", e.range, best);
+    }
     for (const auto& e : x.retrievable) {
         const auto d = direction(e.name);
         add("retrievable[" + e.name + "]", e.value, field(field(d, "object"), "retrievable"));

@@ -1,6 +1,7 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -60,6 +61,8 @@ options:
                              unless VISACCESS_EGL_DEVICE=software)
   --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
   --mode near|far            override analysis.mode
+  --priority NAME=P          replace the priority of the target's access NAME (repeatable; over
+                             analysis.priorities)
   --resolution R             override analysis.resolution (metres per pixel)
   --threads N                ray-caster threads (default: all cores); counts do not depend on it
   --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
@@ -75,15 +78,18 @@ non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 sa
 0.5 %, see engine/compare/tolerance.hpp). On a disagreement writes a PNG of the query's
 footprint (magenta: GL only, cyan: ray caster only, red: both, yellow: both with
 different layer counts) into DIR (default
-visaccess-compare/SCENE_NAME) and exits 1.
+visaccess-compare/SCENE_NAME) and exits 1. With quality or clearance, the ray caster also
+runs its own bisections: their stand-offs, overlaps and clearances must end within one
+pixel of GL's (one-pixel tolerance), the verdicts and the chosen access exactly.
 )";
 
 const char* diff_help = R"(usage: visaccess diff EXPECTED ACTUAL [--tolerance golden|agreement|exact]
 
 Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
-0.5 %). Timings, renderer and oracle are not compared. Prints one line per difference;
-exit 1 when they differ.
+0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
+finger length (exact: equal). Timings, renderer and oracle are not compared. Prints one
+line per difference; exit 1 when they differ.
 )";
 
 const char* check_help = R"(usage: visaccess check SCENE [--result FILE] [analyze options]
@@ -99,6 +105,7 @@ struct Options {
     std::optional<GlBackend> backend;
     std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
+    std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
     bool help = false, strip = false;
 };
@@ -140,6 +147,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--strip" && o.command == "analyze") o.strip = true;
         else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
         else if (a == "--mode" && o.command != "diff") o.mode = value(a);
+        else if (a == "--priority" && o.command != "diff") o.priorities.push_back(value(a));
         else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
         else if (a == "--threads" && o.command != "diff") {
             const std::string n = value(a);
@@ -179,6 +187,17 @@ void apply_overrides(const Options& o, World& world) {
                              " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
         world.settings.resolution = r;
     }
+    for (const std::string& p : o.priorities) {
+        const auto eq = p.find('=');
+        const std::string name = p.substr(0, eq == std::string::npos ? 0 : eq);
+        const std::string value = eq == std::string::npos ? "" : p.substr(eq + 1);
+        char* end = nullptr;
+        const double priority = std::strtod(value.c_str(), &end);
+        if (eq == std::string::npos || name.empty() || value.empty() || *end || !std::isfinite(priority))
+            throw UsageError("--priority " + p + ": expected NAME=P with P a finite number");
+        if (!set_priority(world, name, priority))
+            throw UsageError("--priority " + p + ": the target '" + world.target_object().id + "' has no access '" + name + "'");
+    }
 }
 
 struct OracleHandle {
@@ -213,7 +232,14 @@ AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOption
     return r;
 }
 
-std::string sample_suffix(const QueryId& id) { return id.sample ? "_s" + std::to_string(*id.sample) : ""; }
+// A picture's name says the query: the sample, and a stand-off or growth step in micrometres.
+std::string sample_suffix(const QueryId& id) {
+    std::string suffix = id.sample ? "_s" + std::to_string(*id.sample) : "";
+    const auto um = [](double m) { return std::to_string(std::llround(m * 1e6)) + "um"; };
+    if (id.stand_off > 0) suffix += "_back" + um(id.stand_off);
+    if (id.grown > 0) suffix += "_grown" + um(id.grown);
+    return suffix;
+}
 
 // Depth-limited (compare/result_diff.hpp): a file nested 100000 deep is bad input, not a
 // stack overflow.
@@ -319,7 +345,16 @@ int cmd_compare(const Options& o) {
                     static_cast<unsigned long long>(oracle_agreement.allowed(q.primary, q.secondary)), verdict.c_str());
         ++queries;
     };
-    analyse(world, paired, options);
+    const AnalysisResult gl_result = analyse(world, paired, options);
+    // Bisections follow GL's answers above; the ray caster's own bisections must end within
+    // a step of them (compare/tolerance.hpp), and the verdicts and the choice must be the same.
+    if (world.settings.quality || world.settings.clearance) {
+        const auto lines = diff_results(result_to_json(gl_result), result_to_json(analyse(world, *raycast)), oracle_agreement, one_pixel);
+        for (const auto& l : lines) std::printf("bisected  %s\n", l.c_str());
+        std::printf("%s: stand-offs, overlaps and clearances of GL and the ray caster's own bisections: %s (tolerance %s)\n",
+                    world.name.c_str(), lines.empty() ? "agree" : (std::to_string(lines.size()) + " differ").c_str(), one_pixel.name);
+        disagreements += lines.size();
+    }
     std::printf("%s: %zu queries, %s (gl: %s; tolerance %s: %llu samples + %.1f %%)\n", world.name.c_str(), queries,
                 disagreements ? (std::to_string(disagreements) + " disagree").c_str() : "all agree", gl.renderer.c_str(),
                 oracle_agreement.name, static_cast<unsigned long long>(oracle_agreement.absolute), 100 * oracle_agreement.relative);
@@ -337,7 +372,8 @@ int cmd_diff(const Options& o) {
     const CountTolerance* tolerance = t == "golden" ? &golden_counts : t == "agreement" ? &oracle_agreement
                                     : t == "exact" ? &exact_counts : nullptr;
     if (!tolerance) throw UsageError("--tolerance must be golden, agreement or exact");
-    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance);
+    const BisectionTolerance& lengths = tolerance == &exact_counts ? exact_bisection : one_pixel;
+    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance, lengths);
     for (const auto& l : lines) std::cout << "  " << l << "\n";
     std::cout << expected_path << " vs " << o.files[1] << ": "
               << (lines.empty() ? "same" : std::to_string(lines.size()) + " difference(s)") << " (tolerance "

@@ -1,5 +1,6 @@
 #include "compare/result_diff.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
@@ -24,7 +25,7 @@ struct TooDeep {};
 
 class Differ {
 public:
-    Differ(const CountTolerance& t) : tolerance_(t) {}
+    Differ(const CountTolerance& t, const BisectionTolerance& lengths) : tolerance_(t), lengths_(lengths) {}
     std::vector<std::string> lines;
 
     void exact(const std::string& where, const Json& e, const Json& a) {
@@ -42,10 +43,26 @@ public:
                             std::to_string(x > y ? x - y : y - x) + ", " + tolerance_.name + " tolerance allows " +
                             std::to_string(tolerance_.allowed(x, y)) + ")");
     }
+    // A bisected value (or null where not measured): equal within `allowed`.
+    void near(const std::string& where, const Json& e, const Json& a, double allowed) {
+        if (!e.is_number() || !a.is_number()) return exact(where, e, a);
+        const double x = e.get<double>(), y = a.get<double>();
+        if (std::abs(x - y) > allowed)
+            lines.push_back(where + ": expected " + shown_json(e) + ", got " + shown_json(a) + " (differs by " +
+                            shown_json(std::abs(x - y)) + ", " + lengths_.name + " tolerance allows " + shown_json(allowed) + ")");
+    }
+    // The bisected members of a trial or of the result, each within one step of its kind.
+    void bisected(const std::string& where, const Json& e, const Json& a) {
+        near(where + ".stand_off", at(e, "stand_off"), at(a, "stand_off"), lengths_.length(resolution));
+        near(where + ".overlap", at(e, "overlap"), at(a, "overlap"), lengths_.overlap(resolution, finger_length));
+        near(where + ".clearance", at(e, "clearance"), at(a, "clearance"), lengths_.length(resolution));
+    }
     static Json at(const Json& j, const char* key) { return j.contains(key) ? j.at(key) : Json(); }
+    double resolution = 0, finger_length = 1;  // of the expected document
 
 private:
     const CountTolerance& tolerance_;
+    const BisectionTolerance& lengths_;
 };
 
 }  // namespace
@@ -110,14 +127,31 @@ std::optional<std::string> result_document_defect(const Json& j) {
     return std::nullopt;
 }
 
-std::vector<std::string> diff_results(const Json& expected, const Json& actual, const CountTolerance& tolerance) {
+std::vector<std::string> diff_results(const Json& expected, const Json& actual, const CountTolerance& tolerance,
+                                      const BisectionTolerance& lengths) {
     // Bounded depth keeps the recursive comparisons and dumps below within a small stack.
     for (const Json* doc : {&expected, &actual})
         if (json_depth(*doc) > max_result_depth)
             throw std::invalid_argument("diff_results: a document nests deeper than " + std::to_string(max_result_depth) + " levels");
-    Differ d(tolerance);
-    for (const char* key : {"format", "scene", "target", "settings", "result", "capture", "octree"})
+    Differ d(tolerance, lengths);
+    for (const char* key : {"format", "scene", "target", "settings", "gripper", "capture", "octree"})
         d.exact(key, Differ::at(expected, key), Differ::at(actual, key));
+    // The pixel and the finger length that a bisection step is worth (a document of another
+    // scene differs in its settings or gripper already, above).
+    const Json resolution = Differ::at(Differ::at(expected, "settings"), "resolution");
+    const Json length = Differ::at(Differ::at(expected, "gripper"), "finger_length");
+    if (resolution.is_number()) d.resolution = resolution.get<double>();
+    if (length.is_number() && length.get<double>() > 0) d.finger_length = length.get<double>();
+    const Json er = Differ::at(expected, "result"), ar = Differ::at(actual, "result");
+    if (er.is_object() && ar.is_object()) {
+        for (const auto& [key, value] : er.items())
+            if (key != "stand_off" && key != "overlap" && key != "clearance") d.exact("result." + key, value, Differ::at(ar, key.c_str()));
+        for (const auto& [key, value] : ar.items())
+            if (!er.contains(key)) d.exact("result." + key, Json(), value);
+        d.bisected("result", er, ar);
+    } else {
+        d.exact("result", er, ar);
+    }
     const Json ed = Differ::at(expected, "directions"), ad = Differ::at(actual, "directions");
     if (!ed.is_array() || !ad.is_array() || ed.size() != ad.size()) {
         d.exact("directions (count)", ed.is_array() ? Json(ed.size()) : Json(), ad.is_array() ? Json(ad.size()) : Json());
@@ -140,8 +174,9 @@ std::vector<std::string> diff_results(const Json& expected, const Json& actual, 
         }
         for (std::size_t k = 0; k < eg.size(); ++k) {
             const std::string trial = name + ".gripper[" + std::to_string(k) + "]";
-            for (const char* key : {"index", "point", "accessible", "overlap"})
+            for (const char* key : {"index", "point", "accessible"})
                 d.exact(trial + "." + key, Differ::at(eg[k], key), Differ::at(ag[k], key));
+            d.bisected(trial, eg[k], ag[k]);
             d.count(trial + ".occluded_samples", Differ::at(eg[k], "occluded_samples"), Differ::at(ag[k], "occluded_samples"));
         }
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Compares two visaccess/result-1 documents (a golden and a fresh result, or two oracles'
 // or backends' results): verdicts, tried samples and the chosen access exactly; counts
-// within a tolerance. Returns one readable line per difference; empty when they agree.
+// and bisected values within a tolerance. Returns one readable line per difference; empty when they agree.
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +35,10 @@ std::optional<std::string> result_document_defect(const nlohmann::ordered_json& 
 // compares them in order, so a result rewritten by another tool would differ from itself).
 bool same_json(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b);
 
+// Bisected stand-offs, overlaps and clearances are compared within `lengths` (one pixel, or
+// one pixel over the finger length for an overlap, at the expected document's resolution).
 // Throws std::invalid_argument when either document nests deeper than max_result_depth.
 std::vector<std::string> diff_results(const nlohmann::ordered_json& expected, const nlohmann::ordered_json& actual,
-                                      const CountTolerance& tolerance);
+                                      const CountTolerance& tolerance, const BisectionTolerance& lengths = one_pixel);
 
 }  // namespace visaccess

@@ -37,4 +37,20 @@ inline constexpr CountTolerance golden_counts{"golden-counts", 4, 0.005};
 // The same rasterizer through two context backends (OSMesa and EGL on llvmpipe): exact.
 inline constexpr CountTolerance exact_counts{"exact", 0, 0.0};
 
+// Bisected values: stand-offs and clearances are found by bisection to one pixel (the
+// resolution), overlaps are made of stand-offs. Where two runs answer one borderline query
+// differently (a verdict within oracle-agreement's reach, above), the bisections part there
+// and end within one step of each other: one pixel for a length, one pixel over the finger
+// length for an overlap. Verdicts (accessible or not) are still compared exactly.
+struct BisectionTolerance {
+    const char* name;
+    double pixels;
+    // The most two lengths (metres) may differ at this resolution; a hair more for rounding.
+    double length(double resolution) const { return pixels * resolution * (1 + 1e-9) + 1e-12; }
+    double overlap(double resolution, double finger_length) const { return length(resolution) / finger_length; }
+};
+
+inline constexpr BisectionTolerance one_pixel{"one-pixel", 1.0};
+inline constexpr BisectionTolerance exact_bisection{"exact", 0.0};
+
 }  // namespace visaccess

@@ -68,7 +68,11 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
     } else {
         closing.push_back(read_direction(closing_field));
     }
-    const int samples = curve.has("samples") ? static_cast<int>(read_integer(curve.required("samples"), 1, 10000)) : 1;
+    int samples = 1;
+    if (auto v = curve.optional("samples")) {
+        samples = static_cast<int>(read_integer(*v, 1, 10000));
+        if (points.size() == 1 && samples != 1) v->fail("a contact curve of one point is a single contact point: its samples must be 1");
+    }
     auto sampled = sample_contact_curve(points, closing, samples);
     if (!sampled) closing_field.fail("the interpolated closing axis vanishes between two opposite closing vectors");
     for (const auto& s : *sampled)
@@ -126,6 +130,7 @@ Gripper read_gripper_mapping(const Field& f) {
         gripper.mesh = load_closed_mesh_file(path.resolve_path(read_string(path)), path);
         gripper.finger_length = read_positive(mesh.required("finger_length"));
     }
+    gripper.sideways = sideways_offsets(gripper.mesh);
     return gripper;
 }
 
@@ -157,9 +162,9 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
     }
 }
 
-AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
+AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities) {
     const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap"});
+                          "min_overlap", "priorities", "clearance", "min_clearance"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
@@ -174,15 +179,27 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
         const std::string o = read_choice(*v, {"center", "top", "listed"});
         s.contact_order = o == "center" ? ContactOrder::center : o == "top" ? ContactOrder::top : ContactOrder::listed;
     }
-    if (auto v = a.optional("quality")) {
-        s.quality = read_bool(*v);
-        if (s.quality) v->fail("quality: true (gripper-object overlap, paper VII-A) is not yet supported");
-    }
+    if (auto v = a.optional("quality")) s.quality = read_bool(*v);
     if (auto v = a.optional("min_overlap")) {
         s.min_overlap = read_number(*v);
         if (s.min_overlap < 0 || s.min_overlap >= 1) v->fail("min_overlap must be in [0, 1)");
     }
+    // Access names are the target's: checked once the objects are read (apply_priorities).
+    if (auto v = a.optional("priorities")) *priorities = read_named_fields(*v);
+    if (auto v = a.optional("clearance")) s.clearance = read_bool(*v);
+    if (auto v = a.optional("min_clearance")) {
+        s.min_clearance = read_non_negative(*v);
+        if (s.min_clearance > max_clearance) v->fail("min_clearance must be at most 0.05 m (the largest clearance measured)");
+    }
     return s;
+}
+
+// `analysis.priorities` replaces the stored priorities of the target's access instances.
+void apply_priorities(const std::vector<NamedField>& priorities, World& world) {
+    for (const NamedField& p : priorities)
+        if (!set_priority(world, p.key, read_number(p.value)))
+            throw InputError(p.value.where, "priorities names access '" + shown(p.key) + "', which the target '" +
+                                                world.target_object().id + "' has not");
 }
 
 // Emitted cells beyond this are refused: each costs a cube in every pass that sees it.
@@ -271,8 +288,18 @@ void build_cells(const Field& octree_field, const std::vector<Vec3>& points, Wor
                           std::to_string(max_cells) + " (use coarser levels)");
 }
 
+// `[min, max]`, min <= max: an overlap or a clearance that bisection finds to within a pixel.
+ValueRange read_range(const Field& f) {
+    const std::vector<Field> v = read_sequence(f, 2);
+    if (v.size() != 2) f.fail("expected [min, max]");
+    const ValueRange r{read_number(v[0]), read_number(v[1])};
+    if (r.min > r.max) f.fail("expected [min, max] with min <= max");
+    return r;
+}
+
 Expectation read_expect(const Field& f) {
-    const MapReader e(f, {"accessible", "direction", "sample_index", "retrievable", "direction_accessible", "evaluated"});
+    const MapReader e(f, {"accessible", "direction", "sample_index", "overlap", "clearance", "direction_overlap",
+                          "retrievable", "direction_accessible", "evaluated"});
     Expectation x;
     x.where = f.where;
     if (auto v = e.optional("accessible")) x.accessible = read_bool(*v);
@@ -283,6 +310,10 @@ Expectation read_expect(const Field& f) {
         for (const NamedField& n : read_named_fields(m)) out.push_back({n.key, read_bool(n.value), n.value.where});
         return out;
     };
+    if (auto v = e.optional("overlap")) x.overlap = read_range(*v);
+    if (auto v = e.optional("clearance")) x.clearance = read_range(*v);
+    if (auto v = e.optional("direction_overlap"))
+        for (const NamedField& n : read_named_fields(*v)) x.direction_overlap.push_back({n.key, read_range(n.value), n.value.where});
     if (auto v = e.optional("retrievable")) x.retrievable = bool_map(*v);
     if (auto v = e.optional("direction_accessible")) x.direction_accessible = bool_map(*v);
     if (auto v = e.optional("evaluated")) x.evaluated = bool_map(*v);
@@ -301,6 +332,7 @@ void check_expect_names(const Expectation& x, const Object& target) {
     if (x.direction) check(*x.direction, x.direction_where);
     for (const auto* m : {&x.retrievable, &x.direction_accessible, &x.evaluated})
         for (const auto& e : *m) check(e.name, e.where);
+    for (const auto& e : x.direction_overlap) check(e.name, e.where);
 }
 
 }  // namespace
@@ -314,7 +346,8 @@ World load_scene(const std::filesystem::path& scene_file) {
     world.source = scene_file.string();
     world.name = scene.has("name") ? read_string(scene.required("name")) : scene_file.stem().string();
     world.workspace = read_workspace(scene.required("workspace"));
-    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace);
+    std::vector<NamedField> priorities;
+    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace, &priorities);
     check_grid_size(world.workspace, world.settings.resolution, scene.required("workspace"));
     world.gripper = read_gripper(scene.required("gripper"));
 
@@ -346,6 +379,7 @@ World load_scene(const std::filesystem::path& scene_file) {
     for (std::size_t i = 0; i < world.objects.size(); ++i)
         if (world.objects[i].id == target_id) world.target = i, found = true;
     if (!found) target.fail("target '" + target_id + "' is not the id of any entry of 'objects'");
+    apply_priorities(priorities, world);
     // The grid and its depth range are the workspace's: a target reaching outside would be
     // cut by them, and its answer would be wrong.
     Clip workspace_only;

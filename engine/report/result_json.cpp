@@ -12,6 +12,8 @@ static double nm(double v) {
 }
 
 static Json vec(const Vec3& v) { return Json::array({nm(v.x()), nm(v.y()), nm(v.z())}); }
+// A bisected length or an overlap, null where it was not measured.
+static Json measured(const std::optional<double>& v) { return v ? Json(nm(*v)) : Json(nullptr); }
 
 static const char* mode_name(Mode m) { return m == Mode::near ? "near" : "far"; }
 static const char* order_name(ContactOrder o) {
@@ -26,12 +28,19 @@ Json result_to_json(const AnalysisResult& r) {
     if (!r.renderer.empty()) j["renderer"] = r.renderer;
     j["target"] = r.target;
     const AnalysisSettings& s = r.settings;
+    Json priorities = Json::object();
+    for (const auto& [name, p] : s.priorities) priorities[name] = p;
     j["settings"] = {{"resolution", s.resolution},
                      {"contact_tolerance", s.contact_tolerance},
                      {"locality_radius", s.locality_radius ? Json(*s.locality_radius) : Json(nullptr)},
                      {"mode", mode_name(s.mode)},
                      {"contact_order", order_name(s.contact_order)},
-                     {"quality", s.quality}};
+                     {"quality", s.quality},
+                     {"min_overlap", s.min_overlap},
+                     {"priorities", priorities},
+                     {"clearance", s.clearance},
+                     {"min_clearance", s.min_clearance}};
+    j["gripper"] = {{"id", r.gripper}, {"finger_length", r.finger_length}};
     if (r.capture) {
         const CaptureSummary& c = *r.capture;
         Json planes = Json::array();
@@ -59,7 +68,8 @@ Json result_to_json(const AnalysisResult& r) {
             Json g = Json::array();
             for (const auto& t : d.gripper)
                 g.push_back({{"index", t.index}, {"point", vec(t.point)}, {"occluded_samples", t.occluded_samples},
-                             {"accessible", t.accessible}, {"overlap", nullptr}});
+                             {"accessible", t.accessible}, {"stand_off", measured(t.stand_off)},
+                             {"overlap", measured(t.overlap)}, {"clearance", measured(t.clearance)}});
             dj["gripper"] = g;
         } else {
             dj["gripper"] = Json::array();
@@ -72,7 +82,8 @@ Json result_to_json(const AnalysisResult& r) {
         const DirectionResult& d = r.directions[r.choice->direction];
         const GripperTrial& t = d.gripper[r.choice->trial];
         j["result"] = {{"accessible", true}, {"direction", d.name}, {"sample_index", t.index},
-                       {"contact_point", vec(t.point)}, {"overlap", nullptr}};
+                       {"contact_point", vec(t.point)}, {"stand_off", measured(t.stand_off)},
+                       {"overlap", measured(t.overlap)}, {"clearance", measured(t.clearance)}};
     } else {
         j["result"] = {{"accessible", false}};
     }

@@ -74,7 +74,29 @@ TEST_CASE(broken_golden_reports_each_difference_readably) {
     CHECK_EQ(lines.size(), 3u);
     CHECK(mentions(lines, "directions[\"-x\"].object.occluded_samples: expected 900, got 1000 (differs by 100"));
     CHECK(mentions(lines, "directions[\"-y\"].gripper[0].accessible: expected false, got true"));
-    CHECK(mentions(lines, "result: expected"));
+    CHECK(mentions(lines, "result.sample_index: expected 2, got 1"));
+}
+
+TEST_CASE(bisected_values_agree_within_one_pixel) {
+    Json a = result();
+    a["gripper"] = {{"id", "g"}, {"finger_length", 0.05}};
+    a["directions"][1]["gripper"][0]["stand_off"] = 0.0200;
+    a["directions"][1]["gripper"][0]["overlap"] = 0.6;
+    a["directions"][1]["gripper"][0]["clearance"] = 0.010;
+    Json b = a;
+    b["directions"][1]["gripper"][0]["stand_off"] = 0.0209;   // 0.9 pixel (1 mm)
+    b["directions"][1]["gripper"][0]["overlap"] = 0.6 - 0.018;  // 0.9 mm over 5 cm
+    b["directions"][1]["gripper"][0]["clearance"] = 0.0109;
+    CHECK(diff_results(a, b, golden_counts).empty());
+    CHECK_EQ(diff_results(a, b, exact_counts, exact_bisection).size(), 3u);
+    b["directions"][1]["gripper"][0]["overlap"] = 0.6 - 0.022;  // 1.1 mm over 5 cm
+    b["directions"][1]["gripper"][0]["clearance"] = nullptr;    // measured against not
+    const auto lines = diff_results(a, b, golden_counts);
+    for (const auto& l : lines) std::printf("  %s\n", l.c_str());
+    CHECK_EQ(lines.size(), 2u);
+    CHECK(mentions(lines, "directions[\"-y\"].gripper[0].overlap: expected 0.6, got 0.578 (differs by"));
+    CHECK(mentions(lines, "one-pixel tolerance allows 0.02"));
+    CHECK(mentions(lines, "directions[\"-y\"].gripper[0].clearance: expected 0.01, got null"));
 }
 
 TEST_CASE(counts_within_tolerance_pass_but_a_flipped_verdict_never_does) {

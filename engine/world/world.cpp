@@ -1,5 +1,8 @@
 #include "world/world.hpp"
 
+#include <Eigen/Dense>
+#include <algorithm>
+
 namespace visaccess {
 
 Clip world_clip(const World& world) {
@@ -36,6 +39,53 @@ Pose gripper_pose(const Vec3& contact, const Vec3& approach, const Vec3& closing
     pose.linear().col(2) = z;
     pose.translation() = contact;
     return pose;
+}
+
+TriangleMesh Gripper::grown(double c) const {
+    TriangleMesh m = mesh;
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) m.vertices[i] += c * sideways[i];
+    return m;
+}
+
+std::vector<Vec3> sideways_offsets(const TriangleMesh& mesh) {
+    // Normal equations of the least-squares fit, per vertex: sum u u^T o = sum u.
+    std::vector<Eigen::Matrix2d> a(mesh.vertices.size(), Eigen::Matrix2d::Zero());
+    std::vector<Eigen::Vector2d> b(mesh.vertices.size(), Eigen::Vector2d::Zero());
+    for (const auto& t : mesh.triangles) {
+        const Vec3 n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+        const Eigen::Vector2d xy(n.x(), n.y());
+        // A face that is (almost) horizontal does not move sideways.
+        if (xy.norm() < 1e-6 * n.norm() || n.norm() == 0) continue;
+        const Eigen::Vector2d u = xy.normalized();
+        for (std::uint32_t v : t) {
+            a[v] += u * u.transpose();
+            b[v] += u;
+        }
+    }
+    std::vector<Vec3> out(mesh.vertices.size(), Vec3::Zero());
+    for (std::size_t v = 0; v < out.size(); ++v) {
+        if (b[v].isZero() && a[v].isZero()) continue;
+        // All faces around facing one way (a flat side): move along it.
+        const Eigen::Vector2d o = std::abs(a[v].determinant()) < 1e-9 * a[v].squaredNorm()
+                                      ? Eigen::Vector2d(b[v] / a[v].trace())
+                                      : Eigen::Vector2d(a[v].ldlt().solve(b[v]));
+        out[v] = Vec3(o.x(), o.y(), 0);
+    }
+    return out;
+}
+
+bool set_priority(World& world, const std::string& name, double priority) {
+    Object& target = world.objects[world.target];
+    for (AccessInstance& a : target.access) {
+        if (a.name != name) continue;
+        a.priority = priority;
+        auto& given = world.settings.priorities;
+        const auto same = [&](const auto& p) { return p.first == name; };
+        if (auto it = std::find_if(given.begin(), given.end(), same); it != given.end()) it->second = priority;
+        else given.emplace_back(name, priority);
+        return true;
+    }
+    return false;
 }
 
 }  // namespace visaccess

@@ -3,6 +3,7 @@
 // scene loader and read-only afterwards.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -23,7 +24,15 @@ struct AnalysisSettings {
     ContactOrder contact_order = ContactOrder::center;
     bool quality = false;
     double min_overlap = 0.0;
+    // Priorities replaced on the fly (paper IV), by access name, in the order given; the
+    // target's access instances already carry them.
+    std::vector<std::pair<std::string, double>> priorities;
+    bool clearance = false;
+    double min_clearance = 0.0;  // metres
 };
+
+// The sideways clearance is bisected in [0, max_clearance] (formats.md).
+inline constexpr double max_clearance = 0.05;  // metres
 
 // One sample of a contact curve, in world coordinates.
 struct ContactSample {
@@ -52,7 +61,19 @@ struct Gripper {
     std::string id;
     TriangleMesh mesh;  // gripper frame: z approach, x closing, origin at the palm's inner face
     double finger_length = 0.0;
+    // Per vertex of `mesh`: how it moves, per metre of clearance, when the gripper is grown
+    // sideways (x and y only; see sideways_offsets()).
+    std::vector<Vec3> sideways;
+    // The gripper grown by `c` metres along its x and y axes.
+    TriangleMesh grown(double c) const;
 };
+
+// Each vertex's sideways offset per metre of growth: the vector o in the gripper's x-y plane
+// with o . u = 1 for the unit x-y direction u of every face around the vertex (least squares
+// where they disagree). A box's corner gets (+-1, +-1, 0), so every box part grows by exactly
+// c on each side; a prism's side vertex moves out so that its faces move by c; a vertex with
+// only horizontal faces around it stays.
+std::vector<Vec3> sideways_offsets(const TriangleMesh& mesh);
 
 // An expectation about one access direction, where the fixture's author wrote it.
 struct NamedExpectation {
@@ -61,11 +82,23 @@ struct NamedExpectation {
     SourceLocation where;
 };
 
+// A number expected within [min, max] (an overlap or a clearance: bisected, so a range).
+struct ValueRange {
+    double min = 0, max = 0;
+};
+struct NamedRange {
+    std::string name;
+    ValueRange range;
+    SourceLocation where;
+};
+
 // An expectation written by a fixture's author (the scene's `expect:` block).
 struct Expectation {
     std::optional<bool> accessible;
     std::optional<std::string> direction;
     std::optional<int> sample_index;
+    std::optional<ValueRange> overlap, clearance;  // of the chosen access
+    std::vector<NamedRange> direction_overlap;      // the highest overlap of a direction's trials
     std::vector<NamedExpectation> retrievable;
     std::vector<NamedExpectation> direction_accessible;
     std::vector<NamedExpectation> evaluated;
@@ -135,5 +168,9 @@ Clip world_clip(const World& world);
 
 // The gripper's final pose at a contact sample (formats.md, gripper frame).
 Pose gripper_pose(const Vec3& contact, const Vec3& approach, const Vec3& closing);
+
+// Replaces the priority of the target's access `name` (paper IV, on the fly) and records it in
+// the settings; false when the target has no such access.
+bool set_priority(World& world, const std::string& name, double priority);
 
 }  // namespace visaccess
