@@ -116,9 +116,15 @@ public:
         trial.accessible = free && (!s_.quality || *trial.overlap > s_.min_overlap);
         if (trial.accessible && s_.clearance) {
             // Free at no growth (just tested); the largest growth up to max_clearance still free.
+            // The bisection starts as if max_clearance were blocked and asks it only when every
+            // step below was free: the object between the jaws nearly always stops the growth
+            // well below it (and a gripper grown past half its opening overlaps itself, whose
+            // coincident faces the two oracles count differently).
             const Pose pose = pose_at(stand_off);
             const auto free_grown = [&](double c) { return query(k, world_.gripper.grown(c), pose, stand_off, c) == 0; };
-            trial.clearance = free_grown(max_clearance) ? max_clearance : bisect_to_step(max_clearance, 0, s_.resolution, free_grown);
+            double c = bisect_to_step(max_clearance, 0, s_.resolution, free_grown);
+            if (max_clearance - c <= s_.resolution && free_grown(max_clearance)) c = max_clearance;
+            trial.clearance = c;
             trial.accessible = *trial.clearance >= s_.min_clearance;
         }
         return trial;

@@ -159,6 +159,7 @@ TEST_CASE(clearance_is_the_largest_free_growth_and_min_clearance_rejects) {
     AnalysisResult r = analyse(w, oracle);
     const GripperTrial& t = r.directions[0].gripper[0];
     CHECK(t.accessible);
+    CHECK_EQ(oracle.asked.size(), 2u * (1 + 6));  // 5 cm is never asked: a step below it was blocked
     CHECK(*t.clearance <= 0.0123 && 0.0123 - *t.clearance <= 0.001);
     CHECK(!t.overlap);
     w.settings.min_clearance = 0.02;
@@ -168,7 +169,7 @@ TEST_CASE(clearance_is_the_largest_free_growth_and_min_clearance_rejects) {
     oracle.asked.clear();
     r = analyse(w, oracle);
     CHECK_NEAR(*r.directions[0].gripper[0].clearance, max_clearance, 0.0);
-    CHECK_EQ(oracle.asked.size(), 4u);  // per sample: as it is, then grown by 5 cm (free: done)
+    CHECK_EQ(oracle.asked.size(), 2u * (1 + 6 + 1));  // per sample: as it is, 6 steps, then 5 cm itself
 }
 
 TEST_CASE(with_quality_equal_priorities_compete_by_overlap) {
