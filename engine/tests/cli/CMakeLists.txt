@@ -83,3 +83,28 @@ cli_test(check_refuses_another_scenes_result RC 2
 cli_test(bench_reports_a_disagreement_without_timings RC 1
   COMMAND $<TARGET_FILE:visaccess-bench> --repeat 1 ${data}/scenes/edges_on_pixel_centres.yaml
   STDOUT "GL and ray-cast answers differ \\(run -1\\), no timings reported")
+
+# Priorities on the fly (paper IV): --priority overrides the stored ones and the scene's, and
+# changes the chosen access ("+x" in the scene as stored, "-x" lifted above it here).
+set(ties ${PROJECT_SOURCE_DIR}/scenes/priority_ties_file_order.yaml)
+cli_test(priority_option_changes_the_choice RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${ties} --priority -x=5 --json -
+  STDOUT "\"result\": {\n    \"accessible\": true,\n    \"direction\": \"-x\""
+  STDERR "  -x                5  yes")
+# Over the scene's own analysis.priorities ("-z" 3 there, "-x" 2): "+x" at 4 comes first, so
+# the fixture's expectation ("-z") is unmet.
+cli_test(priority_option_overrides_the_scene RC 1
+  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/priorities_reorder.yaml --priority +x=4
+  STDOUT "FAIL  result.direction: expected \"-z\", got \"\\+x\"")
+cli_test(priority_option_names_an_unknown_access RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${ties} --priority top=1
+  STDERR "visaccess: error: --priority top=1: the target 'block' has no access 'top'")
+cli_test(priority_option_needs_a_number RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${ties} --priority -x=high
+  STDERR "--priority -x=high: expected NAME=P with P a finite number")
+cli_test(scene_priorities_name_an_unknown_access RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/scenes/unknown_priority_name.yaml
+  STDERR "unknown_priority_name.yaml:9:5: error: priorities names access 'top', which the target 'box' has not")
+cli_test(one_point_curve_takes_one_sample RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/scenes/point_curve_samples.yaml
+  STDERR "bad_point_samples.yaml:12:7: error: a contact curve of one point is a single contact point: its samples must be 1")
