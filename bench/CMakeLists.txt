@@ -15,3 +15,14 @@ target_compile_definitions(visaccess-bench-world PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-bench-world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
+
+# Paper VII-C (far vs near, top-first vs centre) and Table I's quality row, on both oracles.
+add_executable(visaccess-bench-modes modes_bench.cpp)
+target_link_libraries(visaccess-bench-modes PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(visaccess-bench-modes PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(visaccess-bench-modes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# A quick run on a few fixtures: it runs, and its oracles agree on every variant.
+add_test(NAME bench.modes_runs COMMAND visaccess-bench-modes --repeat 1
+         ${PROJECT_SOURCE_DIR}/scenes/far_mode.yaml ${PROJECT_SOURCE_DIR}/scenes/contact_order_top.yaml
+         ${PROJECT_SOURCE_DIR}/scenes/quality_fig9.yaml --quality ${PROJECT_SOURCE_DIR}/scenes/quality_collar.yaml)
+set_tests_properties(bench.modes_runs PROPERTIES LABELS bench TIMEOUT 300)
