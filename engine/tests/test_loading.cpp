@@ -950,17 +950,68 @@ octree:
     expect_error(s, "points.yaml", 8, 5, "cannot read point cloud");
 }
 
-TEST_CASE(quality_true_not_yet_supported) {
+TEST_CASE(quality_clearance_and_priorities_are_read) {
     const fs::path s = write("quality.yaml", R"(format: visaccess/scene-1
 workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
 analysis:
-  quality: true    # <- line 4
+  quality: true
+  min_overlap: 0.25
+  priorities: {"-x": 7.5}
+  clearance: true
+  min_clearance: 0.004
 gripper: $DATA/grippers/small.yaml
 target: box
 objects:
   - {id: box, model: $DATA/objects/box.yaml}
 )");
-    expect_error(s, "quality.yaml", 4, 3, "not yet supported");
+    const World w = load_scene(s);
+    CHECK(w.settings.quality);
+    CHECK_NEAR(w.settings.min_overlap, 0.25, 0.0);
+    CHECK(w.settings.clearance);
+    CHECK_NEAR(w.settings.min_clearance, 0.004, 0.0);
+    REQUIRE(w.settings.priorities.size() == 1u);
+    CHECK_EQ(w.settings.priorities[0].first, std::string("-x"));
+    CHECK_NEAR(w.target_object().access[0].priority, 7.5, 0.0);  // replaced, stored 1
+    CHECK_EQ(w.gripper.sideways.size(), w.gripper.mesh.vertices.size());
+}
+
+TEST_CASE(min_clearance_beyond_what_is_measured) {
+    const fs::path s = write("min_clearance.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  min_clearance: 0.06    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "min_clearance.yaml", 4, 3, "min_clearance must be at most 0.05 m");
+}
+
+TEST_CASE(a_priority_that_is_not_a_number) {
+    const fs::path s = write("priority_text.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  priorities: {"-x": high}    # <- line 4, column 16 (the key)
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "priority_text.yaml", 4, 16, "expected a number");
+}
+
+TEST_CASE(an_expected_range_upside_down) {
+    const fs::path s = write("range.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+expect:
+  overlap: [0.6, 0.4]    # <- line 8
+)");
+    expect_error(s, "range.yaml", 8, 3, "expected [min, max] with min <= max");
 }
 
 // ---------------------------------------------------------------------------------------

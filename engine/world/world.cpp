@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <stdexcept>
 
 namespace visaccess {
 
@@ -42,6 +43,8 @@ Pose gripper_pose(const Vec3& contact, const Vec3& approach, const Vec3& closing
 }
 
 TriangleMesh Gripper::grown(double c) const {
+    if (sideways.size() != mesh.vertices.size())
+        throw std::logic_error("Gripper::grown: sideways offsets not computed for this mesh (sideways_offsets)");
     TriangleMesh m = mesh;
     for (std::size_t i = 0; i < m.vertices.size(); ++i) m.vertices[i] += c * sideways[i];
     return m;
