@@ -50,10 +50,11 @@ struct Variant {
     std::optional<bool> quality;        // nullopt: the scene's own
 };
 
-// Per oracle (gl, raycast) and variant: the median analysis time and the queries asked.
+// Per oracle (gl, raycast) and variant: the median analysis time, and the work done (the
+// same on every run and machine: what the timings are noisy measures of).
 struct Timings {
     std::vector<double> ms[2];
-    std::vector<std::size_t> queries[2];
+    std::vector<std::size_t> queries[2], passes[2];
 };
 
 // Times each variant of `loaded` on both oracles; nullopt, after printing the differences,
@@ -71,7 +72,7 @@ std::optional<Timings> time_variants(const World& loaded, const std::vector<Vari
     std::vector<std::vector<double>> samples[2];
     for (auto& s : samples) s.assign(variants.size(), {});
     Timings t;
-    for (auto& q : t.queries) q.assign(variants.size(), 0);
+    for (int o = 0; o < 2; ++o) t.queries[o].assign(variants.size(), 0), t.passes[o].assign(variants.size(), 0);
     for (int run = -1; run < repeat; ++run) {
         for (std::size_t i = 0; i < variants.size(); ++i) {
             AnalysisResult r[2];
@@ -79,6 +80,7 @@ std::optional<Timings> time_variants(const World& loaded, const std::vector<Vari
                 r[o] = analyse(worlds[i], *oracles[o]);
                 if (run >= 0) samples[o][i].push_back(r[o].timing.analysis_ms);
                 t.queries[o][i] = r[o].timing.queries;
+                t.passes[o][i] = r[o].timing.environment_passes;
             }
             if (run > -1) continue;
             // Timings of wrong answers are worth nothing: checked on the warm-up run.
@@ -150,9 +152,9 @@ int main(int argc, char** argv) try {
                                         {"far", Mode::far, std::nullopt, std::nullopt},
                                         {"far+center", Mode::far, ContactOrder::center, std::nullopt},
                                         {"far+top", Mode::far, ContactOrder::top, std::nullopt}};
-    std::printf("%-30s %-8s %8s %8s %7s   %9s %9s %7s   (analysis ms)\n", "scene", "oracle", "near", "far", "saved",
-                "center", "top", "saved");
-    std::vector<double> far_saving[2], top_saving[2];
+    std::printf("%-30s %-8s %8s %8s %7s   %9s %9s %7s   %s\n", "scene", "oracle", "near", "far", "saved",
+                "center", "top", "saved", "passes+queries near/far, center/top");
+    std::vector<double> far_saving[2], top_saving[2], far_work[2], top_work[2];
     int disagreeing = 0;
     for (const std::string& path : scenes) {
         const World world = load_scene(path);
@@ -165,17 +167,23 @@ int main(int argc, char** argv) try {
             const std::vector<double>& ms = t->ms[o];
             far_saving[o].push_back(saving(ms[0], ms[1]));
             top_saving[o].push_back(saving(ms[2], ms[3]));
-            std::printf("%-30s %-8s %8.2f %8.2f %6.1f%%   %9.2f %9.2f %6.1f%%\n", world.name.c_str(), oracle_names[o],
-                        ms[0], ms[1], far_saving[o].back(), ms[2], ms[3], top_saving[o].back());
+            const auto work = [&](std::size_t i) { return t->passes[o][i] + t->queries[o][i]; };
+            far_work[o].push_back(saving(static_cast<double>(work(0)), static_cast<double>(work(1))));
+            top_work[o].push_back(saving(static_cast<double>(work(2)), static_cast<double>(work(3))));
+            std::printf("%-30s %-8s %8.2f %8.2f %6.1f%%   %9.2f %9.2f %6.1f%%   %zu/%zu, %zu/%zu\n", world.name.c_str(),
+                        oracle_names[o], ms[0], ms[1], far_saving[o].back(), ms[2], ms[3], top_saving[o].back(), work(0),
+                        work(1), work(2), work(3));
         }
     }
-    std::printf("\n%-39s %-8s %12s %14s %14s\n", "paper VII-C, time saved", "oracle", "mean", "best scene", "paper");
+    std::printf("\n%-39s %-8s %12s %14s %14s %14s\n", "paper VII-C, time saved", "oracle", "mean", "best scene", "paper",
+                "work, mean");
+    const auto best = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
     for (int o = 0; o < 2; ++o) {
         if (far_saving[o].empty()) continue;
-        std::printf("%-39s %-8s %11.1f%% %13.1f%% %14s\n", "far instead of near", oracle_names[o], mean(far_saving[o]),
-                    *std::max_element(far_saving[o].begin(), far_saving[o].end()), "~50% (mean)");
-        std::printf("%-39s %-8s %11.1f%% %13.1f%% %14s\n", "top-first instead of centre (far mode)", oracle_names[o],
-                    mean(top_saving[o]), *std::max_element(top_saving[o].begin(), top_saving[o].end()), "up to 90%");
+        std::printf("%-39s %-8s %11.1f%% %13.1f%% %14s %13.1f%%\n", "far instead of near", oracle_names[o],
+                    mean(far_saving[o]), best(far_saving[o]), "~50% (mean)", mean(far_work[o]));
+        std::printf("%-39s %-8s %11.1f%% %13.1f%% %14s %13.1f%%\n", "top-first instead of centre (far mode)",
+                    oracle_names[o], mean(top_saving[o]), best(top_saving[o]), "up to 90%", mean(top_work[o]));
     }
 
     // Table I: the accessibility test without and with quality measuring, on the paper
