@@ -188,7 +188,7 @@ void apply_overrides(const Options& o, World& world) {
         world.settings.resolution = r;
     }
     for (const std::string& p : o.priorities) {
-        const auto eq = p.find('=');
+        const auto eq = p.rfind('=');  // a name may hold '=', a number not
         const std::string name = p.substr(0, eq == std::string::npos ? 0 : eq);
         const std::string value = eq == std::string::npos ? "" : p.substr(eq + 1);
         char* end = nullptr;

@@ -29,6 +29,7 @@ World wide_rotated_world(double yaw, const Vec3& direction, const Vec3& closing)
     w.gripper.mesh = make_box({0.2, 0.05, 0.03}, {0, 0, -0.015});  // a wide palm
     w.gripper.mesh.append(make_box({0.01, 0.02, 0.1}, {0.09, 0, 0.05}));
     w.gripper.finger_length = 0.1;
+    w.gripper.sideways = sideways_offsets(w.gripper.mesh);
     return w;
 }
 
@@ -59,6 +60,33 @@ TEST_CASE(every_query_footprint_lies_in_the_access_region) {
         ++checked;
     }
     CHECK(checked > 40);
+}
+
+TEST_CASE(stand_offs_and_grown_grippers_lie_in_the_access_region) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int checked = 0;
+    for (int k = 0; k < 30; ++k) {
+        const Vec3 d(u(rng), u(rng), u(rng));
+        const Vec3 c = d.cross(Vec3(u(rng), u(rng), u(rng)));
+        if (d.norm() < 0.1 || c.norm() < 0.1) continue;
+        World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
+        w.settings.quality = w.settings.clearance = true;
+        const AccessInstance& a = w.target_object().access[0];
+        const View view = access_view(w, a);
+        const TriangleMesh grown = w.gripper.grown(max_clearance);
+        for (const auto& s : a.samples) {
+            // The farthest stand-off, grown the most: every other step lies between.
+            const Pose p = gripper_pose(s.point - w.gripper.finger_length * a.direction, a.direction, s.closing);
+            CHECK(view.in_region(view.footprint(grown.bounds(), p)));
+            for (const Vec3& v : grown.vertices) {
+                const double depth = view.to_grid(p * v).z();
+                CHECK(depth > 0 && depth < view.depth_range());
+            }
+        }
+        ++checked;
+    }
+    CHECK(checked > 20);
 }
 
 TEST_CASE(priority_order_is_stable_for_ties) {
