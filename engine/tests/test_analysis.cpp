@@ -35,6 +35,15 @@ World wide_rotated_world(double yaw, const Vec3& direction, const Vec3& closing)
 
 }  // namespace
 
+// The body's footprint lies in the view's region and its depth in the view's range.
+static void check_in_view(const View& view, const TriangleMesh& body, const Pose& p) {
+    CHECK(view.in_region(view.footprint(body.bounds(), p)));
+    for (const Vec3& v : body.vertices) {
+        const double depth = view.to_grid(p * v).z();
+        CHECK(depth > 0 && depth < view.depth_range());
+    }
+}
+
 TEST_CASE(every_query_footprint_lies_in_the_access_region) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -43,50 +52,22 @@ TEST_CASE(every_query_footprint_lies_in_the_access_region) {
         const Vec3 d(u(rng), u(rng), u(rng));
         const Vec3 c = d.cross(Vec3(u(rng), u(rng), u(rng)));
         if (d.norm() < 0.1 || c.norm() < 0.1) continue;
-        const World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
+        World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
         const Object& t = w.target_object();
         const AccessInstance& a = t.access[0];
         const View view = access_view(w, a);
         CHECK(view.in_region(view.footprint(t.local.bounds(), t.pose)));
-        for (const auto& s : a.samples) {
-            const Pose p = gripper_pose(s.point, a.direction, s.closing);
-            CHECK(view.in_region(view.footprint(w.gripper.mesh.bounds(), p)));
-            // And the gripper's depth fits the view's depth range.
-            for (const Vec3& v : w.gripper.mesh.vertices) {
-                const double depth = view.to_grid(p * v).z();
-                CHECK(depth > 0 && depth < view.depth_range());
-            }
-        }
+        for (const auto& s : a.samples) check_in_view(view, w.gripper.mesh, gripper_pose(s.point, a.direction, s.closing));
+        // With quality and clearance: the farthest stand-off, grown the most (every other
+        // step lies between it and the plain gripper at the contact point).
+        w.settings.quality = w.settings.clearance = true;
+        const View wider = access_view(w, a);
+        for (const auto& s : a.samples)
+            check_in_view(wider, w.gripper.grown(max_clearance),
+                          gripper_pose(s.point - w.gripper.finger_length * a.direction, a.direction, s.closing));
         ++checked;
     }
     CHECK(checked > 40);
-}
-
-TEST_CASE(stand_offs_and_grown_grippers_lie_in_the_access_region) {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-1, 1);
-    int checked = 0;
-    for (int k = 0; k < 30; ++k) {
-        const Vec3 d(u(rng), u(rng), u(rng));
-        const Vec3 c = d.cross(Vec3(u(rng), u(rng), u(rng)));
-        if (d.norm() < 0.1 || c.norm() < 0.1) continue;
-        World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
-        w.settings.quality = w.settings.clearance = true;
-        const AccessInstance& a = w.target_object().access[0];
-        const View view = access_view(w, a);
-        const TriangleMesh grown = w.gripper.grown(max_clearance);
-        for (const auto& s : a.samples) {
-            // The farthest stand-off, grown the most: every other step lies between.
-            const Pose p = gripper_pose(s.point - w.gripper.finger_length * a.direction, a.direction, s.closing);
-            CHECK(view.in_region(view.footprint(grown.bounds(), p)));
-            for (const Vec3& v : grown.vertices) {
-                const double depth = view.to_grid(p * v).z();
-                CHECK(depth > 0 && depth < view.depth_range());
-            }
-        }
-        ++checked;
-    }
-    CHECK(checked > 20);
 }
 
 TEST_CASE(priority_order_is_stable_for_ties) {
