@@ -1,5 +1,6 @@
 #include "fcl_peer.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -79,7 +80,7 @@ std::vector<RecordedQuery> record_queries(const World& world, Oracle& oracle) {
         q.direction = view.forward();
         q.occluded = occluded;
         if (id.body == "object") {
-            q.body = &target.local;
+            q.body = target.local;
             q.pose = target.pose;
         } else {
             const AccessInstance* access = nullptr;
@@ -87,8 +88,9 @@ std::vector<RecordedQuery> record_queries(const World& world, Oracle& oracle) {
                 if (a.name == id.direction) access = &a;
             if (!access || !id.sample) throw std::logic_error("a gripper query of no access sample");
             const ContactSample& s = access->samples.at(*id.sample);
-            q.body = &world.gripper.mesh;
-            q.pose = gripper_pose(s.point, access->direction, s.closing);
+            // As the analysis places it: moved back by a quality step's stand-off, grown by a clearance step.
+            q.body = id.grown > 0 ? world.gripper.grown(id.grown) : world.gripper.mesh;
+            q.pose = gripper_pose(s.point - id.stand_off * access->direction, access->direction, s.closing);
             q.gripper_test = true;
         }
         out.push_back(q);
@@ -103,8 +105,8 @@ VerdictComparison compare_with_exact(const World& world, const std::vector<Recor
     const double tol = world.settings.contact_tolerance, step = world.settings.resolution;
     for (const RecordedQuery& q : queries) {
         ExactEnvironment& env = q.gripper_test ? *gripper_env : *object_env;
-        const SweepVerdict cont = env.sweep(*q.body, q.pose, q.direction, tol, SweepMethod::continuous, step);
-        const SweepVerdict disc = env.sweep(*q.body, q.pose, q.direction, tol, SweepMethod::discrete, step);
+        const SweepVerdict cont = env.sweep(q.body, q.pose, q.direction, tol, SweepMethod::continuous, step);
+        const SweepVerdict disc = env.sweep(q.body, q.pose, q.direction, tol, SweepMethod::discrete, step);
         const bool ours = q.occluded > 0;
         ++c.queries;
         if (ours == cont.collides && ours == disc.collides) {
@@ -115,7 +117,11 @@ VerdictComparison compare_with_exact(const World& world, const std::vector<Recor
         if (!ours && cont.collides) ++c.subpixel_misses, kind = "sub-pixel miss of ours";
         else if (ours && cont.collides && !disc.collides) ++c.coarse_steps, kind = "discrete step too coarse";
         else ++c.other, kind = "other";
-        const std::string what = q.id.direction + " " + q.id.body + (q.id.sample ? " s" + std::to_string(*q.id.sample) : "");
+        std::string what = q.id.direction + " " + q.id.body + (q.id.sample ? " s" + std::to_string(*q.id.sample) : "");
+        char step_text[64] = "";
+        if (q.id.stand_off > 0) std::snprintf(step_text, sizeof step_text, " back %.2f mm", q.id.stand_off * 1e3);
+        if (q.id.grown > 0) std::snprintf(step_text, sizeof step_text, " grown %.2f mm", q.id.grown * 1e3);
+        what += step_text;
         c.details.push_back(what + ": ours " + std::to_string(q.occluded) + " samples, FCL continuous " +
                             (cont.collides ? "collides (" + cont.obstacle + ")" : "free") + ", discrete " +
                             (disc.collides ? "collides (" + disc.obstacle + ")" : "free") + ": " + kind);

@@ -45,7 +45,7 @@ private:
 // One query of an analysis, as the oracles were asked it.
 struct RecordedQuery {
     QueryId id;
-    const TriangleMesh* body = nullptr;
+    TriangleMesh body;  // the target, the gripper, or the gripper grown by a clearance step
     Pose pose;
     Vec3 direction;
     bool gripper_test = false;   // its environment holds the target

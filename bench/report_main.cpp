@@ -404,6 +404,11 @@ int run_report(const Args& a) {
     table.push_back(oracle_row("analysis", "Accessibility test without quality measuring", "analysis", 13));
     if (quality_built) {
         table.push_back(oracle_row("quality", "Accessibility test with quality measuring", "quality", 20));
+        const auto queries = [&](const char* row_key) {
+            return std::to_string(all[row_key]["gl_osmesa"]["counters"].value("analysis.queries", std::uint64_t{0}));
+        };
+        table.back()["note"] = "the paper fixture with settings.quality = true: " + queries("quality") + " queries against " +
+                               queries("analysis") + " without (a sample free at its contact point needs no stand-off search)";
     } else {
         Json r = row("quality", "Accessibility test with quality measuring", 20);
         r["cells"]["cpu"] = text_cell("-");

@@ -107,7 +107,13 @@ void draw_scale_bar(RgbImage& img, int x, int y, double metres_per_display_pixel
     draw_text(img, x + len + 8, y, label, text_scale, ink);
 }
 
-std::string sample_text(const PictureLabels& l) { return l.sample ? "  sample " + std::to_string(*l.sample) : ""; }
+std::string sample_text(const PictureLabels& l) {
+    std::string t = l.sample ? "  sample " + std::to_string(*l.sample) : "";
+    char buf[48];
+    if (l.stand_off > 0) std::snprintf(buf, sizeof buf, "  back %.2f mm", l.stand_off * 1e3), t += buf;
+    if (l.grown > 0) std::snprintf(buf, sizeof buf, "  grown %.2f mm", l.grown * 1e3), t += buf;
+    return t;
+}
 
 }  // namespace
 

@@ -24,6 +24,7 @@ struct PictureLabels {
     std::string scene, direction, body;  // body: "object" or "gripper"
     std::optional<std::size_t> sample;   // the gripper's contact sample
     double resolution = 0;               // metres per grid pixel, for the scale bar
+    double stand_off = 0, grown = 0;     // a quality or clearance step's gripper, metres
 };
 
 RgbImage render_query_picture(const QueryPicture& picture, const PictureLabels& labels);
