@@ -33,6 +33,7 @@ target_include_directories(visaccess_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIR
 
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)
+add_subdirectory(exact)
 
 add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
 target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
