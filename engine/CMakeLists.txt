@@ -12,6 +12,7 @@ add_library(visaccess_engine STATIC
   oracle/cell_selection.cpp
   world/world.cpp
   world/polygon.cpp
+  world/clip_geometry.cpp
   world/contact_curve.cpp
   world/octree.cpp
   world/capture.cpp

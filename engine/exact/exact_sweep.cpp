@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "exact/clip_geometry.hpp"
+#include "world/clip_geometry.hpp"
 
 namespace visaccess {
 namespace {

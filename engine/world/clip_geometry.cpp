@@ -1,4 +1,4 @@
-#include "exact/clip_geometry.hpp"
+#include "world/clip_geometry.hpp"
 
 #include <algorithm>
 #include <array>

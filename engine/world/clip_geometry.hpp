@@ -1,5 +1,6 @@
 #pragma once
-// Environment geometry cut to a clip region, for the exact-geometry check (FCL cannot clip).
+// Environment geometry cut to a clip region: for the exact-geometry check (FCL cannot clip)
+// and for the oracles' conservative mode (whose pixel rule needs whole triangles).
 // The workspace box is honoured exactly: each triangle is clipped against its six faces
 // (Clip::slack outside them, as the oracles keep it). The locality sphere is not a polygon:
 // triangles crossing its surface are split until their edges are at most `sphere_detail`
