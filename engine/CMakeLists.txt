@@ -10,6 +10,7 @@ add_library(visaccess_engine STATIC
   io/scene_loader.cpp
   oracle/view.cpp
   oracle/cell_selection.cpp
+  oracle/conservative_environment.cpp
   world/world.cpp
   world/polygon.cpp
   world/clip_geometry.cpp

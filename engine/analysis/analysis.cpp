@@ -95,6 +95,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.timing.objects_ms = world.build_timing.objects_ms;
     result.timing.octree_ms = world.build_timing.octree_ms;
     TimedOracle timed(oracle, result.timing, options);
+    oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
     const Environment gripper_env = gripper_test_environment(world);

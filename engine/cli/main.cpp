@@ -61,6 +61,8 @@ options:
   --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
   --mode near|far            override analysis.mode
   --resolution R             override analysis.resolution (metres per pixel)
+  --conservative             analysis.conservative: true (no sweep that meets the environment reported free,
+                             however thin the obstacle; README, Conservative mode)
   --threads N                ray-caster threads (default: all cores); counts do not depend on it
   --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
                              replacing the q*.png pictures of an earlier run there
@@ -100,7 +102,7 @@ struct Options {
     std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
     unsigned threads = 0;
-    bool help = false, strip = false;
+    bool help = false, strip = false, conservative = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -141,6 +143,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
         else if (a == "--mode" && o.command != "diff") o.mode = value(a);
         else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
+        else if (a == "--conservative" && o.command != "diff") o.conservative = true;
         else if (a == "--threads" && o.command != "diff") {
             const std::string n = value(a);
             char* end = nullptr;
@@ -179,6 +182,7 @@ void apply_overrides(const Options& o, World& world) {
                              " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
         world.settings.resolution = r;
     }
+    if (o.conservative) world.settings.conservative = true;
 }
 
 struct OracleHandle {

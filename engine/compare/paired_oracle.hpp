@@ -22,6 +22,10 @@ public:
     PairedOracle(Oracle& primary, Oracle& secondary, CountTolerance tolerance)
         : primary_(primary), secondary_(secondary), tolerance_(tolerance) {}
     std::string name() const override { return primary_.name() + "+" + secondary_.name(); }
+    void set_conservative(bool on) override {
+        primary_.set_conservative(on);
+        secondary_.set_conservative(on);
+    }
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;

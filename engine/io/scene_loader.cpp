@@ -157,9 +157,25 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
     }
 }
 
+// What the conservative rule blocks that exact geometry lets pass (README, Conservative
+// mode), said once, at the key that asks for it.
+void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation& where) {
+    std::fprintf(stderr,
+                 "%s:%zu:%zu: warning: conservative: a body passing within one pixel (%g m) sideways of the "
+                 "environment is blocked, so an object resting on a table no longer slides along it",
+                 where.file.c_str(), where.line, where.column, s.resolution);
+    const double half_diagonal = s.resolution / std::sqrt(2.0);
+    if (half_diagonal > s.contact_tolerance)
+        std::fprintf(stderr,
+                     "; and the pixel's half-diagonal (%g m) exceeds contact_tolerance (%g m): a resting contact "
+                     "on a surface tilted 45 degrees or more to the view is blocked too",
+                     half_diagonal, s.contact_tolerance);
+    std::fprintf(stderr, "\n");
+}
+
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
     const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap"});
+                          "min_overlap", "conservative"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
@@ -181,6 +197,10 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
     if (auto v = a.optional("min_overlap")) {
         s.min_overlap = read_number(*v);
         if (s.min_overlap < 0 || s.min_overlap >= 1) v->fail("min_overlap must be in [0, 1)");
+    }
+    if (auto v = a.optional("conservative")) {
+        s.conservative = read_bool(*v);
+        if (s.conservative) warn_conservative_blocking(s, v->where);
     }
     return s;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "oracle/view.hpp"
 #include "world/world.hpp"
 
@@ -29,6 +30,11 @@ public:
     virtual ~Oracle() = default;
     virtual std::string name() const = 0;  // "gl" or "raycast"
 
+    // From the next prepare() on: count by the conservative pixel rule (conservative_rule.hpp)
+    // instead of at pixel centres. Oracles without it refuse to be set.
+    virtual void set_conservative(bool on) {
+        if (on) throw OracleFailure("the " + name() + " oracle has no conservative mode");
+    }
     // Fixes the view and draws the environment (one pass, reused by the queries after it).
     virtual void prepare(const View& view, const Environment& env, double contact_tolerance) = 0;
     // Adds one more mesh (clipped as the environment) to the prepared environment.

@@ -31,7 +31,8 @@ Json result_to_json(const AnalysisResult& r) {
                      {"locality_radius", s.locality_radius ? Json(*s.locality_radius) : Json(nullptr)},
                      {"mode", mode_name(s.mode)},
                      {"contact_order", order_name(s.contact_order)},
-                     {"quality", s.quality}};
+                     {"quality", s.quality},
+                     {"conservative", s.conservative}};
     if (r.capture) {
         const CaptureSummary& c = *r.capture;
         Json planes = Json::array();

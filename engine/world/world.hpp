@@ -23,6 +23,7 @@ struct AnalysisSettings {
     ContactOrder contact_order = ContactOrder::center;
     bool quality = false;
     double min_overlap = 0.0;
+    bool conservative = false;  // the conservative pixel rule (oracle/conservative_rule.hpp)
 };
 
 // One sample of a contact curve, in world coordinates.

@@ -13,6 +13,8 @@
 
 #include "core/error.hpp"
 #include "oracle/cell_selection.hpp"
+#include "oracle/conservative_environment.hpp"
+#include "oracle/conservative_rule.hpp"
 
 namespace visaccess {
 namespace {
@@ -77,6 +79,70 @@ uniform int write_depth;
 out float value;
 void main() { value = write_depth == 1 ? true_depth : 1.0; })";
 
+// Conservative mode (conservative_rule.hpp): each triangle becomes its pixel-space bounding
+// box grown by half a pixel, so that every pixel whose square it may touch gets a fragment;
+// the fragment shader keeps those whose square it overlaps and writes the rule's depth
+// bound. Back-face culling happens here, on the original triangle (the emitted box has its
+// own winding): `cull` 1 keeps clockwise (back-facing) triangles only.
+const char* conservative_geometry_header = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 viewport;
+uniform int cull;
+flat out vec2 p0;
+flat out vec2 p1;
+flat out vec2 p2;
+flat out vec3 zs;
+)";
+const char* conservative_geometry_main = R"(
+void main() {
+    vec2 q[3];
+    vec3 z;
+    for (int k = 0; k < 3; ++k) {
+        vec3 ndc = gl_in[k].gl_Position.xyz / gl_in[k].gl_Position.w;
+        q[k] = (ndc.xy * 0.5 + 0.5) * viewport;
+        z[k] = ndc.z * 0.5 + 0.5;
+    }
+    if (cull == 1 && !back_facing(q[0], q[1], q[2])) return;
+    vec2 lo = min(q[0], min(q[1], q[2])) - 0.51, hi = max(q[0], max(q[1], q[2])) + 0.51;
+    vec2 corners[4] = vec2[4](vec2(lo.x, lo.y), vec2(hi.x, lo.y), vec2(lo.x, hi.y), vec2(hi.x, hi.y));
+    for (int k = 0; k < 4; ++k) {
+        p0 = q[0]; p1 = q[1]; p2 = q[2]; zs = z;
+        gl_Position = vec4(corners[k] / viewport * 2.0 - 1.0, 0.0, 1.0);
+        EmitVertex();
+    }
+    EndPrimitive();
+})";
+
+const char* conservative_fragment_header = R"(#version 330 core
+flat in vec2 p0;
+flat in vec2 p1;
+flat in vec2 p2;
+flat in vec3 zs;
+)";
+
+// The environment: its nearest depth over the pixel's square.
+const char* conservative_env_main = R"(
+void main() {
+    vec2 c = gl_FragCoord.xy;
+    if (!overlaps_pixel(c, p0, p1, p2)) discard;
+    gl_FragDepth = clamp(depth_bound(c, p0, p1, p2, zs, true), 0.0, 1.0);
+})";
+
+// A back face: its farthest depth over the square, moved toward the camera by the tolerance
+// (tested GREATER against the environment). Pictures: 1 per sample, or the far bound.
+const char* conservative_body_main = R"(
+uniform float tolerance_depth;
+uniform int write_depth;
+out float value;
+void main() {
+    vec2 c = gl_FragCoord.xy;
+    if (!overlaps_pixel(c, p0, p1, p2)) discard;
+    float far = depth_bound(c, p0, p1, p2, zs, false);
+    gl_FragDepth = clamp(far - tolerance_depth, 0.0, 1.0);
+    value = write_depth == 1 ? far : 1.0;
+})";
+
 const char* gl_error_name(GLenum e) {
     switch (e) {
     case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
@@ -123,8 +189,9 @@ void enable_debug_output() {
 #endif
 }
 
-GLuint compile(GLenum type, const char* source) {
+GLuint compile(GLenum type, const std::string& text) {
     const GLuint s = glCreateShader(type);
+    const char* source = text.c_str();
     glShaderSource(s, 1, &source, nullptr);
     glCompileShader(s);
     GLint ok = 0;
@@ -141,14 +208,18 @@ GLuint compile(GLenum type, const char* source) {
 struct Program {
     GLuint id = 0;
     GLint clip_from_model = -1, clip_min = -1, clip_max = -1, sphere = -1, depth_offset = -1, write_depth = -1;
-    void build(const char* vs, const char* fs) {
+    GLint viewport = -1, cull = -1, tolerance_depth = -1;
+    void build(const std::string& vs, const std::string& fs, const std::string& gs = "") {
         const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+        const GLuint g = gs.empty() ? 0 : compile(GL_GEOMETRY_SHADER, gs);
         id = glCreateProgram();
         glAttachShader(id, v);
         glAttachShader(id, f);
+        if (g) glAttachShader(id, g);
         glLinkProgram(id);
         glDeleteShader(v);
         glDeleteShader(f);
+        if (g) glDeleteShader(g);
         GLint ok = 0;
         glGetProgramiv(id, GL_LINK_STATUS, &ok);
         if (!ok) {
@@ -163,6 +234,9 @@ struct Program {
         sphere = uniform("sphere");
         depth_offset = uniform("depth_offset");
         write_depth = uniform("write_depth");
+        viewport = uniform("viewport");
+        cull = uniform("cull");
+        tolerance_depth = uniform("tolerance_depth");
     }
 };
 
@@ -191,6 +265,11 @@ public:
         cells_clipped_.build(cell_vertex_shader, env_fragment_shader);
         cells_unclipped_.build(cell_vertex_shader, env_unclipped_fragment_shader);
         body_.build(body_vertex_shader, body_fragment_shader);
+        const std::string rule = std::string(conservative_fragment_header) + conservative::conservative_rule_glsl;
+        const std::string geometry = std::string(conservative_geometry_header) + conservative::conservative_rule_glsl +
+                                     conservative_geometry_main;
+        conservative_env_.build(env_vertex_shader, rule + conservative_env_main, geometry);
+        conservative_body_.build(env_vertex_shader, rule + conservative_body_main, geometry);
         glGenQueries(1, &query_);
         glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
         GLint dims[2] = {0, 0};
@@ -200,11 +279,7 @@ public:
         check_gl("set-up");
     }
     ~GlOracle() override {
-        for (auto& [mesh, gpu] : meshes_) {
-            glDeleteVertexArrays(1, &gpu.vao);
-            glDeleteBuffers(1, &gpu.vbo);
-            glDeleteBuffers(1, &gpu.ebo);
-        }
+        for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
         glDeleteVertexArrays(1, &cells_.vao);
         glDeleteBuffers(1, &cells_.vbo);
         glDeleteBuffers(1, &cells_.ebo);
@@ -218,13 +293,17 @@ public:
         glDeleteProgram(env_.id);
         glDeleteProgram(env_unclipped_.id);
         glDeleteProgram(body_.id);
+        glDeleteProgram(conservative_env_.id);
+        glDeleteProgram(conservative_body_.id);
     }
 
     std::string name() const override { return "gl"; }
     const GlContext& context() const { return *context_; }
+    void set_conservative(bool on) override { conservative_next_ = on; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
         view_.reset();
+        conservative_ = conservative_next_;
         ensure_framebuffer(view.width(), view.height());
         view_ = view;
         clip_ = env.clip;
@@ -241,8 +320,13 @@ public:
         try {
             glClear(GL_DEPTH_BUFFER_BIT);
             check_gl("environment clear");
-            for (const TriangleMesh* m : env.meshes) draw_environment(*m);
-            if (env.cells) draw_cells(*env.cells);
+            if (conservative_) {
+                for (const TriangleMesh* m : env.meshes) draw_conservative_environment(cut(*m));
+                if (env.cells) draw_conservative_cells(*env.cells);
+            } else {
+                for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+                if (env.cells) draw_cells(*env.cells);
+            }
             finish();
         } catch (...) {
             view_.reset();  // no query may run on a half-drawn environment
@@ -252,7 +336,8 @@ public:
 
     void add_to_environment(const TriangleMesh& mesh) override {
         require_prepared();
-        draw_environment(mesh);
+        if (conservative_) draw_conservative_environment(cut(mesh));
+        else draw_environment(mesh);
         finish();
     }
 
@@ -265,15 +350,22 @@ public:
             return 0;
         }
         const GpuMesh& gpu = upload(body);
-        glUseProgram(body_.id);
-        set_matrix(body_.clip_from_model, view_->clip_from_world() * pose.matrix());
-        glUniform1f(body_.depth_offset, static_cast<float>(2.0 * tolerance_ / view_->depth_range()));
-        glUniform1i(body_.write_depth, 0);
+        const Program& program = conservative_ ? conservative_body_ : body_;
+        glUseProgram(program.id);
+        set_matrix(program.clip_from_model, view_->clip_from_world() * pose.matrix());
+        glUniform1i(program.write_depth, 0);
+        if (conservative_) {
+            set_conservative_uniforms(program, 1);
+            glUniform1f(program.tolerance_depth, static_cast<float>(tolerance_ / view_->depth_range()));
+            glDisable(GL_CULL_FACE);  // the geometry shader keeps back faces only
+        } else {
+            glUniform1f(program.depth_offset, static_cast<float>(2.0 * tolerance_ / view_->depth_range()));
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_FRONT);  // back faces only
+        }
         // The query costs only the pixels of the body's footprint; counts are unchanged.
         glEnable(GL_SCISSOR_TEST);
         glScissor(rect.x0, rect.y0, rect.width(), rect.height());
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_FRONT);  // back faces only
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_GREATER);
         glDepthMask(GL_FALSE);
@@ -285,7 +377,7 @@ public:
         GLuint64 samples = 0;
         glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
         check_gl("occlusion query");
-        if (picture) fill_picture(gpu, view_->picture_rect(rect), samples, *picture);
+        if (picture) fill_picture(gpu, program, view_->picture_rect(rect), samples, *picture);
         glDisable(GL_CULL_FACE);
         glDepthMask(GL_TRUE);
         const PixelRect& region = view_->region();
@@ -392,6 +484,55 @@ private:
         check_gl("environment pass");
     }
 
+    const TriangleMesh& cut(const TriangleMesh& mesh) { return cut_.get(mesh, clip_, view_->resolution() / 8); }
+
+    void set_conservative_uniforms(const Program& program, int cull) const {
+        glUniform2f(program.viewport, static_cast<float>(view_->width()), static_cast<float>(view_->height()));
+        glUniform1i(program.cull, cull);
+    }
+
+    // One environment mesh, already cut to the clip region, by the conservative rule.
+    void draw_conservative_environment(const TriangleMesh& mesh) {
+        if (mesh.triangles.empty()) return;
+        draw_conservative_environment(upload(mesh));
+    }
+    void draw_conservative_environment(const GpuMesh& gpu) {
+        glUseProgram(conservative_env_.id);
+        set_matrix(conservative_env_.clip_from_model, view_->clip_from_world());
+        set_conservative_uniforms(conservative_env_, 0);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDrawBuffer(GL_NONE);
+        glBindVertexArray(gpu.vao);
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        check_gl("conservative environment pass");
+    }
+
+    // This view's cells as one cut mesh, uploaded for this pass only (the selection changes
+    // with every view, so it is not worth a cache entry).
+    void draw_conservative_cells(const CellSet& cells) {
+        if (!selector_ || selector_->fingerprint() != cells.fingerprint) selector_.emplace(cells);
+        const TriangleMesh mesh = cut_cells(cells, selector_->select(*view_, clip_), clip_, view_->resolution() / 8);
+        if (mesh.triangles.empty()) return;
+        GpuMesh gpu;
+        try {
+            fill_buffers(mesh, gpu);
+            draw_conservative_environment(gpu);
+        } catch (...) {
+            delete_buffers(gpu);
+            throw;
+        }
+        delete_buffers(gpu);
+    }
+
+    static void delete_buffers(GpuMesh& gpu) {
+        glDeleteVertexArrays(1, &gpu.vao);
+        glDeleteBuffers(1, &gpu.vbo);
+        glDeleteBuffers(1, &gpu.ebo);
+    }
+
     void set_clip_uniforms(const Program& program) const {
         const Vec3 lo = clip_.workspace.min.array() - Clip::slack, hi = clip_.workspace.max.array() + Clip::slack;
         glUniform3f(program.clip_min, float(lo.x()), float(lo.y()), float(lo.z()));
@@ -482,7 +623,8 @@ private:
 
     // Two extra passes into the colour buffer over the picture's rect: passing fragments summed
     // per pixel (the query's count, pixel by pixel), then the farthest back-face depth.
-    void fill_picture(const GpuMesh& gpu, const PixelRect& rect, GLuint64 samples, QueryPicture& picture) {
+    void fill_picture(const GpuMesh& gpu, const Program& program, const PixelRect& rect, GLuint64 samples,
+                      QueryPicture& picture) {
         picture = empty_picture(rect);
         const auto n = static_cast<std::size_t>(rect.area());
         std::vector<float> buffer(n);
@@ -513,7 +655,7 @@ private:
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_DEPTH_TEST);
         glBlendEquation(GL_MAX);
-        glUniform1i(body_.write_depth, 1);
+        glUniform1i(program.write_depth, 1);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         read(GL_RED);
         picture.body_depth.resize(n);
@@ -531,6 +673,9 @@ private:
 
     std::unique_ptr<GlContext> context_;
     Program env_, env_unclipped_, cells_clipped_, cells_unclipped_, body_;
+    Program conservative_env_, conservative_body_;
+    bool conservative_next_ = false, conservative_ = false;  // set for the next prepare, and in force
+    CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
     GpuCells cells_;
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
     GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;

@@ -19,6 +19,8 @@
 
 #include "core/error.hpp"
 #include "oracle/cell_selection.hpp"
+#include "oracle/conservative_environment.hpp"
+#include "oracle/conservative_rule.hpp"
 
 namespace visaccess {
 namespace {
@@ -246,12 +248,25 @@ public:
     }
 
     std::string name() const override { return "raycast"; }
+    void set_conservative(bool on) override { conservative_next_ = on; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
         env_scene_.reset();
+        conservative_env_.reset();
         view_.emplace(view);
         clip_ = env.clip;
         tolerance_ = contact_tolerance;
+        if (conservative_next_) {
+            // No rays: the rule is evaluated on whole triangles (conservative_rule.hpp).
+            ConservativeDepth depth(view.region());
+            for (const TriangleMesh* mesh : env.meshes) depth.add(view, cut(*mesh));
+            if (env.cells) {
+                if (!selector_ || selector_->fingerprint() != env.cells->fingerprint) selector_.emplace(*env.cells);
+                depth.add(view, cut_cells(*env.cells, selector_->select(view, clip_), clip_, view.resolution() / 8));
+            }
+            conservative_env_.emplace(std::move(depth));
+            return;
+        }
         layer_merge_ = kLayerMergeUlps * FLT_EPSILON * view.depth_range();
         SceneHandle scene = new_scene();
         for (const TriangleMesh* mesh : env.meshes) attach(scene.get(), *mesh, &keep_inside_clip, &clip_);
@@ -262,6 +277,10 @@ public:
 
     void add_to_environment(const TriangleMesh& mesh_world) override {
         require_prepared();
+        if (conservative_env_) {
+            conservative_env_->add(*view_, cut(mesh_world));
+            return;
+        }
         SceneHandle scene = std::move(env_scene_);  // left unprepared if the rebuild fails
         attach(scene.get(), mesh_world, &keep_inside_clip, &clip_);
         commit_environment(scene.get());
@@ -276,6 +295,7 @@ public:
             picture->depth_range = static_cast<float>(view.depth_range());
         }
         if (body.triangles.empty()) return 0;
+        if (conservative_env_) return conservative_samples(body, pose, picture);
         const Body& b = body_scene(body);
         const PixelRect footprint = view.footprint(b.bounds, pose);
         if (!view.in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
@@ -331,7 +351,73 @@ private:
         AlignedBox bounds;
     };
 
+    // The conservative environment: per pixel of the view's region, the least near bound of
+    // the environment's triangles there (+inf where none touches).
+    struct ConservativeDepth {
+        PixelRect region;
+        std::vector<float> depth;
+        explicit ConservativeDepth(const PixelRect& r)
+            : region(r), depth(static_cast<std::size_t>(r.area()), kNoHit) {}
+        float& at(int x, int y) { return depth[static_cast<std::size_t>(y - region.y0) * region.width() + (x - region.x0)]; }
+        void add(const View& view, const TriangleMesh& mesh) {
+            for (const auto& tri : mesh.triangles) {
+                const conservative::GridTriangle t =
+                    conservative::to_grid(view, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+                const PixelRect r = conservative::candidate_pixels(t, region);
+                for (int y = r.y0; y < r.y1; ++y)
+                    for (int x = r.x0; x < r.x1; ++x)
+                        if (conservative::overlaps_pixel(t, x, y)) {
+                            float& d = at(x, y);
+                            d = std::min(d, static_cast<float>(conservative::depth_bound(t, x, y, true)));
+                        }
+            }
+        }
+    };
+
+    const TriangleMesh& cut(const TriangleMesh& mesh) { return cut_.get(mesh, clip_, view_->resolution() / 8); }
+
+    // The conservative rule for one query: each back-face triangle (clockwise in the grid) at
+    // each pixel whose square it overlaps is a sample, occluded when its far bound lies more
+    // than the tolerance behind the pixel's environment depth.
+    std::uint64_t conservative_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) {
+        const View& view = *view_;
+        ConservativeDepth& env = *conservative_env_;
+        const PixelRect footprint = view.footprint(body.bounds(), pose);
+        if (!view.in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
+        if (picture) {
+            picture->rect = view.picture_rect(footprint);
+            const auto n = static_cast<std::size_t>(picture->rect.area());
+            picture->env_depth.assign(n, kNoHit);
+            picture->body_depth.assign(n, kNoHit);
+            picture->occluded.assign(n, 0);
+            for (int y = picture->rect.y0; y < picture->rect.y1; ++y)
+                for (int x = picture->rect.x0; x < picture->rect.x1; ++x) picture->env_depth[picture->index(x, y)] = env.at(x, y);
+        }
+        std::uint64_t total = 0;
+        for (const auto& tri : body.triangles) {
+            const conservative::GridTriangle t = conservative::to_grid(
+                view, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]], pose * body.vertices[tri[2]]);
+            if (!t.back_facing()) continue;
+            const PixelRect r = conservative::candidate_pixels(t, footprint);
+            for (int y = r.y0; y < r.y1; ++y)
+                for (int x = r.x0; x < r.x1; ++x) {
+                    if (!conservative::overlaps_pixel(t, x, y)) continue;
+                    const double far = conservative::depth_bound(t, x, y, false);
+                    const bool occluded = far - tolerance_ > double(env.at(x, y));
+                    total += occluded;
+                    if (picture) {
+                        const std::size_t i = picture->index(x, y);
+                        picture->occluded[i] += occluded;
+                        float& b = picture->body_depth[i];
+                        b = b == kNoHit ? static_cast<float>(far) : std::max(b, static_cast<float>(far));
+                    }
+                }
+        }
+        return total;
+    }
+
     void require_prepared() const {
+        if (conservative_env_) return;
         if (!env_scene_) throw OracleFailure("the ray-cast oracle was queried without a successful prepare()");
     }
 
@@ -486,6 +572,9 @@ private:
     std::optional<View> view_;
     Clip clip_;
     double tolerance_ = 0.0;
+    bool conservative_next_ = false;                 // for the next prepare()
+    std::optional<ConservativeDepth> conservative_env_;  // in conservative mode, instead of env_scene_
+    CutCache cut_;
     double layer_merge_ = 0.0;
     int tiles_x_ = 0;
     std::vector<std::unique_ptr<float[]>> tiles_;
