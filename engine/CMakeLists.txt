@@ -38,7 +38,7 @@ add_subdirectory(oracle/raycast)
 add_subdirectory(exact)
 
 add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
-target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_exact visaccess_warnings)
 set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(tests)

@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/safe_write.hpp"
 #include "core/stopwatch.hpp"
+#include "exact/query_judge.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -69,7 +70,7 @@ options:
   --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
 )";
 
-const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR] [analyze options]
+const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR | --exact] [analyze options]
 
 Runs the analysis on the GL oracle and asks every query of the ray caster too, on the same
 pixel grid. Prints each query's two counts and their difference. Verdicts (zero against
@@ -78,6 +79,14 @@ non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 sa
 footprint (magenta: GL only, cyan: ray caster only, red: both, yellow: both with
 different layer counts) into DIR (default
 visaccess-compare/SCENE_NAME) and exits 1.
+
+With --exact, decides every query the analysis makes on the exact geometry instead (FCL:
+each back face swept toward the camera from the contact tolerance past the workspace, the
+environment cut to the clip region; engine/exact/exact_sweep.hpp), for both oracles in both
+modes (plain and conservative), and lists each false accept (the oracle says free, the
+exact geometry says the sweep meets something) and false reject, with its query and the
+obstacle responsible. Exits 1 when the scene's own mode (analysis.conservative, or
+--conservative) has a false accept; the other mode's are reported only.
 )";
 
 const char* diff_help = R"(usage: visaccess diff EXPECTED ACTUAL [--tolerance golden|agreement|exact]
@@ -102,7 +111,7 @@ struct Options {
     std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
     unsigned threads = 0;
-    bool help = false, strip = false, conservative = false;
+    bool help = false, strip = false, conservative = false, exact = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -144,6 +153,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--mode" && o.command != "diff") o.mode = value(a);
         else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
         else if (a == "--conservative" && o.command != "diff") o.conservative = true;
+        else if (a == "--exact" && o.command == "compare") o.exact = true;
         else if (a == "--threads" && o.command != "diff") {
             const std::string n = value(a);
             char* end = nullptr;
@@ -292,7 +302,58 @@ int cmd_check(const Options& o) {
     return unmet ? 1 : 0;
 }
 
+// compare --exact: every query of both oracles, in both modes, against the exact geometry.
+int cmd_compare_exact(const Options& o) {
+    if (o.images) throw UsageError("--images and --exact do not go together");
+    World world;
+    load(o, world);
+    const bool own_mode = world.settings.conservative;
+    QueryJudge judge(world, SweepMethod::continuous);
+    std::printf("%-8s %-13s %8s %14s %14s\n", "oracle", "mode", "queries", "false accepts", "false rejects");
+    std::vector<std::string> findings;
+    std::size_t failures = 0;
+    for (const bool conservative : {false, true}) {
+        for (const std::string oracle : {"gl", "raycast"}) {
+            Options run = o;
+            run.oracle = oracle;
+            OracleHandle h = make_oracle(run);
+            World w = world;
+            w.settings.conservative = conservative;
+            std::size_t queries = 0, accepts = 0, rejects = 0;
+            const std::string mode = conservative ? "conservative" : "plain";
+            AnalysisOptions options;
+            options.observer = [&](const QueryId& id, const View&, std::uint64_t occluded, const QueryPicture*) {
+                const SweepVerdict& exact = judge.verdict(id);
+                const ExactAgreement a = judge_query(occluded, exact);
+                char line[512];
+                const std::string query = id.direction + " " + id.body + (id.sample ? " sample " + std::to_string(*id.sample) : "");
+                if (a == ExactAgreement::false_accept) {
+                    std::snprintf(line, sizeof line, "FALSE ACCEPT  %s %s q%02zu %s: 0 samples; exact: meets %s %.3g mm in front of a back face",
+                                  oracle.c_str(), mode.c_str(), queries, query.c_str(), exact.obstacle.c_str(), 1e3 * exact.distance);
+                    findings.push_back(line);
+                    ++accepts;
+                    failures += conservative == own_mode;
+                } else if (a == ExactAgreement::false_reject) {
+                    std::snprintf(line, sizeof line, "false reject  %s %s q%02zu %s: %llu samples; exact: free", oracle.c_str(),
+                                  mode.c_str(), queries, query.c_str(), static_cast<unsigned long long>(occluded));
+                    findings.push_back(line);
+                    ++rejects;
+                }
+                ++queries;
+            };
+            analyse(w, *h.oracle, options);
+            std::printf("%-8s %-13s %8zu %14zu %14zu\n", oracle.c_str(), mode.c_str(), queries, accepts, rejects);
+        }
+    }
+    for (const std::string& f : findings) std::printf("%s\n", f.c_str());
+    std::printf("%s: %s in its own mode (%s)\n", world.name.c_str(),
+                failures ? (std::to_string(failures) + " false accept(s)").c_str() : "no false accept",
+                own_mode ? "conservative" : "plain");
+    return failures ? 1 : 0;
+}
+
 int cmd_compare(const Options& o) {
+    if (o.exact) return cmd_compare_exact(o);
     World world;
     load(o, world);
     Options gl_options = o;

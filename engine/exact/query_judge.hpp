@@ -1,0 +1,36 @@
+#pragma once
+// Decides the analysis's queries on the exact geometry (exact_sweep.hpp): the query's body,
+// pose and environment rebuilt from its QueryId as the analysis made them. Verdicts are
+// kept by query, so any number of oracles and modes ask for each once.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "analysis/analysis.hpp"
+#include "exact/exact_sweep.hpp"
+
+namespace visaccess {
+
+class QueryJudge {
+public:
+    QueryJudge(const World& world, SweepMethod method);
+    const SweepVerdict& verdict(const QueryId& id);
+
+private:
+    const World& world_;
+    SweepMethod method_;
+    std::unique_ptr<ExactEnvironment> object_env_, gripper_env_;
+    std::map<std::tuple<std::string, std::string, std::optional<std::size_t>>, SweepVerdict> verdicts_;
+};
+
+// What an oracle's answer is against the exact one.
+enum class ExactAgreement { agree, false_accept, false_reject };
+inline ExactAgreement judge_query(std::uint64_t occluded, const SweepVerdict& exact) {
+    if (occluded == 0 && exact.collides) return ExactAgreement::false_accept;
+    if (occluded > 0 && !exact.collides) return ExactAgreement::false_reject;
+    return ExactAgreement::agree;
+}
+
+}  // namespace visaccess
