@@ -47,3 +47,15 @@ foreach(scene ${visaccess_fixtures})
            COMMAND visaccess compare ${scene} --images ${results}/compare/${fixture})
   set_tests_properties(agreement.${fixture} PROPERTIES LABELS agreement)
 endforeach()
+
+# compare --exact (label exact): every query of both oracles, plain and conservative, against
+# the exact geometry; a false accept in the scene's own mode fails.
+foreach(fixture thin_rod_subpixel_conservative touching_wall_conservative resting_lift_conservative paper_cereal_box)
+  add_test(NAME exact.${fixture} COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --exact)
+  set_tests_properties(exact.${fixture} PROPERTIES LABELS exact)
+endforeach()
+# The plain mode's miss, pinned: both oracles call the block and the gripper free past a
+# 0.3-pixel rod, four false accepts, which compare --exact must find.
+add_test(NAME exact.thin_rod_subpixel COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/thin_rod_subpixel.yaml --exact)
+set_tests_properties(exact.thin_rod_subpixel PROPERTIES LABELS exact
+  PASS_REGULAR_EXPRESSION "thin_rod_subpixel: 4 false accept\\(s\\) in its own mode \\(plain\\)")

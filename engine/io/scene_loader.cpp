@@ -158,19 +158,18 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
 }
 
 // What the conservative rule blocks that exact geometry lets pass (README, Conservative
-// mode), said once, at the key that asks for it.
+// mode), said once, at the key that asks for it. A contact along the view stays free while
+// the rule's depth bounds spread less than the tolerance: a surface tilted by theta spreads
+// them by up to resolution * sqrt(2) * tan(theta) (tilted toward a pixel's diagonal).
 void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation& where) {
+    const double tilt = std::atan(s.contact_tolerance / (std::sqrt(2.0) * s.resolution)) * 180.0 / M_PI;
     std::fprintf(stderr,
                  "%s:%zu:%zu: warning: conservative: a body passing within one pixel (%g m) sideways of the "
-                 "environment is blocked, so an object resting on a table no longer slides along it",
-                 where.file.c_str(), where.line, where.column, s.resolution);
-    const double half_diagonal = s.resolution / std::sqrt(2.0);
-    if (half_diagonal > s.contact_tolerance)
-        std::fprintf(stderr,
-                     "; and the pixel's half-diagonal (%g m) exceeds contact_tolerance (%g m): a resting contact "
-                     "on a surface tilted 45 degrees or more to the view is blocked too",
-                     half_diagonal, s.contact_tolerance);
-    std::fprintf(stderr, "\n");
+                 "environment is blocked (an object resting on a table no longer slides along it), and so is "
+                 "a resting contact on a surface tilted more than %.1f degrees to the view (the pixel's "
+                 "half-diagonal %g m against contact_tolerance %g m)\n",
+                 where.file.c_str(), where.line, where.column, s.resolution, tilt, s.resolution / std::sqrt(2.0),
+                 s.contact_tolerance);
 }
 
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
