@@ -15,3 +15,14 @@ target_compile_definitions(visaccess-bench-world PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-bench-world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
+
+# The thin-obstacle stress set (issue 10): generated scenes, both oracles and modes against
+# the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
+# the exact geometry blocks, and keep its resting contacts free.
+add_executable(visaccess-stress-thin thin_stress.cpp)
+target_link_libraries(visaccess-stress-thin PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_exact visaccess_warnings)
+target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set_target_properties(visaccess-stress-thin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench.thin_stress_quick COMMAND visaccess-stress-thin --quick --out ${PROJECT_BINARY_DIR}/stress-thin-quick)
+set_tests_properties(bench.thin_stress_quick PROPERTIES LABELS "bench;exact")
