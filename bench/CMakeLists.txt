@@ -26,3 +26,10 @@ target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-stress-thin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.thin_stress_quick COMMAND visaccess-stress-thin --quick --out ${PROJECT_BINARY_DIR}/stress-thin-quick)
 set_tests_properties(bench.thin_stress_quick PROPERTIES LABELS "bench;exact")
+
+# What the conservative mode costs against the plain one, both oracles (reported, not asserted).
+add_executable(visaccess-bench-conservative conservative_cost.cpp)
+target_link_libraries(visaccess-bench-conservative PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+set_target_properties(visaccess-bench-conservative PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench.conservative_runs COMMAND visaccess-bench-conservative --repeat 1 ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel.yaml)
+set_tests_properties(bench.conservative_runs PROPERTIES LABELS bench)
