@@ -474,6 +474,11 @@ private:
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
         if (clipped) set_clip_uniforms(env_);
+        draw_into_depth(gpu, "environment pass");
+    }
+
+    // Draws an environment mesh with the bound program into the depth buffer, nearest kept.
+    static void draw_into_depth(const GpuMesh& gpu, const char* step) {
         glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -481,7 +486,7 @@ private:
         glDrawBuffer(GL_NONE);
         glBindVertexArray(gpu.vao);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
-        check_gl("environment pass");
+        check_gl(step);
     }
 
     const TriangleMesh& cut(const TriangleMesh& mesh) { return cut_.get(mesh, clip_, view_->resolution() / 8); }
@@ -500,14 +505,7 @@ private:
         glUseProgram(conservative_env_.id);
         set_matrix(conservative_env_.clip_from_model, view_->clip_from_world());
         set_conservative_uniforms(conservative_env_, 0);
-        glDisable(GL_CULL_FACE);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glDrawBuffer(GL_NONE);
-        glBindVertexArray(gpu.vao);
-        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
-        check_gl("conservative environment pass");
+        draw_into_depth(gpu, "conservative environment pass");
     }
 
     // This view's cells as one cut mesh, uploaded for this pass only (the selection changes
