@@ -4,7 +4,6 @@
 // share, which may drop only cells that cannot touch the view.
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -30,14 +29,8 @@ fs::path scratch() {
     return dir;
 }
 
-// The repository's scenes folder: objects and grippers are taken from there. Found from
-// VISACCESS_TEST_DATA (engine/tests/data) under ctest: __FILE__ is relative where ccache's
-// base_dir rewrites the compiler's paths.
-std::string scenes_dir() {
-    const fs::path tests = std::getenv("VISACCESS_TEST_DATA") ? fs::path(std::getenv("VISACCESS_TEST_DATA")).parent_path()
-                                                              : fs::path(__FILE__).parent_path();
-    return (tests.parent_path().parent_path() / "scenes").string();
-}
+// The repository's scenes folder: objects and grippers are taken from there.
+std::string scenes_dir() { return (fs::path(__FILE__).parent_path().parent_path().parent_path() / "scenes").string(); }
 
 // A scene around the small block (|x|, |y| <= 0.03, z in [0, 0.08], accessible from the
 // top) with `extra` appended; its first line is line 1.
