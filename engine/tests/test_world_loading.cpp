@@ -29,8 +29,12 @@ fs::path scratch() {
     return dir;
 }
 
-// The repository's scenes folder: objects and grippers are taken from there.
-std::string scenes_dir() { return (fs::path(__FILE__).parent_path().parent_path().parent_path() / "scenes").string(); }
+// The repository's scenes folder: objects and grippers are taken from there. Absolute: a
+// ccache build (CCACHE_BASEDIR) makes __FILE__ relative to the build folder, where ctest
+// runs this test, and the scenes written to the temporary folder would resolve it there.
+std::string scenes_dir() {
+    return (fs::absolute(__FILE__).parent_path().parent_path().parent_path() / "scenes").string();
+}
 
 // A scene around the small block (|x|, |y| <= 0.03, z in [0, 0.08], accessible from the
 // top) with `extra` appended; its first line is line 1.
