@@ -9,7 +9,7 @@ QueryJudge::QueryJudge(const World& world, SweepMethod method)
       gripper_env_(exact_gripper_environment(world)) {}
 
 const SweepVerdict& QueryJudge::verdict(const QueryId& id) {
-    const auto key = std::make_tuple(id.direction, id.body, id.sample);
+    const auto key = std::make_tuple(id.direction, id.body, id.sample, id.stand_off, id.grown);
     if (auto it = verdicts_.find(key); it != verdicts_.end()) return it->second;
     const Object& target = world_.target_object();
     const AccessInstance* access = nullptr;
@@ -23,8 +23,10 @@ const SweepVerdict& QueryJudge::verdict(const QueryId& id) {
     } else {
         if (!id.sample || *id.sample >= access->samples.size()) throw std::logic_error("a gripper query without its sample");
         const ContactSample& s = access->samples[*id.sample];
-        const Pose pose = gripper_pose(s.point, access->direction, s.closing);
-        v = gripper_env_->sweep(world_.gripper.mesh, pose, access->direction, tolerance, method_, step);
+        const Pose pose = gripper_pose(s.point - id.stand_off * access->direction, access->direction, s.closing);
+        const TriangleMesh& body = id.grown > 0 ? grown_.try_emplace(id.grown, world_.gripper.grown(id.grown)).first->second
+                                                : world_.gripper.mesh;
+        v = gripper_env_->sweep(body, pose, access->direction, tolerance, method_, step);
     }
     return verdicts_.emplace(key, v).first->second;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Decides the analysis's queries on the exact geometry (exact_sweep.hpp): the query's body,
-// pose and environment rebuilt from its QueryId as the analysis made them. Verdicts are
+// pose and environment rebuilt from its QueryId as the analysis made them (the gripper
+// grown by its clearance step and backed off by its stand-off). Verdicts are
 // kept by query, so any number of oracles and modes ask for each once.
 #include <map>
 #include <memory>
@@ -22,7 +23,8 @@ private:
     const World& world_;
     SweepMethod method_;
     std::unique_ptr<ExactEnvironment> object_env_, gripper_env_;
-    std::map<std::tuple<std::string, std::string, std::optional<std::size_t>>, SweepVerdict> verdicts_;
+    std::map<double, TriangleMesh> grown_;  // the gripper by clearance step
+    std::map<std::tuple<std::string, std::string, std::optional<std::size_t>, double, double>, SweepVerdict> verdicts_;
 };
 
 // What an oracle's answer is against the exact one.

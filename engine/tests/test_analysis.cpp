@@ -29,10 +29,20 @@ World wide_rotated_world(double yaw, const Vec3& direction, const Vec3& closing)
     w.gripper.mesh = make_box({0.2, 0.05, 0.03}, {0, 0, -0.015});  // a wide palm
     w.gripper.mesh.append(make_box({0.01, 0.02, 0.1}, {0.09, 0, 0.05}));
     w.gripper.finger_length = 0.1;
+    w.gripper.sideways = sideways_offsets(w.gripper.mesh);
     return w;
 }
 
 }  // namespace
+
+// The body's footprint lies in the view's region and its depth in the view's range.
+static void check_in_view(const View& view, const TriangleMesh& body, const Pose& p) {
+    CHECK(view.in_region(view.footprint(body.bounds(), p)));
+    for (const Vec3& v : body.vertices) {
+        const double depth = view.to_grid(p * v).z();
+        CHECK(depth > 0 && depth < view.depth_range());
+    }
+}
 
 TEST_CASE(every_query_footprint_lies_in_the_access_region) {
     std::mt19937 rng(7);
@@ -42,20 +52,19 @@ TEST_CASE(every_query_footprint_lies_in_the_access_region) {
         const Vec3 d(u(rng), u(rng), u(rng));
         const Vec3 c = d.cross(Vec3(u(rng), u(rng), u(rng)));
         if (d.norm() < 0.1 || c.norm() < 0.1) continue;
-        const World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
+        World w = wide_rotated_world(M_PI * u(rng), d, c.normalized());
         const Object& t = w.target_object();
         const AccessInstance& a = t.access[0];
         const View view = access_view(w, a);
         CHECK(view.in_region(view.footprint(t.local.bounds(), t.pose)));
-        for (const auto& s : a.samples) {
-            const Pose p = gripper_pose(s.point, a.direction, s.closing);
-            CHECK(view.in_region(view.footprint(w.gripper.mesh.bounds(), p)));
-            // And the gripper's depth fits the view's depth range.
-            for (const Vec3& v : w.gripper.mesh.vertices) {
-                const double depth = view.to_grid(p * v).z();
-                CHECK(depth > 0 && depth < view.depth_range());
-            }
-        }
+        for (const auto& s : a.samples) check_in_view(view, w.gripper.mesh, gripper_pose(s.point, a.direction, s.closing));
+        // With quality and clearance: the farthest stand-off, grown the most (every other
+        // step lies between it and the plain gripper at the contact point).
+        w.settings.quality = w.settings.clearance = true;
+        const View wider = access_view(w, a);
+        for (const auto& s : a.samples)
+            check_in_view(wider, w.gripper.grown(max_clearance),
+                          gripper_pose(s.point - w.gripper.finger_length * a.direction, a.direction, s.closing));
         ++checked;
     }
     CHECK(checked > 40);
