@@ -62,12 +62,42 @@ std::vector<Case> cases() {
     };
 }
 
+// The same grid with the conservative rule (oracle/conservative_rule.hpp): a triangle counts
+// at every pixel whose square (grown by 1/256 pixel) it overlaps. The body's bottom is two
+// triangles split along its diagonal from (40, 35) to (60, 65) mm, y = 35 + 1.5 (x - 40):
+// T1 above it, T2 below. In column 49 (x in [49, 50]) the diagonal runs from y = 48.5 to 50:
+// T1 touches rows 48-65 (18), T2 rows 34-50 (17); in column 50 (y 50 to 51.5) T1 rows 49-65
+// (17), T2 rows 34-51 (18): 70 samples for an obstacle over those two columns. In column 60
+// (x in [60, 61], the body's edge x = 60 on its left side) T2 touches rows 34-65 (32), T1
+// only its corner's rows 64-65 (2): 34.
+std::vector<Case> conservative_cases() {
+    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
+    return {
+        {"conservative: rod 0.6 pixel wide between centres: both columns", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 70},
+        {"conservative: rod 1.5 pixels wide over x 49.3-50.8 mm: the same columns", {box_mm({49.3, 0, 80}, {50.8, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 70},
+        {"conservative: rod 0.4 mm beside the body (x 60.4-61): blocked within a pixel", {box_mm({60.4, 0, 80}, {61, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 34},
+        {"conservative: rod 1.4 mm beside the body (x 61.4-62): free", {box_mm({61.4, 0, 80}, {62, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"conservative: surface 0.2 mm inside, tolerance 0.5 mm: flat contact", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"conservative: plate below: nothing in front", {box_mm({10, 10, 5}, {90, 90, 7})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
+        {"conservative: rod outside the workspace (top at 70 mm): clipped", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 70 * mm, 0},
+        // The rod lies 55 mm and more from the body's centre (50, 50, 25): within 60 mm for
+        // |y - 50| <= 24 mm, over every row of the body.
+        {"conservative: rod outside the locality sphere (r = 40 mm): cut", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, 40 * mm, 100 * mm, 0},
+        {"conservative: rod crossing the locality sphere (r = 60 mm): kept", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, 60 * mm, 100 * mm, 70},
+        {"conservative: rod added after prepare", {}, {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, body, 0.5 * mm, {}, 100 * mm, 70},
+    };
+}
+
 using Factory = std::function<std::unique_ptr<Oracle>()>;
 
 void run_cases(const char* oracle_name, const Factory& make) {
     std::unique_ptr<Oracle> oracle = make();
-    const std::vector<Case> all = cases();
-    for (const Case& c : all) {
+    std::vector<Case> all = cases();
+    const std::size_t plain = all.size();
+    for (Case& c : conservative_cases()) all.push_back(std::move(c));
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        const Case& c = all[k];
+        oracle->set_conservative(k >= plain);
         AlignedBox ws;
         ws.min = Vec3::Zero();
         ws.max = Vec3(0.1, 0.1, c.workspace_top);
