@@ -975,6 +975,29 @@ objects:
     CHECK_EQ(w.gripper.sideways.size(), w.gripper.mesh.vertices.size());
 }
 
+TEST_CASE(conservative_is_read_and_must_be_a_boolean) {
+    const fs::path s = write("conservative.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  conservative: true
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    CHECK(load_scene(s).settings.conservative);  // and a warning on stderr, at 4:3
+    const fs::path bad = write("conservative_bad.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
+analysis:
+  conservative: 1    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(bad, "conservative_bad.yaml", 4, 3, "expected true or false, got '1'");
+}
+
 TEST_CASE(min_clearance_beyond_what_is_measured) {
     const fs::path s = write("min_clearance.yaml", R"(format: visaccess/scene-1
 workspace: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}

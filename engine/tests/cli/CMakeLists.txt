@@ -108,3 +108,20 @@ cli_test(scene_priorities_name_an_unknown_access RC 2
 cli_test(one_point_curve_takes_one_sample RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${data}/scenes/point_curve_samples.yaml
   STDERR "bad_point_samples.yaml:12:7: error: a contact curve of one point is a single contact point: its samples must be 1")
+
+# Conservative mode from the command line: the rod that pixel centres miss blocks the lift,
+# so the plain scene's own expectation (accessible) fails; and the loader says what the
+# mode blocks, at the key, when the scene asks for it.
+set(thin_rod ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel.yaml)
+cli_test(conservative_flag_sees_the_subpixel_rod RC 1
+  COMMAND $<TARGET_FILE:visaccess> check ${thin_rod} --conservative
+  STDOUT "FAIL  result.accessible: expected true, got false")
+cli_test(conservative_key_warns_at_its_position RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel_conservative.yaml
+  STDERR "thin_rod_subpixel_conservative.yaml:15:3: warning: conservative: a body passing within one pixel")
+cli_test(compare_exact_names_the_false_accepts RC 1
+  COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact
+  STDOUT "FALSE ACCEPT  gl plain q00 -z object: 0 samples; exact: meets obstacles\\[0\\] 150 mm in front of a back face")
+cli_test(compare_exact_refuses_images RC 2
+  COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact --images ${out}/exact_images
+  STDERR "--images and --exact do not go together")
