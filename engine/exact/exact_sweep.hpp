@@ -8,8 +8,8 @@
 // environment lies in front of it, along the view ray, by more than the tolerance, and every
 // body point in front of a back face is swept over by that face. An environment point inside
 // the swept body is inside the body at some t and outside it at T (the body has left the
-// clip region), so it crosses the body's surface in between: testing surfaces, as FCL does,
-// misses nothing.
+// clip region), so it leaves the body through a back face in between: the back faces swept
+// over the motion cover every such point.
 //
 // Clipping: FCL cannot clip, so the environment is cut to the clip region before it is
 // built (exact at the workspace's faces, a sliver of `sphere_detail` at the locality
@@ -32,7 +32,7 @@ namespace visaccess {
 enum class SweepMethod {
     // The whole motion at once: each back face swept over the motion is a convex prism,
     // tested solid against the environment's triangles (fcl::collide, GST_INDEP GJK); the
-    // first contact found by bisection to 10 um. fcl::continuousCollide was tried first:
+    // least t of a contact found by bisection to 10 um. fcl::continuousCollide was tried first:
     // FCL 0.7's conservative advancement let a cube pass through a 0.1 mm plate (mesh-mesh
     // and mesh-box) and its polynomial solver fails on models built once.
     continuous,
