@@ -162,9 +162,24 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
     }
 }
 
+// What the conservative rule blocks that exact geometry lets pass (README, Conservative
+// mode), said once, at the key that asks for it. A contact along the view stays free while
+// the rule's depth bounds spread less than the tolerance: a surface tilted by theta spreads
+// them by up to resolution * sqrt(2) * tan(theta) (tilted toward a pixel's diagonal).
+void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation& where) {
+    const double tilt = std::atan(s.contact_tolerance / (std::sqrt(2.0) * s.resolution)) * 180.0 / M_PI;
+    std::fprintf(stderr,
+                 "%s:%zu:%zu: warning: conservative: a body passing within one pixel (%g m) sideways of the "
+                 "environment is blocked (an object resting on a table no longer slides along it), and so is "
+                 "a resting contact on a surface tilted more than %.1f degrees to the view (the pixel's "
+                 "half-diagonal %g m against contact_tolerance %g m)\n",
+                 where.file.c_str(), where.line, where.column, s.resolution, tilt, s.resolution / std::sqrt(2.0),
+                 s.contact_tolerance);
+}
+
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities) {
     const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap", "priorities", "clearance", "min_clearance"});
+                          "min_overlap", "priorities", "clearance", "min_clearance", "conservative"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
@@ -190,6 +205,10 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std:
     if (auto v = a.optional("min_clearance")) {
         s.min_clearance = read_non_negative(*v);
         if (s.min_clearance > max_clearance) v->fail("min_clearance must be at most 0.05 m (the largest clearance measured)");
+    }
+    if (auto v = a.optional("conservative")) {
+        s.conservative = read_bool(*v);
+        if (s.conservative) warn_conservative_blocking(s, v->where);
     }
     return s;
 }

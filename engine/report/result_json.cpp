@@ -39,7 +39,8 @@ Json result_to_json(const AnalysisResult& r) {
                      {"min_overlap", s.min_overlap},
                      {"priorities", priorities},
                      {"clearance", s.clearance},
-                     {"min_clearance", s.min_clearance}};
+                     {"min_clearance", s.min_clearance},
+                     {"conservative", s.conservative}};
     j["gripper"] = {{"id", r.gripper}, {"finger_length", r.finger_length}};
     if (r.capture) {
         const CaptureSummary& c = *r.capture;

@@ -29,6 +29,7 @@ struct AnalysisSettings {
     std::vector<std::pair<std::string, double>> priorities;
     bool clearance = false;
     double min_clearance = 0.0;  // metres
+    bool conservative = false;  // the conservative pixel rule (oracle/conservative_rule.hpp)
 };
 
 // The sideways clearance is bisected in [0, max_clearance] (formats.md).
