@@ -18,6 +18,7 @@ add_library(visaccess_engine STATIC
   analysis/contact_order.cpp
   analysis/analysis.cpp
   analysis/expectation.cpp
+  analysis/work_bound.cpp
   report/result_json.cpp
   report/summary.cpp
   report/png.cpp

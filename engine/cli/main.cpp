@@ -1,6 +1,7 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
+#include "analysis/work_bound.hpp"
 #include "cli/world_commands.hpp"
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
@@ -65,6 +67,10 @@ options:
   --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
                              replacing the q*.png pictures of an earlier run there
   --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
+  --max-queries N            refuse, before any rendering, a scene that may ask more than N occlusion
+                             queries (default 100000; 1 per access instance + 1 per contact sample)
+  --max-pixels N             refuse a scene whose passes and queries may cover more than N pixels in all
+                             (default 1000000000; see README, Limits)
 )";
 
 const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR] [analyze options]
@@ -100,6 +106,7 @@ struct Options {
     std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
     unsigned threads = 0;
+    WorkLimits limits;
     bool help = false, strip = false;
 };
 
@@ -147,6 +154,14 @@ Options parse(int argc, char** argv) {
             const long t = std::strtol(n.c_str(), &end, 10);
             if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
             o.threads = static_cast<unsigned>(t);
+        } else if ((a == "--max-queries" || a == "--max-pixels") && o.command != "diff") {
+            const std::string n = value(a);
+            char* end = nullptr;
+            errno = 0;
+            const unsigned long long limit = std::strtoull(n.c_str(), &end, 10);
+            if (n.empty() || n[0] == '-' || *end || errno == ERANGE || limit < 1)
+                throw UsageError(a + " must be a whole number above zero, got '" + n + "'");
+            (a == "--max-queries" ? o.limits.max_queries : o.limits.max_pixels) = limit;
         } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "' for " + o.command + " (try --help)");
         else if (o.command == "diff") o.files.push_back(a);
         else if (o.scene.empty()) o.scene = a;
@@ -173,12 +188,25 @@ void apply_overrides(const Options& o, World& world) {
         char* end = nullptr;
         const double r = std::strtod(o.resolution->c_str(), &end);
         if (*end || !(r > 0) || !std::isfinite(r)) throw UsageError("--resolution must be a number above zero (metres)");
-        const double edge = max_grid_edge(world.workspace, r);
-        if (edge > View::max_edge)
-            throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(static_cast<long long>(std::min(edge, 1e18))) +
-                             " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
+        if (auto defect = grid_defect(world.workspace, r)) throw UsageError("--resolution " + *o.resolution + ": " + *defect);
         world.settings.resolution = r;
     }
+}
+
+// Refused before any rendering (and before a GL context is made): a scene that asks for
+// more work than the limits allow, with the count, the limit and the option that raises it.
+void check_work(const Options& o, const World& world) {
+    const WorkBound w = analysis_work_bound(world);
+    const std::uint64_t per_sample = queries_per_sample(world);
+    const std::string of = " (" + std::to_string(w.access) + " access instances, " + std::to_string(w.samples) +
+                           " contact samples at " + std::to_string(per_sample) + (per_sample == 1 ? " query" : " queries") +
+                           " each)";
+    if (w.queries > o.limits.max_queries)
+        throw UsageError(o.scene + ": the analysis may ask up to " + std::to_string(w.queries) + " occlusion queries" + of +
+                         "; the limit is " + std::to_string(o.limits.max_queries) + " (raise it with --max-queries N)");
+    if (w.pixels > o.limits.max_pixels)
+        throw UsageError(o.scene + ": the analysis may cover up to " + std::to_string(w.pixels) + " pixels" + of +
+                         "; the limit is " + std::to_string(o.limits.max_pixels) + " (raise it with --max-pixels N)");
 }
 
 struct OracleHandle {
@@ -206,6 +234,7 @@ double load(const Options& o, World& world) {
 
 AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOptions& options = {}) {
     const double load_ms = load(o, world);
+    check_work(o, world);
     OracleHandle h = make_oracle(o);
     AnalysisResult r = analyse(world, *h.oracle, options);
     r.renderer = h.renderer;
@@ -291,6 +320,7 @@ int cmd_check(const Options& o) {
 int cmd_compare(const Options& o) {
     World world;
     load(o, world);
+    check_work(o, world);
     Options gl_options = o;
     gl_options.oracle = "gl";
     OracleHandle gl = make_oracle(gl_options);

@@ -1,0 +1,52 @@
+#include "analysis/work_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analysis/analysis.hpp"
+
+namespace visaccess {
+namespace {
+
+// Pixel counts saturate: a file may ask for more than 2^64 of them, and is refused all the same.
+std::uint64_t add(std::uint64_t a, std::uint64_t b) {
+    return a > std::numeric_limits<std::uint64_t>::max() - b ? std::numeric_limits<std::uint64_t>::max() : a + b;
+}
+std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+    return b != 0 && a > std::numeric_limits<std::uint64_t>::max() / b ? std::numeric_limits<std::uint64_t>::max() : a * b;
+}
+std::uint64_t area(const PixelRect& r) { return static_cast<std::uint64_t>(r.area()); }
+
+}  // namespace
+
+std::uint64_t queries_per_sample(const World& world) {
+    std::uint64_t n = 1;
+    if (world.settings.quality) {
+        const double steps = std::ceil(std::log2(world.gripper.finger_length / world.settings.resolution));
+        n = static_cast<std::uint64_t>(std::max(0.0, steps)) + 1;
+    }
+    return n;
+}
+
+WorkBound analysis_work_bound(const World& world) {
+    const Object& target = world.target_object();
+    const std::uint64_t per_sample = queries_per_sample(world);
+    WorkBound w;
+    w.access = target.access.size();
+    for (const AccessInstance& a : target.access) w.samples += a.samples.size();
+    w.queries = w.access + w.samples * per_sample;
+
+    const AlignedBox target_box = target.local.bounds(), gripper_box = world.gripper.mesh.bounds();
+    for (const AccessInstance& a : target.access) {
+        const View view = access_view(world, a);
+        std::uint64_t pixels = 2 * area(view.region()) + area(view.footprint(target_box, target.pose));
+        // A stand-off moves the gripper along the view's axis: its footprint stays the same.
+        for (const ContactSample& s : a.samples)
+            pixels = add(pixels, times(per_sample, area(view.footprint(gripper_box, gripper_pose(s.point, a.direction, s.closing)))));
+        w.pixels = add(w.pixels, pixels);
+    }
+    return w;
+}
+
+}  // namespace visaccess

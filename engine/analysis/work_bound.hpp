@@ -1,0 +1,45 @@
+#pragma once
+// What an analysis of a world may cost at most, counted from the world alone, before any
+// rendering: a small file can ask for hours of work (200 access instances of 10000 samples
+// each), and a harness run unattended must refuse that up front instead of running it.
+#include <cstdint>
+
+#include "world/world.hpp"
+
+namespace visaccess {
+
+struct WorkBound {
+    std::uint64_t access = 0;   // access instances of the target
+    std::uint64_t samples = 0;  // contact samples, over all of them
+    // Occlusion queries, at most: per access instance, one for the object and, for each
+    // sample, queries_per_sample() for the gripper (far mode and blocked objects ask fewer).
+    std::uint64_t queries = 0;
+    // Pixels the oracles may cover, at most: per access instance two environment passes over
+    // its view's region (the object's environment, then the target added), and each query's
+    // footprint on the grid. The ray caster casts about one ray per pixel covered, GL
+    // rasterises about one fragment.
+    std::uint64_t pixels = 0;
+};
+
+// Queries one contact sample may cost: 1 at the final pose; with `quality`, the bisection of
+// the stand-off s in [0, finger length] to one pixel, ceil(log2(length / resolution)) + 1.
+// Issue 8's `clearance` bisection (c in [0, 0.05] m to one pixel) adds its own steps here.
+std::uint64_t queries_per_sample(const World& world);
+
+// Counts queries first (cheap), then pixels over the views of every access instance.
+WorkBound analysis_work_bound(const World& world);
+
+// The limits on that work, and their defaults (README "Limits" says why these).
+struct WorkLimits {
+    // Each bounds the run to minutes on this project's 2-core machine, never hours.
+    // 100000 queries: ~1.5 min of the ray caster at 0.9 ms a query (a small gripper at
+    // 0.5 mm), ~3 min at the issue's 1.8 ms; GL asks ~0.1 ms. The bundled fixtures ask <= 40.
+    static constexpr std::uint64_t default_max_queries = 100'000;
+    // 1e9 pixels: ~2.5 min of the ray caster at the ~7M pixels/s measured here, ~20 s of GL;
+    // four full 8192^2 views fit (8e8). The bundled fixtures cover <= 4.3e6.
+    static constexpr std::uint64_t default_max_pixels = 1'000'000'000;
+    std::uint64_t max_queries = default_max_queries;
+    std::uint64_t max_pixels = default_max_pixels;
+};
+
+}  // namespace visaccess
