@@ -1,7 +1,6 @@
 #include "io/scene_loader.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "core/stopwatch.hpp"
@@ -146,15 +145,10 @@ AlignedBox read_workspace(const Field& f) {
     return box;
 }
 
-// The grid must stay renderable: its edge is bounded for every direction at load time.
+// The grid must stay renderable: its edge is bounded for every direction at load time,
+// and a pixel may not be larger than the workspace.
 void check_grid_size(const AlignedBox& workspace, double resolution, const Field& where) {
-    const double edge = max_grid_edge(workspace, resolution);
-    if (edge > View::max_edge) {
-        char text[160];
-        std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
-                      resolution, edge, View::max_edge);
-        where.fail(text);
-    }
+    if (auto defect = grid_defect(workspace, resolution)) where.fail(*defect);
 }
 
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {

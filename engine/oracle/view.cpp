@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace visaccess {
 
@@ -88,6 +89,23 @@ PixelRect View::picture_rect(const PixelRect& f) const {
 
 double max_grid_edge(const AlignedBox& workspace, double resolution) {
     return grid_cells((workspace.max - workspace.min).norm(), resolution);
+}
+
+std::optional<std::string> grid_defect(const AlignedBox& workspace, double resolution) {
+    char text[200];
+    const double smallest_edge = (workspace.max - workspace.min).minCoeff();
+    if (resolution > smallest_edge) {
+        std::snprintf(text, sizeof text, "resolution %g m is larger than the workspace: the limit is its smallest edge, %g m",
+                      resolution, smallest_edge);
+        return text;
+    }
+    const double edge = max_grid_edge(workspace, resolution);
+    if (edge > View::max_edge) {
+        std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
+                      resolution, edge, View::max_edge);
+        return text;
+    }
+    return std::nullopt;
 }
 
 PixelRect bounding_rect(const PixelRect& a, const PixelRect& b) {

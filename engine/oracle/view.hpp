@@ -9,6 +9,9 @@
 // j = 0 at the bottom. Depth is the distance along f from the near plane, in metres.
 #include <Eigen/Core>
 
+#include <optional>
+#include <string>
+
 #include "core/mesh.hpp"
 
 namespace visaccess {
@@ -71,6 +74,11 @@ private:
 // Grid edge in pixels of a workspace seen along any direction is at most this
 // (the projection of a box is bounded by its diagonal). In double: it may be huge.
 double max_grid_edge(const AlignedBox& workspace, double resolution);
+
+// Why `resolution` cannot grid `workspace`, or nothing: a pixel larger than the workspace's
+// smallest edge (the grid could not tell its sides apart), or a grid beyond View::max_edge.
+// Checked at the boundary (the `resolution` key, --resolution); the text names the limit.
+std::optional<std::string> grid_defect(const AlignedBox& workspace, double resolution);
 
 // The smallest rect holding both.
 PixelRect bounding_rect(const PixelRect& a, const PixelRect& b);

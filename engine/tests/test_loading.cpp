@@ -554,6 +554,42 @@ objects:
     expect_error(s, "grid_too_large_default.yaml", 2, 1, "pixels per edge");
 }
 
+TEST_CASE(resolution_larger_than_the_workspace) {
+    // Issue 11 defect 5: a resolution larger than the workspace gave a 1-pixel grid (1e308
+    // is now refused as a length; 5 m is not). The workspace's smallest edge (0.2 m, along
+    // z) is the limit, and the message says so.
+    const fs::path s = write("resolution_beyond_workspace.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.1], max: [0.3, 0.3, 0.1]}
+analysis:
+  resolution: 5    # <- line 4
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(s, "resolution_beyond_workspace.yaml", 4, 3,
+                 "resolution 5 m is larger than the workspace: the limit is its smallest edge, 0.2 m");
+    // Just above the smallest edge is refused, the edge itself is not.
+    const fs::path above = write("resolution_above_workspace_edge.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.1], max: [0.3, 0.3, 0.1]}
+analysis: {resolution: 0.2001}    # <- line 3
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    expect_error(above, "resolution_above_workspace_edge.yaml", 3, 12, "the limit is its smallest edge, 0.2 m");
+    const fs::path at = write("resolution_at_workspace_edge.yaml", R"(format: visaccess/scene-1
+workspace: {min: [-0.3, -0.3, -0.1], max: [0.3, 0.3, 0.1]}
+analysis: {resolution: 0.2}
+gripper: $DATA/grippers/small.yaml
+target: box
+objects:
+  - {id: box, model: $DATA/objects/box.yaml}
+)");
+    CHECK_EQ(load_scene(at).settings.resolution, 0.2);
+}
+
 // ---------------------------------------------------------------------------------------
 // Missing and unreadable files
 

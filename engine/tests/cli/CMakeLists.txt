@@ -75,7 +75,7 @@ cli_test(compare_pictures_a_disagreement RC 1
   STDOUT "q00   -z         object        -        600        630      \\+30         7  COUNTS DIFFER -> ")
 cli_test(tiny_resolution_is_refused RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 1e-12
-  STDERR "visaccess: error: --resolution 1e-12 needs up to [0-9]+ pixels per edge over this workspace; the limit is 8192")
+  STDERR "visaccess: error: --resolution 1e-12: resolution 1e-12 m over this workspace needs up to [0-9.e+]+ pixels per edge; the limit is 8192")
 cli_test(check_refuses_another_scenes_result RC 2
   COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/rotated_paper_cereal_box.yaml --result ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
   REQUIRES paper_cereal_box.osmesa
