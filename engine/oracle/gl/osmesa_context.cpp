@@ -2,6 +2,8 @@
 // is its successor.
 #include <GL/osmesa.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -13,6 +15,12 @@ namespace {
 class OsmesaContext final : public GlContext {
 public:
     OsmesaContext() : GlContext(GlBackend::osmesa) {
+        // Mesa 22's OSMesa crashes (SIGSEGV inside OSMesaCreateContextAttribs) when
+        // GALLIUM_DRIVER names a driver it lacks, instead of failing: asked first.
+        const char* driver = std::getenv("GALLIUM_DRIVER");
+        if (driver && *driver && std::string(driver) != "llvmpipe" && std::string(driver) != "softpipe")
+            throw ContextUnavailable(std::string("osmesa: GALLIUM_DRIVER=") + driver +
+                                     " names no driver that OSMesa has (llvmpipe, softpipe)");
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};

@@ -9,16 +9,15 @@ set(out ${PROJECT_BINARY_DIR}/reliability)
 set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/../cli/run_cli.cmake)
 
 function(reliability_test name)
-  cmake_parse_arguments(T "" "RC;STDOUT;STDERR;ENV;CLEAN;TOUCH;GLOB;GLOB_COUNT;TIMEOUT" "COMMAND" ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "RC;STDOUT;STDERR;ENV;CLEAN;TOUCH;GLOB;GLOB_COUNT;TIMEOUT" "COMMAND")
   set(args -DRC=${T_RC})
-  foreach(opt STDOUT STDERR CLEAN TOUCH GLOB GLOB_COUNT)
+  # A ';' (in a pattern, or between ENV's variables) must stay inside its one argument.
+  foreach(opt STDOUT STDERR CLEAN TOUCH GLOB GLOB_COUNT ENV)
     if(DEFINED T_${opt})
-      list(APPEND args "-D${opt}=${T_${opt}}")
+      string(REPLACE ";" "\\;" value "${T_${opt}}")
+      list(APPEND args "-D${opt}=${value}")
     endif()
   endforeach()
-  if(DEFINED T_ENV)
-    list(APPEND args "-DENV=${T_ENV}")
-  endif()
   string(REPLACE ";" "|" command "${T_COMMAND}")  # one argument; run_cli.cmake splits it again
   add_test(NAME reliability.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${args} -P ${run_cli})
   if(NOT DEFINED T_TIMEOUT)
@@ -30,11 +29,19 @@ endfunction()
 # A scene whose only obstacle is the mesh `file` (in data/), analysed on the ray caster
 # (bad input is refused while loading, before any oracle; good input needs no GL).
 function(mesh_case name file rc stderr)
+  cmake_parse_arguments(PARSE_ARGV 4 M "" "ENV;TIMEOUT" "")
+  set(more "")
+  foreach(opt ENV TIMEOUT)
+    if(DEFINED M_${opt})
+      string(REPLACE ";" "\\;" value "${M_${opt}}")
+      list(APPEND more ${opt} "${value}")
+    endif()
+  endforeach()
   set(MESH ${data}/${file})
   set(MESH_NAME ${file})
   set(TEST_DATA ${test_data})
   configure_file(${data}/obstacle_mesh.yaml.in ${scenes}/${name}.yaml @ONLY)
-  reliability_test(mesh.${name} RC ${rc} STDERR "${stderr}" ${ARGN}
+  reliability_test(mesh.${name} RC ${rc} STDERR "${stderr}" ${more}
     COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/${name}.yaml --oracle raycast)
 endfunction()
 
@@ -236,3 +243,47 @@ reliability_test(work.pixel_limit_refuses RC 2 TIMEOUT 20
 reliability_test(work.pixel_limit_raised RC 0 TIMEOUT 60
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_views.yaml --oracle raycast --max-pixels 2000000000
   STDOUT "accessible along v0 at sample 0")
+
+# --- GL robustness: each failure simulated on the real code path, never read as 0 samples ----
+# No driver: OSMesa and EGL with a GALLIUM_DRIVER that Mesa does not have (Mesa 22's OSMesa
+# crashed on it: SIGSEGV inside OSMesaCreateContextAttribs), and EGL with no vendor library
+# for glvnd to load (libegl-mesa0 missing). Real conditions, no shim: exit 3, naming what is missing.
+reliability_test(gl.osmesa_without_its_driver RC 3
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend osmesa
+  ENV "GALLIUM_DRIVER=no_such_driver"
+  STDERR "visaccess: error: no GL context: osmesa: GALLIUM_DRIVER=no_such_driver names no driver that OSMesa has \\(llvmpipe, softpipe\\)")
+reliability_test(gl.egl_without_its_driver RC 3
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend egl
+  ENV "GALLIUM_DRIVER=no_such_driver;VISACCESS_EGL_DEVICE=software;ASAN_OPTIONS=detect_leaks=0"
+  STDERR "visaccess: error: no GL context: egl: no GPU EGL device and no surfaceless platform \\(is libegl-mesa0 installed\\?\\)")
+reliability_test(gl.egl_without_a_vendor_library RC 3
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend egl
+  ENV "__EGL_VENDOR_LIBRARY_FILENAMES=${out}/no_such_vendor.json;ASAN_OPTIONS=detect_leaks=0"
+  STDERR "visaccess: error: no GL context: egl: no GPU EGL device and no surfaceless platform \\(is libegl-mesa0 installed\\?\\)")
+
+# Faults inside GL, injected by gl_fault_shim.c (LD_PRELOAD: it wraps the context's
+# GetProcAddress, so the oracle and the driver stay the product's own): an incomplete
+# framebuffer, a query that never began, a query result that cannot be read. Each is exit 1
+# with GL's own error, on both backends; without a fault the shim changes nothing.
+add_library(visaccess_gl_fault_shim MODULE gl_fault_shim.c)
+target_link_libraries(visaccess_gl_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+# The preloaded shim comes before the sanitizers' runtime in a sanitize build; EGL's driver
+# leaves leaks LSan cannot attribute (lsan.supp says why): both checks off for these runs.
+set(shim_env "LD_PRELOAD=$<TARGET_FILE:visaccess_gl_fault_shim>;ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+foreach(backend osmesa egl)
+  reliability_test(gl.${backend}_through_the_fault_shim_without_a_fault RC 0
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend ${backend} ENV "${shim_env};VISACCESS_EGL_DEVICE=software"
+    STDOUT "accessible along -y at sample 4")
+  reliability_test(gl.${backend}_framebuffer_incomplete RC 1
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend ${backend}
+    ENV "${shim_env};VISACCESS_EGL_DEVICE=software;VISACCESS_GL_FAULT=framebuffer_incomplete"
+    STDERR "visaccess: error: the framebuffer is incomplete \\(status 0x8cd6\\)")
+  reliability_test(gl.${backend}_query_begin_fails RC 1
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend ${backend}
+    ENV "${shim_env};VISACCESS_EGL_DEVICE=software;VISACCESS_GL_FAULT=query_begin_fails"
+    STDERR "visaccess: error: OpenGL error GL_INVALID_OPERATION in occlusion query")
+  reliability_test(gl.${backend}_query_read_fails RC 1
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend ${backend}
+    ENV "${shim_env};VISACCESS_EGL_DEVICE=software;VISACCESS_GL_FAULT=query_read_fails"
+    STDERR "visaccess: error: OpenGL error GL_INVALID_OPERATION in occlusion query")
+endforeach()
