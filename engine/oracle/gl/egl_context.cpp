@@ -9,13 +9,34 @@
 
 #include "core/error.hpp"
 #include "oracle/gl/gl_context.hpp"
+#include "oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {
 
+// libEGL's entry points, opened once (gl_library.hpp: a missing library is exit 3).
+struct EglApi {
+    GlLibrary library{"egl", "libEGL.so.1", "VISACCESS_EGL_LIBRARY", "install libegl1 and libegl-mesa0"};
+    decltype(&eglGetProcAddress) get_proc_address = library.function<decltype(get_proc_address)>("eglGetProcAddress");
+    decltype(&eglQueryString) query_string = library.function<decltype(query_string)>("eglQueryString");
+    decltype(&eglInitialize) initialize = library.function<decltype(initialize)>("eglInitialize");
+    decltype(&eglBindAPI) bind_api = library.function<decltype(bind_api)>("eglBindAPI");
+    decltype(&eglChooseConfig) choose_config = library.function<decltype(choose_config)>("eglChooseConfig");
+    decltype(&eglCreateContext) create_context = library.function<decltype(create_context)>("eglCreateContext");
+    decltype(&eglMakeCurrent) make_current = library.function<decltype(make_current)>("eglMakeCurrent");
+    decltype(&eglGetError) get_error = library.function<decltype(get_error)>("eglGetError");
+    decltype(&eglDestroyContext) destroy_context = library.function<decltype(destroy_context)>("eglDestroyContext");
+    decltype(&eglTerminate) terminate = library.function<decltype(terminate)>("eglTerminate");
+};
+
+const EglApi& egl() {
+    static const EglApi api;  // a throw leaves it unmade: the next call tries again
+    return api;
+}
+
 template <typename F>
 F egl_proc(const char* name) {
-    return reinterpret_cast<F>(eglGetProcAddress(name));
+    return reinterpret_cast<F>(egl().get_proc_address(name));
 }
 
 bool has_extension(const char* list, const char* name) {
@@ -28,7 +49,7 @@ bool has_extension(const char* list, const char* name) {
 
 // The first EGL device that is not Mesa's software device, if any.
 EGLDisplay hardware_device_display(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display) {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = egl().query_string(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_extension(client, "EGL_EXT_device_enumeration") || !has_extension(client, "EGL_EXT_platform_device"))
         return EGL_NO_DISPLAY;
     auto query_devices = egl_proc<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
@@ -40,7 +61,7 @@ EGLDisplay hardware_device_display(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display) 
     for (EGLint i = 0; i < count; ++i) {
         if (has_extension(device_string(devices[i], EGL_EXTENSIONS), "EGL_MESA_device_software")) continue;
         EGLDisplay d = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-        if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;
+        if (d != EGL_NO_DISPLAY && egl().initialize(d, nullptr, nullptr)) return d;
     }
     return EGL_NO_DISPLAY;
 }
@@ -57,27 +78,27 @@ public:
         display_ = software_only ? EGL_NO_DISPLAY : hardware_device_display(get_display);
         if (display_ == EGL_NO_DISPLAY) {
             display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-            if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
+            if (display_ == EGL_NO_DISPLAY || !egl().initialize(display_, nullptr, nullptr))
                 throw ContextUnavailable("egl: no GPU EGL device and no surfaceless platform (is libegl-mesa0 installed?)");
         }
-        if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
+        if (!egl().bind_api(EGL_OPENGL_API)) fail("egl().bind_api(EGL_OPENGL_API) failed");
         const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
         EGLConfig config = nullptr;
         EGLint configs = 0;
-        if (!eglChooseConfig(display_, config_attribs, &config, 1, &configs) || configs < 1) {
-            if (!has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_no_config_context"))
+        if (!egl().choose_config(display_, config_attribs, &config, 1, &configs) || configs < 1) {
+            if (!has_extension(egl().query_string(display_, EGL_EXTENSIONS), "EGL_KHR_no_config_context"))
                 fail("no EGL config renders OpenGL");
             config = EGL_NO_CONFIG_KHR;
         }
         const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
                                           EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                           EGL_NONE};
-        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
+        context_ = egl().create_context(display_, config, EGL_NO_CONTEXT, context_attribs);
         if (context_ == EGL_NO_CONTEXT) fail("eglCreateContext failed (no OpenGL 3.3 core profile)");
-        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+        if (!egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             fail("eglMakeCurrent without a surface failed (no EGL_KHR_surfaceless_context)");
         try {
-            load_gl([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+            load_gl([](const char* name) { return reinterpret_cast<void*>(egl().get_proc_address(name)); });
         } catch (...) {
             release();  // the destructor does not run for a throwing constructor
             throw;
@@ -87,7 +108,7 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) {
-        const EGLint code = eglGetError();
+        const EGLint code = egl().get_error();
         release();
         char hex[16];
         std::snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(code));
@@ -95,9 +116,9 @@ private:
     }
     void release() {
         if (display_ == EGL_NO_DISPLAY) return;
-        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        egl().make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        if (context_ != EGL_NO_CONTEXT) egl().destroy_context(display_, context_);
+        egl().terminate(display_);
         display_ = EGL_NO_DISPLAY;
     }
 

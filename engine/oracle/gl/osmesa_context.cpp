@@ -8,9 +8,24 @@
 
 #include "core/error.hpp"
 #include "oracle/gl/gl_context.hpp"
+#include "oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {
+
+// libOSMesa's entry points, opened once (gl_library.hpp: a missing library is exit 3).
+struct OsmesaApi {
+    GlLibrary library{"osmesa", "libOSMesa.so.8", "VISACCESS_OSMESA_LIBRARY", "install libosmesa6"};
+    decltype(&OSMesaCreateContextAttribs) create_context = library.function<decltype(create_context)>("OSMesaCreateContextAttribs");
+    decltype(&OSMesaMakeCurrent) make_current = library.function<decltype(make_current)>("OSMesaMakeCurrent");
+    decltype(&OSMesaGetProcAddress) get_proc_address = library.function<decltype(get_proc_address)>("OSMesaGetProcAddress");
+    decltype(&OSMesaDestroyContext) destroy_context = library.function<decltype(destroy_context)>("OSMesaDestroyContext");
+};
+
+const OsmesaApi& osmesa() {
+    static const OsmesaApi api;  // a throw leaves it unmade: the next call tries again
+    return api;
+}
 
 class OsmesaContext final : public GlContext {
 public:
@@ -24,22 +39,23 @@ public:
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        const OsmesaApi& api = osmesa();
+        context_ = api.create_context(attribs, nullptr);
         if (!context_) throw ContextUnavailable("osmesa: OSMesaCreateContextAttribs failed (no OpenGL 3.3 core profile)");
         // Rendering goes to our own framebuffer object; this buffer only makes the context current.
         buffer_.assign(4, 0);
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-            OSMesaDestroyContext(context_);
+        if (!api.make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+            api.destroy_context(context_);
             throw ContextUnavailable("osmesa: OSMesaMakeCurrent failed");
         }
         try {
-            load_gl([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+            load_gl([](const char* name) { return reinterpret_cast<void*>(osmesa().get_proc_address(name)); });
         } catch (...) {
-            OSMesaDestroyContext(context_);  // the destructor does not run for a throwing constructor
+            api.destroy_context(context_);  // the destructor does not run for a throwing constructor
             throw;
         }
     }
-    ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+    ~OsmesaContext() override { osmesa().destroy_context(context_); }
 
 private:
     OSMesaContext context_ = nullptr;

@@ -245,6 +245,21 @@ reliability_test(work.pixel_limit_raised RC 0 TIMEOUT 60
   STDOUT "accessible along v0 at sample 0")
 
 # --- GL robustness: each failure simulated on the real code path, never read as 0 samples ----
+# No library: libOSMesa and libEGL are opened at run time (oracle/gl/gl_library.hpp), so a
+# machine without them runs the ray caster and says what a GL command lacks. The library
+# named here does not exist, as on a machine without the package; the ray caster still runs.
+foreach(backend osmesa egl)
+  string(TOUPPER ${backend} upper)
+  reliability_test(gl.${backend}_library_missing RC 3
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend ${backend}
+    ENV "VISACCESS_${upper}_LIBRARY=${out}/no_such_lib${backend}.so"
+    STDERR "visaccess: error: no GL context: ${backend}: cannot load [^ ]*no_such_lib${backend}.so \\([^)]*No such file or directory\\); install [^,]+, or name the library with VISACCESS_${upper}_LIBRARY")
+  reliability_test(gl.${backend}_library_missing_raycast_runs RC 0
+    COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --oracle raycast
+    ENV "VISACCESS_${upper}_LIBRARY=${out}/no_such_lib${backend}.so"
+    STDOUT "accessible along -y at sample 4")
+endforeach()
+
 # No driver: OSMesa and EGL with a GALLIUM_DRIVER that Mesa does not have (Mesa 22's OSMesa
 # crashed on it: SIGSEGV inside OSMesaCreateContextAttribs), and EGL with no vendor library
 # for glvnd to load (libegl-mesa0 missing). Real conditions, no shim: exit 3, naming what is missing.
