@@ -23,10 +23,12 @@ struct WorkBound {
 
 // Queries one contact sample may cost: 1 at the final pose; with `quality`, the bisection of
 // the stand-off s in [0, finger length] to one pixel, ceil(log2(length / resolution)) + 1.
-// Issue 8's `clearance` bisection (c in [0, 0.05] m to one pixel) adds its own steps here.
+// Issue 8's `clearance` bisection (c in [0, 0.05] m to one pixel: ceil(log2(0.05 /
+// resolution)) + 1 more on an accessible sample, over the grown gripper's footprint)
+// belongs here and in analysis_work_bound.
 std::uint64_t queries_per_sample(const World& world);
 
-// Counts queries first (cheap), then pixels over the views of every access instance.
+// From the views and footprints the analysis itself will use (access_view, View::footprint).
 WorkBound analysis_work_bound(const World& world);
 
 // The limits on that work, and their defaults (README "Limits" says why these).

@@ -81,7 +81,7 @@ public:
             if (display_ == EGL_NO_DISPLAY || !egl().initialize(display_, nullptr, nullptr))
                 throw ContextUnavailable("egl: no GPU EGL device and no surfaceless platform (is libegl-mesa0 installed?)");
         }
-        if (!egl().bind_api(EGL_OPENGL_API)) fail("egl().bind_api(EGL_OPENGL_API) failed");
+        if (!egl().bind_api(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
         const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
         EGLConfig config = nullptr;
         EGLint configs = 0;
