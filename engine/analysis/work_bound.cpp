@@ -29,13 +29,19 @@ std::uint64_t queries_per_sample(const World& world) {
     return n;
 }
 
-WorkBound analysis_work_bound(const World& world) {
+WorkBound query_bound(const World& world) {
     const Object& target = world.target_object();
-    const std::uint64_t per_sample = queries_per_sample(world);
     WorkBound w;
     w.access = target.access.size();
     for (const AccessInstance& a : target.access) w.samples += a.samples.size();
-    w.queries = w.access + w.samples * per_sample;
+    w.queries = w.access + w.samples * queries_per_sample(world);
+    return w;
+}
+
+WorkBound analysis_work_bound(const World& world) {
+    const Object& target = world.target_object();
+    const std::uint64_t per_sample = queries_per_sample(world);
+    WorkBound w = query_bound(world);
 
     const AlignedBox target_box = target.local.bounds(), gripper_box = world.gripper.mesh.bounds();
     for (const AccessInstance& a : target.access) {

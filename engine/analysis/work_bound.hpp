@@ -28,7 +28,11 @@ struct WorkBound {
 // belongs here and in analysis_work_bound.
 std::uint64_t queries_per_sample(const World& world);
 
-// From the views and footprints the analysis itself will use (access_view, View::footprint).
+// Access instances, samples and queries only: no view is made (a scene far beyond the query
+// limit is refused without the pixel count's work, one footprint per sample).
+WorkBound query_bound(const World& world);
+// All of it, pixels from the views and footprints the analysis itself will use
+// (access_view, View::footprint).
 WorkBound analysis_work_bound(const World& world);
 
 // The limits on that work, and their defaults (README "Limits" says why these).

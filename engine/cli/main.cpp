@@ -196,7 +196,7 @@ void apply_overrides(const Options& o, World& world) {
 // Refused before any rendering (and before a GL context is made): a scene that asks for
 // more work than the limits allow, with the count, the limit and the option that raises it.
 void check_work(const Options& o, const World& world) {
-    const WorkBound w = analysis_work_bound(world);
+    WorkBound w = query_bound(world);
     const std::uint64_t per_sample = queries_per_sample(world);
     const std::string of = " (" + std::to_string(w.access) + " access instances, " + std::to_string(w.samples) +
                            " contact samples at " + std::to_string(per_sample) + (per_sample == 1 ? " query" : " queries") +
@@ -204,6 +204,7 @@ void check_work(const Options& o, const World& world) {
     if (w.queries > o.limits.max_queries)
         throw UsageError(o.scene + ": the analysis may ask up to " + std::to_string(w.queries) + " occlusion queries" + of +
                          "; the limit is " + std::to_string(o.limits.max_queries) + " (raise it with --max-queries N)");
+    w = analysis_work_bound(world);
     if (w.pixels > o.limits.max_pixels)
         throw UsageError(o.scene + ": the analysis may cover up to " + std::to_string(w.pixels) + " pixels" + of +
                          "; the limit is " + std::to_string(o.limits.max_pixels) + " (raise it with --max-pixels N)");

@@ -19,8 +19,6 @@
 namespace visaccess {
 namespace fs = std::filesystem;
 
-namespace {
-
 std::uint64_t limit_from_environment(const char* variable, std::uint64_t fallback) {
     const char* value = std::getenv(variable);
     if (!value || !*value) return fallback;
@@ -33,6 +31,8 @@ std::uint64_t limit_from_environment(const char* variable, std::uint64_t fallbac
         throw UsageError(std::string(variable) + " must be a whole number above zero, got '" + shown(value) + "'");
     return v;
 }
+
+namespace {
 
 std::string bytes_text(std::uint64_t bytes) {
     std::string text = std::to_string(bytes) + " bytes";

@@ -19,6 +19,9 @@ struct MeshLimits {
 // VISACCESS_MAX_TRIANGLES (whole numbers above zero) where set. A malformed value is a
 // UsageError (exit 2) naming the variable.
 MeshLimits mesh_limits();
+// A limit raised by the environment variable `variable` (a whole number above zero), or
+// `fallback` where it is not set; a malformed value is a UsageError (exit 2).
+std::uint64_t limit_from_environment(const char* variable, std::uint64_t fallback);
 
 // Reads any mesh format assimp reads (OBJ, STL, PLY, ...), node transforms applied,
 // vertices welded by position. Errors are reported at `named_at` (the key naming the file),

@@ -44,7 +44,22 @@ TriangleMesh read_shape(const Field& f) {
     return load_closed_mesh_file(value.resolve_path(read_string(value)), value);
 }
 
-AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
+// Contact samples of a whole scene, over every object: each takes memory while loading (and
+// a query of the target's later, which the CLI's work limit bounds). Without this bound a
+// 64 MiB file of curves of 10000 samples would need some 300 GB; 10 million take 0.5 GB.
+struct SampleBudget {
+    std::uint64_t limit = limit_from_environment("VISACCESS_MAX_CONTACT_SAMPLES", 10'000'000);
+    std::uint64_t taken = 0;
+    void take(std::uint64_t n, const Field& where) {
+        if (n > limit - taken)
+            where.fail("the scene's contact samples pass " + std::to_string(limit) + " here; the limit is " +
+                       std::to_string(limit) +
+                       " contact samples in a scene (raise it with the environment variable VISACCESS_MAX_CONTACT_SAMPLES)");
+        taken += n;
+    }
+};
+
+AccessInstance read_access(const Field& f, const std::set<std::string>& taken, SampleBudget& budget) {
     const MapReader a(f, {"name", "direction", "priority", "contact_curve"});
     AccessInstance inst;
     const Field name = a.required("name");
@@ -68,6 +83,7 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
         closing.push_back(read_direction(closing_field));
     }
     const int samples = curve.has("samples") ? static_cast<int>(read_integer(curve.required("samples"), 1, 10000)) : 1;
+    budget.take(static_cast<std::uint64_t>(samples), curve.has("samples") ? curve.required("samples") : closing_field);
     auto sampled = sample_contact_curve(points, closing, samples);
     if (!sampled) closing_field.fail("the interpolated closing axis vanishes between two opposite closing vectors");
     for (const auto& s : *sampled)
@@ -77,7 +93,7 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
     return inst;
 }
 
-ObjectModel read_object_file(const Field& named_at) {
+ObjectModel read_object_file(const Field& named_at, SampleBudget& budget) {
     const Field doc = load_yaml_file(named_at.resolve_path(read_string(named_at)), named_at.where);
     check_format(doc, "visaccess/object-1");
     const MapReader obj(doc, {"format", "id", "shape", "accessibility"});
@@ -86,7 +102,7 @@ ObjectModel read_object_file(const Field& named_at) {
     model.mesh = read_shape(obj.required("shape"));
     std::set<std::string> names;
     for (const Field& a : read_sequence(obj.required("accessibility"), 1)) {
-        model.access.push_back(read_access(a, names));
+        model.access.push_back(read_access(a, names, budget));
         names.insert(model.access.back().name);
     }
     return model;
@@ -313,13 +329,14 @@ World load_scene(const std::filesystem::path& scene_file) {
     world.gripper = read_gripper(scene.required("gripper"));
 
     std::set<std::string> ids;
+    SampleBudget sample_budget;
     for (const Field& o : read_sequence(scene.required("objects"), 1)) {
         const MapReader entry(o, {"id", "model", "pose"});
         const Field id = entry.required("id");
         Object obj;
         obj.id = read_string(id);
         if (!ids.insert(obj.id).second) id.fail("duplicate object id '" + obj.id + "'");
-        ObjectModel model = read_object_file(entry.required("model"));
+        ObjectModel model = read_object_file(entry.required("model"), sample_budget);
         if (auto p = entry.optional("pose")) obj.pose = read_pose(*p);
         obj.local = std::move(model.mesh);
         obj.world = obj.local.transformed(obj.pose);

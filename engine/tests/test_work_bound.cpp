@@ -44,6 +44,11 @@ TEST_CASE(queries_are_one_per_access_and_one_per_sample) {
     CHECK_EQ(b.access, 2u);
     CHECK_EQ(b.samples, 4u);
     CHECK_EQ(b.queries, 6u);  // 2 object queries + 4 gripper queries
+    // The cheap count agrees, and makes no view.
+    const WorkBound q = query_bound(w);
+    CHECK_EQ(q.queries, b.queries);
+    CHECK_EQ(q.samples, b.samples);
+    CHECK_EQ(q.pixels, 0u);
 }
 
 TEST_CASE(pixels_are_two_passes_over_the_region_and_every_footprint) {

@@ -218,9 +218,18 @@ endforeach()
 reliability_test(work.query_limit_one_below_the_count RC 2 TIMEOUT 20
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml --oracle raycast --max-queries 2000199
   STDERR "${many_access_refused} 2000199 ")
-reliability_test(work.query_limit_raised_to_the_count RC 0 TIMEOUT 60
+# Under the sanitize preset the pixel count of 2 million samples alone takes ~25 s.
+reliability_test(work.query_limit_raised_to_the_count RC 0 TIMEOUT 180
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml --oracle raycast --max-queries 2000200
   STDOUT "accessible along a0 at sample 4999")
+# Memory while loading: every object's samples count against one scene-wide limit, refused
+# at the `samples` key that passes it (the third access instance here: 3 x 10000 > 25000).
+reliability_test(work.contact_sample_limit RC 2 TIMEOUT 20
+  COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml ENV "VISACCESS_MAX_CONTACT_SAMPLES=25000"
+  STDERR "many_access_object.yaml:8:109: error: the scene's contact samples pass 25000 here; the limit is 25000 contact samples in a scene \\(raise it with the environment variable VISACCESS_MAX_CONTACT_SAMPLES\\)")
+reliability_test(work.contact_sample_limit_malformed RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml ENV "VISACCESS_MAX_CONTACT_SAMPLES=0"
+  STDERR "visaccess: error: VISACCESS_MAX_CONTACT_SAMPLES must be a whole number above zero, got '0'")
 reliability_test(work.query_limit_malformed RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml --max-queries 0
   STDERR "visaccess: error: --max-queries must be a whole number above zero, got '0'")
