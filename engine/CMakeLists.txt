@@ -10,12 +10,15 @@ add_library(visaccess_engine STATIC
   io/scene_loader.cpp
   oracle/view.cpp
   oracle/cell_selection.cpp
+  oracle/conservative_environment.cpp
   world/world.cpp
   world/polygon.cpp
+  world/clip_geometry.cpp
   world/contact_curve.cpp
   world/octree.cpp
   world/capture.cpp
   analysis/contact_order.cpp
+  analysis/quality.cpp
   analysis/analysis.cpp
   analysis/expectation.cpp
   analysis/work_bound.cpp
@@ -34,9 +37,10 @@ target_include_directories(visaccess_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIR
 
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)
+add_subdirectory(exact)
 
 add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
-target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_exact visaccess_warnings)
 set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(tests)

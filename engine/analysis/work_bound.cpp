@@ -20,12 +20,19 @@ std::uint64_t area(const PixelRect& r) { return static_cast<std::uint64_t>(r.are
 
 }  // namespace
 
+// Queries of analysis/quality.hpp's bisect_to_step over `range`: halvings until the
+// interval is one pixel.
+std::uint64_t bisection_steps(double range, double resolution) {
+    return static_cast<std::uint64_t>(std::max(0.0, std::ceil(std::log2(range / resolution))));
+}
+
 std::uint64_t queries_per_sample(const World& world) {
-    std::uint64_t n = 1;
-    if (world.settings.quality) {
-        const double steps = std::ceil(std::log2(world.gripper.finger_length / world.settings.resolution));
-        n = static_cast<std::uint64_t>(std::max(0.0, steps)) + 1;
-    }
+    const AnalysisSettings& s = world.settings;
+    std::uint64_t n = 1;  // the final pose
+    // A finger length back, then the stand-off's bisection.
+    if (s.quality) n += 1 + bisection_steps(world.gripper.finger_length, s.resolution);
+    // The growth's bisection, then max_clearance itself when every step was free.
+    if (s.clearance) n += bisection_steps(max_clearance, s.resolution) + 1;
     return n;
 }
 
@@ -43,7 +50,10 @@ WorkBound analysis_work_bound(const World& world) {
     const std::uint64_t per_sample = queries_per_sample(world);
     WorkBound w = query_bound(world);
 
-    const AlignedBox target_box = target.local.bounds(), gripper_box = world.gripper.mesh.bounds();
+    // The gripper's box as access_view takes it: grown by max_clearance when clearance is measured.
+    const AlignedBox target_box = target.local.bounds();
+    const AlignedBox gripper_box =
+        world.settings.clearance ? world.gripper.grown(max_clearance).bounds() : world.gripper.mesh.bounds();
     for (const AccessInstance& a : target.access) {
         const View view = access_view(world, a);
         std::uint64_t pixels = 2 * area(view.region()) + area(view.footprint(target_box, target.pose));

@@ -12,20 +12,21 @@ struct WorkBound {
     std::uint64_t access = 0;   // access instances of the target
     std::uint64_t samples = 0;  // contact samples, over all of them
     // Occlusion queries, at most: per access instance, one for the object and, for each
-    // sample, queries_per_sample() for the gripper (far mode and blocked objects ask fewer).
+    // sample, queries_per_sample() for the gripper (far mode, blocked objects and samples
+    // that stop early ask fewer).
     std::uint64_t queries = 0;
     // Pixels the oracles may cover, at most: per access instance two environment passes over
     // its view's region (the object's environment, then the target added), and each query's
-    // footprint on the grid. The ray caster casts about one ray per pixel covered, GL
-    // rasterises about one fragment.
+    // footprint on the grid (a stand-off moves along the view, so its footprint is the final
+    // pose's; with clearance, every gripper footprint is the most grown one's). The ray caster
+    // casts about one ray per pixel covered, GL rasterises about one fragment.
     std::uint64_t pixels = 0;
 };
 
-// Queries one contact sample may cost: 1 at the final pose; with `quality`, the bisection of
-// the stand-off s in [0, finger length] to one pixel, ceil(log2(length / resolution)) + 1.
-// Issue 8's `clearance` bisection (c in [0, 0.05] m to one pixel: ceil(log2(0.05 /
-// resolution)) + 1 more on an accessible sample, over the grown gripper's footprint)
-// belongs here and in analysis_work_bound.
+// Queries one contact sample may cost (analysis.cpp's SampleTester): 1 at the final pose;
+// with `quality`, 1 a finger length back and the stand-off's bisection in [0, length] to one
+// pixel, ceil(log2(length / resolution)); with `clearance`, the growth's bisection in
+// [0, max_clearance], ceil(log2(max_clearance / resolution)), and max_clearance itself.
 std::uint64_t queries_per_sample(const World& world);
 
 // Access instances, samples and queries only: no view is made (a scene far beyond the query

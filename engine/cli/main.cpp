@@ -2,6 +2,7 @@
 // 1 anything else, 2 bad input, 3 no GL context.
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/safe_write.hpp"
 #include "core/stopwatch.hpp"
+#include "exact/query_judge.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -62,7 +64,11 @@ options:
                              unless VISACCESS_EGL_DEVICE=software)
   --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
   --mode near|far            override analysis.mode
+  --priority NAME=P          replace the priority of the target's access NAME (repeatable; over
+                             analysis.priorities)
   --resolution R             override analysis.resolution (metres per pixel)
+  --conservative             analysis.conservative: true (no sweep that meets the environment reported free,
+                             however thin the obstacle; README, Conservative mode)
   --threads N                ray-caster threads (default: all cores); counts do not depend on it
   --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
                              replacing the q*.png pictures of an earlier run there
@@ -73,7 +79,7 @@ options:
                              (default 1000000000; see README, Limits)
 )";
 
-const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR] [analyze options]
+const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR | --exact] [analyze options]
 
 Runs the analysis on the GL oracle and asks every query of the ray caster too, on the same
 pixel grid. Prints each query's two counts and their difference. Verdicts (zero against
@@ -81,15 +87,26 @@ non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 sa
 0.5 %, see engine/compare/tolerance.hpp). On a disagreement writes a PNG of the query's
 footprint (magenta: GL only, cyan: ray caster only, red: both, yellow: both with
 different layer counts) into DIR (default
-visaccess-compare/SCENE_NAME) and exits 1.
+visaccess-compare/SCENE_NAME) and exits 1. With quality or clearance, the ray caster also
+runs its own bisections: their stand-offs, overlaps and clearances must end within one
+pixel of GL's (one-pixel tolerance), the verdicts and the chosen access exactly.
+
+With --exact, decides every query the analysis makes on the exact geometry instead (FCL:
+each back face swept toward the camera from the contact tolerance past the workspace, the
+environment cut to the clip region; engine/exact/exact_sweep.hpp), for both oracles in both
+modes (plain and conservative), and lists each false accept (the oracle says free, the
+exact geometry says the sweep meets something) and false reject, with its query and the
+obstacle responsible. Exits 1 when the scene's own mode (analysis.conservative, or
+--conservative) has a false accept; the other mode's are reported only.
 )";
 
 const char* diff_help = R"(usage: visaccess diff EXPECTED ACTUAL [--tolerance golden|agreement|exact]
 
 Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
-0.5 %). Timings, renderer and oracle are not compared. Prints one line per difference;
-exit 1 when they differ.
+0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
+finger length (exact: equal). Timings, renderer and oracle are not compared. Prints one
+line per difference; exit 1 when they differ.
 )";
 
 const char* check_help = R"(usage: visaccess check SCENE [--result FILE] [analyze options]
@@ -105,9 +122,10 @@ struct Options {
     std::optional<GlBackend> backend;
     std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
+    std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
     WorkLimits limits;
-    bool help = false, strip = false;
+    bool help = false, strip = false, conservative = false, exact = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -147,7 +165,10 @@ Options parse(int argc, char** argv) {
         else if (a == "--strip" && o.command == "analyze") o.strip = true;
         else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
         else if (a == "--mode" && o.command != "diff") o.mode = value(a);
+        else if (a == "--priority" && o.command != "diff") o.priorities.push_back(value(a));
         else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
+        else if (a == "--conservative" && o.command != "diff") o.conservative = true;
+        else if (a == "--exact" && o.command == "compare") o.exact = true;
         else if (a == "--threads" && o.command != "diff") {
             const std::string n = value(a);
             char* end = nullptr;
@@ -191,6 +212,18 @@ void apply_overrides(const Options& o, World& world) {
         if (auto defect = grid_defect(world.workspace, r)) throw UsageError("--resolution " + *o.resolution + ": " + *defect);
         world.settings.resolution = r;
     }
+    for (const std::string& p : o.priorities) {
+        const auto eq = p.rfind('=');  // a name may hold '=', a number not
+        const std::string name = p.substr(0, eq == std::string::npos ? 0 : eq);
+        const std::string value = eq == std::string::npos ? "" : p.substr(eq + 1);
+        char* end = nullptr;
+        const double priority = std::strtod(value.c_str(), &end);
+        if (eq == std::string::npos || name.empty() || value.empty() || *end || !std::isfinite(priority))
+            throw UsageError("--priority " + p + ": expected NAME=P with P a finite number");
+        if (!set_priority(world, name, priority))
+            throw UsageError("--priority " + p + ": the target '" + world.target_object().id + "' has no access '" + name + "'");
+    }
+    if (o.conservative) world.settings.conservative = true;
 }
 
 // Refused before any rendering (and before a GL context is made): a scene that asks for
@@ -243,7 +276,14 @@ AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOption
     return r;
 }
 
-std::string sample_suffix(const QueryId& id) { return id.sample ? "_s" + std::to_string(*id.sample) : ""; }
+// A picture's name says the query: the sample, and a stand-off or growth step in micrometres.
+std::string sample_suffix(const QueryId& id) {
+    std::string suffix = id.sample ? "_s" + std::to_string(*id.sample) : "";
+    const auto um = [](double m) { return std::to_string(std::llround(m * 1e6)) + "um"; };
+    if (id.stand_off > 0) suffix += "_back" + um(id.stand_off);
+    if (id.grown > 0) suffix += "_grown" + um(id.grown);
+    return suffix;
+}
 
 // Depth-limited (compare/result_diff.hpp): a file nested 100000 deep is bad input, not a
 // stack overflow.
@@ -318,7 +358,58 @@ int cmd_check(const Options& o) {
     return unmet ? 1 : 0;
 }
 
+// compare --exact: every query of both oracles, in both modes, against the exact geometry.
+int cmd_compare_exact(const Options& o) {
+    if (o.images) throw UsageError("--images and --exact do not go together");
+    World world;
+    load(o, world);
+    const bool own_mode = world.settings.conservative;
+    QueryJudge judge(world, SweepMethod::continuous);
+    std::printf("%-8s %-13s %8s %14s %14s\n", "oracle", "mode", "queries", "false accepts", "false rejects");
+    std::vector<std::string> findings;
+    std::size_t failures = 0;
+    for (const bool conservative : {false, true}) {
+        for (const std::string oracle : {"gl", "raycast"}) {
+            Options run = o;
+            run.oracle = oracle;
+            OracleHandle h = make_oracle(run);
+            World w = world;
+            w.settings.conservative = conservative;
+            std::size_t queries = 0, accepts = 0, rejects = 0;
+            const std::string mode = conservative ? "conservative" : "plain";
+            AnalysisOptions options;
+            options.observer = [&](const QueryId& id, const View&, std::uint64_t occluded, const QueryPicture*) {
+                const SweepVerdict& exact = judge.verdict(id);
+                const ExactAgreement a = judge_query(occluded, exact);
+                char line[512];
+                const std::string query = id.direction + " " + id.body + (id.sample ? " sample " + std::to_string(*id.sample) : "");
+                if (a == ExactAgreement::false_accept) {
+                    std::snprintf(line, sizeof line, "FALSE ACCEPT  %s %s q%02zu %s: 0 samples; exact: meets %s %.3g mm in front of a back face",
+                                  oracle.c_str(), mode.c_str(), queries, query.c_str(), exact.obstacle.c_str(), 1e3 * exact.distance);
+                    findings.push_back(line);
+                    ++accepts;
+                    failures += conservative == own_mode;
+                } else if (a == ExactAgreement::false_reject) {
+                    std::snprintf(line, sizeof line, "false reject  %s %s q%02zu %s: %llu samples; exact: free", oracle.c_str(),
+                                  mode.c_str(), queries, query.c_str(), static_cast<unsigned long long>(occluded));
+                    findings.push_back(line);
+                    ++rejects;
+                }
+                ++queries;
+            };
+            analyse(w, *h.oracle, options);
+            std::printf("%-8s %-13s %8zu %14zu %14zu\n", oracle.c_str(), mode.c_str(), queries, accepts, rejects);
+        }
+    }
+    for (const std::string& f : findings) std::printf("%s\n", f.c_str());
+    std::printf("%s: %s in its own mode (%s)\n", world.name.c_str(),
+                failures ? (std::to_string(failures) + " false accept(s)").c_str() : "no false accept",
+                own_mode ? "conservative" : "plain");
+    return failures ? 1 : 0;
+}
+
 int cmd_compare(const Options& o) {
+    if (o.exact) return cmd_compare_exact(o);
     World world;
     load(o, world);
     check_work(o, world);
@@ -350,7 +441,16 @@ int cmd_compare(const Options& o) {
                     static_cast<unsigned long long>(oracle_agreement.allowed(q.primary, q.secondary)), verdict.c_str());
         ++queries;
     };
-    analyse(world, paired, options);
+    const AnalysisResult gl_result = analyse(world, paired, options);
+    // Bisections follow GL's answers above; the ray caster's own bisections must end within
+    // a step of them (compare/tolerance.hpp), and the verdicts and the choice must be the same.
+    if (world.settings.quality || world.settings.clearance) {
+        const auto lines = diff_results(result_to_json(gl_result), result_to_json(analyse(world, *raycast)), oracle_agreement, one_pixel);
+        for (const auto& l : lines) std::printf("bisected  %s\n", l.c_str());
+        std::printf("%s: stand-offs, overlaps and clearances of GL and the ray caster's own bisections: %s (tolerance %s)\n",
+                    world.name.c_str(), lines.empty() ? "agree" : (std::to_string(lines.size()) + " differ").c_str(), one_pixel.name);
+        disagreements += lines.size();
+    }
     std::printf("%s: %zu queries, %s (gl: %s; tolerance %s: %llu samples + %.1f %%)\n", world.name.c_str(), queries,
                 disagreements ? (std::to_string(disagreements) + " disagree").c_str() : "all agree", gl.renderer.c_str(),
                 oracle_agreement.name, static_cast<unsigned long long>(oracle_agreement.absolute), 100 * oracle_agreement.relative);
@@ -368,7 +468,8 @@ int cmd_diff(const Options& o) {
     const CountTolerance* tolerance = t == "golden" ? &golden_counts : t == "agreement" ? &oracle_agreement
                                     : t == "exact" ? &exact_counts : nullptr;
     if (!tolerance) throw UsageError("--tolerance must be golden, agreement or exact");
-    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance);
+    const BisectionTolerance& lengths = tolerance == &exact_counts ? exact_bisection : one_pixel;
+    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance, lengths);
     for (const auto& l : lines) std::cout << "  " << l << "\n";
     std::cout << expected_path << " vs " << o.files[1] << ": "
               << (lines.empty() ? "same" : std::to_string(lines.size()) + " difference(s)") << " (tolerance "

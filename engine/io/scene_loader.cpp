@@ -82,7 +82,11 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken, S
     } else {
         closing.push_back(read_direction(closing_field));
     }
-    const int samples = curve.has("samples") ? static_cast<int>(read_integer(curve.required("samples"), 1, 10000)) : 1;
+    int samples = 1;
+    if (auto v = curve.optional("samples")) {
+        samples = static_cast<int>(read_integer(*v, 1, 10000));
+        if (points.size() == 1 && samples != 1) v->fail("a contact curve of one point is a single contact point: its samples must be 1");
+    }
     budget.take(static_cast<std::uint64_t>(samples), curve.has("samples") ? curve.required("samples") : closing_field);
     auto sampled = sample_contact_curve(points, closing, samples);
     if (!sampled) closing_field.fail("the interpolated closing axis vanishes between two opposite closing vectors");
@@ -141,6 +145,7 @@ Gripper read_gripper_mapping(const Field& f) {
         gripper.mesh = load_closed_mesh_file(path.resolve_path(read_string(path)), path);
         gripper.finger_length = read_positive(mesh.required("finger_length"));
     }
+    gripper.sideways = sideways_offsets(gripper.mesh);
     return gripper;
 }
 
@@ -167,9 +172,24 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
     if (auto defect = grid_defect(workspace, resolution)) where.fail(*defect);
 }
 
-AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
+// What the conservative rule blocks that exact geometry lets pass (README, Conservative
+// mode), said once, at the key that asks for it. A contact along the view stays free while
+// the rule's depth bounds spread less than the tolerance: a surface tilted by theta spreads
+// them by up to resolution * sqrt(2) * tan(theta) (tilted toward a pixel's diagonal).
+void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation& where) {
+    const double tilt = std::atan(s.contact_tolerance / (std::sqrt(2.0) * s.resolution)) * 180.0 / M_PI;
+    std::fprintf(stderr,
+                 "%s:%zu:%zu: warning: conservative: a body passing within one pixel (%g m) sideways of the "
+                 "environment is blocked (an object resting on a table no longer slides along it), and so is "
+                 "a resting contact on a surface tilted more than %.1f degrees to the view (the pixel's "
+                 "half-diagonal %g m against contact_tolerance %g m)\n",
+                 where.file.c_str(), where.line, where.column, s.resolution, tilt, s.resolution / std::sqrt(2.0),
+                 s.contact_tolerance);
+}
+
+AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities) {
     const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap"});
+                          "min_overlap", "priorities", "clearance", "min_clearance", "conservative"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
@@ -184,15 +204,31 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace) {
         const std::string o = read_choice(*v, {"center", "top", "listed"});
         s.contact_order = o == "center" ? ContactOrder::center : o == "top" ? ContactOrder::top : ContactOrder::listed;
     }
-    if (auto v = a.optional("quality")) {
-        s.quality = read_bool(*v);
-        if (s.quality) v->fail("quality: true (gripper-object overlap, paper VII-A) is not yet supported");
-    }
+    if (auto v = a.optional("quality")) s.quality = read_bool(*v);
     if (auto v = a.optional("min_overlap")) {
         s.min_overlap = read_number(*v);
         if (s.min_overlap < 0 || s.min_overlap >= 1) v->fail("min_overlap must be in [0, 1)");
     }
+    // Access names are the target's: checked once the objects are read (apply_priorities).
+    if (auto v = a.optional("priorities")) *priorities = read_named_fields(*v);
+    if (auto v = a.optional("clearance")) s.clearance = read_bool(*v);
+    if (auto v = a.optional("min_clearance")) {
+        s.min_clearance = read_non_negative(*v);
+        if (s.min_clearance > max_clearance) v->fail("min_clearance must be at most 0.05 m (the largest clearance measured)");
+    }
+    if (auto v = a.optional("conservative")) {
+        s.conservative = read_bool(*v);
+        if (s.conservative) warn_conservative_blocking(s, v->where);
+    }
     return s;
+}
+
+// `analysis.priorities` replaces the stored priorities of the target's access instances.
+void apply_priorities(const std::vector<NamedField>& priorities, World& world) {
+    for (const NamedField& p : priorities)
+        if (!set_priority(world, p.key, read_number(p.value)))
+            throw InputError(p.value.where, "priorities names access '" + shown(p.key) + "', which the target '" +
+                                                world.target_object().id + "' has not");
 }
 
 // Emitted cells beyond this are refused: each costs a cube in every pass that sees it.
@@ -281,8 +317,18 @@ void build_cells(const Field& octree_field, const std::vector<Vec3>& points, Wor
                           std::to_string(max_cells) + " (use coarser levels)");
 }
 
+// `[min, max]`, min <= max: an overlap or a clearance that bisection finds to within a pixel.
+ValueRange read_range(const Field& f) {
+    const std::vector<Field> v = read_sequence(f, 2);
+    if (v.size() != 2) f.fail("expected [min, max]");
+    const ValueRange r{read_number(v[0]), read_number(v[1])};
+    if (r.min > r.max) f.fail("expected [min, max] with min <= max");
+    return r;
+}
+
 Expectation read_expect(const Field& f) {
-    const MapReader e(f, {"accessible", "direction", "sample_index", "retrievable", "direction_accessible", "evaluated"});
+    const MapReader e(f, {"accessible", "direction", "sample_index", "overlap", "clearance", "direction_overlap",
+                          "retrievable", "direction_accessible", "evaluated"});
     Expectation x;
     x.where = f.where;
     if (auto v = e.optional("accessible")) x.accessible = read_bool(*v);
@@ -293,6 +339,10 @@ Expectation read_expect(const Field& f) {
         for (const NamedField& n : read_named_fields(m)) out.push_back({n.key, read_bool(n.value), n.value.where});
         return out;
     };
+    if (auto v = e.optional("overlap")) x.overlap = read_range(*v);
+    if (auto v = e.optional("clearance")) x.clearance = read_range(*v);
+    if (auto v = e.optional("direction_overlap"))
+        for (const NamedField& n : read_named_fields(*v)) x.direction_overlap.push_back({n.key, read_range(n.value), n.value.where});
     if (auto v = e.optional("retrievable")) x.retrievable = bool_map(*v);
     if (auto v = e.optional("direction_accessible")) x.direction_accessible = bool_map(*v);
     if (auto v = e.optional("evaluated")) x.evaluated = bool_map(*v);
@@ -311,6 +361,7 @@ void check_expect_names(const Expectation& x, const Object& target) {
     if (x.direction) check(*x.direction, x.direction_where);
     for (const auto* m : {&x.retrievable, &x.direction_accessible, &x.evaluated})
         for (const auto& e : *m) check(e.name, e.where);
+    for (const auto& e : x.direction_overlap) check(e.name, e.where);
 }
 
 }  // namespace
@@ -324,7 +375,8 @@ World load_scene(const std::filesystem::path& scene_file) {
     world.source = scene_file.string();
     world.name = scene.has("name") ? read_string(scene.required("name")) : scene_file.stem().string();
     world.workspace = read_workspace(scene.required("workspace"));
-    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace);
+    std::vector<NamedField> priorities;
+    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace, &priorities);
     check_grid_size(world.workspace, world.settings.resolution, scene.required("workspace"));
     world.gripper = read_gripper(scene.required("gripper"));
 
@@ -357,6 +409,7 @@ World load_scene(const std::filesystem::path& scene_file) {
     for (std::size_t i = 0; i < world.objects.size(); ++i)
         if (world.objects[i].id == target_id) world.target = i, found = true;
     if (!found) target.fail("target '" + target_id + "' is not the id of any entry of 'objects'");
+    apply_priorities(priorities, world);
     // The grid and its depth range are the workspace's: a target reaching outside would be
     // cut by them, and its answer would be wrong.
     Clip workspace_only;

@@ -12,11 +12,13 @@ visaccess_unit_test(test_raycast visaccess_raycast)
 visaccess_unit_test(test_loading)
 visaccess_unit_test(test_compare)
 visaccess_unit_test(test_analysis)
+visaccess_unit_test(test_quality)
 visaccess_unit_test(test_point_cloud)
 visaccess_unit_test(test_octree)
 visaccess_unit_test(test_capture)
 visaccess_unit_test(test_range_sensor visaccess_raycast)
 visaccess_unit_test(test_world_loading)
+visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
 
 # Every oracle on one table of hand-counted cases; each GL backend in its own process.

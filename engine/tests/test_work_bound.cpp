@@ -58,17 +58,34 @@ TEST_CASE(pixels_are_two_passes_over_the_region_and_every_footprint) {
 }
 
 TEST_CASE(quality_counts_the_stand_off_bisection) {
-    // Stand-offs in [0, 60 mm] bisected to 1 mm: ceil(log2 60) = 6 steps, + 1 = 7 queries a
-    // sample, each over the same footprint (a stand-off moves along the view's axis).
+    // The final pose, a finger length (60 mm) back, and the stand-off bisected to 1 mm:
+    // ceil(log2 60) = 6 halvings: 8 queries a sample, each over the same footprint (a
+    // stand-off moves along the view's axis).
     World w = counted_world(1, 3);
     w.settings.quality = true;
-    CHECK_EQ(queries_per_sample(w), 7u);
+    CHECK_EQ(queries_per_sample(w), 8u);
     const WorkBound b = analysis_work_bound(w);
-    CHECK_EQ(b.queries, 2u + 4u * 7u);
-    CHECK_EQ(b.pixels, 2u * 3u * 484u + 4u * 7u * 144u);
-    // A finger shorter than a pixel has nothing to bisect: the one query at s = 0.
+    CHECK_EQ(b.queries, 2u + 4u * 8u);
+    CHECK_EQ(b.pixels, 2u * 3u * 484u + 4u * 8u * 144u);
+    // A finger shorter than a pixel has nothing to bisect: the final pose and one back.
     w.gripper.finger_length = 0.0005;
-    CHECK_EQ(queries_per_sample(w), 1u);
+    CHECK_EQ(queries_per_sample(w), 2u);
+}
+
+TEST_CASE(clearance_counts_the_growth_bisection) {
+    // Growth in [0, 50 mm] bisected to 1 mm: ceil(log2 50) = 6 halvings and 50 mm itself,
+    // 1 + 7 = 8 queries a sample; with quality too, 1 + 7 + 7 = 15. Every footprint is the
+    // gripper's grown by 50 mm on x and y (a 110 mm square, 112 pixels with the slack)
+    // clamped to the 100-pixel grid.
+    World w = counted_world(1, 3);
+    w.gripper.sideways = sideways_offsets(w.gripper.mesh);
+    w.settings.clearance = true;
+    CHECK_EQ(queries_per_sample(w), 8u);
+    const WorkBound b = analysis_work_bound(w);
+    CHECK_EQ(b.queries, 2u + 4u * 8u);
+    CHECK_EQ(b.pixels, 2u * (2u * 10000u + 484u) + 4u * 8u * 10000u);
+    w.settings.quality = true;
+    CHECK_EQ(queries_per_sample(w), 15u);
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
