@@ -40,7 +40,7 @@ WorkBound analysis_work_bound(const World& world);
 struct WorkLimits {
     // Each bounds the run to minutes on this project's 2-core machine, never hours.
     // 100000 queries: ~1.5 min of the ray caster at 0.9 ms a query (a small gripper at
-    // 0.5 mm), ~3 min at the 1.8 ms; GL asks ~0.1 ms. The bundled fixtures ask <= 40.
+    // 0.5 mm), ~3 min at the 1.8 ms; GL asks ~0.1 ms. The bundled fixtures ask <= 41.
     static constexpr std::uint64_t default_max_queries = 100'000;
     // 1e9 pixels: ~2.5 min of the ray caster at the ~7M pixels/s measured here, ~20 s of GL;
     // four full 8192^2 views fit (8e8). The bundled fixtures cover <= 4.3e6.

@@ -74,7 +74,8 @@ options:
                              replacing the q*.png pictures of an earlier run there
   --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
   --max-queries N            refuse, before any rendering, a scene that may ask more than N occlusion
-                             queries (default 100000; 1 per access instance + 1 per contact sample)
+                             queries (default 100000; 1 per access instance + 1 per contact sample,
+                             more with quality or clearance)
   --max-pixels N             refuse a scene whose passes and queries may cover more than N pixels in all
                              (default 1000000000; see README, Limits)
 )";
