@@ -210,15 +210,16 @@ generated_scene(many_access 200 "[0.03, 0.06, 0.02]" "{min: [-0.3, -0.3, -0.3], 
   "{resolution: 0.005, mode: far}" ${test_data}/grippers/small.yaml
   "- {name: a@i@, direction: [0,0,-1], contact_curve: {points: [[0,-0.02,0.01],[0,0.02,0.01]], closing: [1,0,0], samples: 10000}}")
 set(many_access_refused "many_access.yaml: the analysis may ask up to 2000200 occlusion queries \\(200 access instances, 2000000 contact samples at 1 query each\\); the limit is")
+# Refused in ~1 s in a release build; reading the 2 million samples takes ~15 s under ASan.
 foreach(command analyze check compare)
-  reliability_test(work.query_limit_refuses_${command} RC 2 TIMEOUT 20
+  reliability_test(work.query_limit_refuses_${command} RC 2 TIMEOUT 60
     COMMAND $<TARGET_FILE:visaccess> ${command} ${scenes}/many_access.yaml
     STDERR "visaccess: error: [^ ]*${many_access_refused} 100000 \\(raise it with --max-queries N\\)")
 endforeach()
-reliability_test(work.query_limit_one_below_the_count RC 2 TIMEOUT 20
+reliability_test(work.query_limit_one_below_the_count RC 2 TIMEOUT 60
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml --oracle raycast --max-queries 2000199
   STDERR "${many_access_refused} 2000199 ")
-# Under the sanitize preset the pixel count of 2 million samples alone takes ~25 s.
+# Under the sanitize preset (loading, then the pixel count of 2 million samples) ~90 s.
 reliability_test(work.query_limit_raised_to_the_count RC 0 TIMEOUT 180
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_access.yaml --oracle raycast --max-queries 2000200
   STDOUT "accessible along a0 at sample 4999")
