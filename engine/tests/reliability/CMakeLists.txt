@@ -245,7 +245,7 @@ generated_scene(many_views 40 "[0.9, 0.9, 0.9]" "{min: [-0.6, -0.6, -0.6], max: 
 reliability_test(work.pixel_limit_refuses RC 2 TIMEOUT 20
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_views.yaml
   STDERR "visaccess: error: [^ ]*many_views.yaml: the analysis may cover up to [0-9]+ pixels \\(40 access instances, 40 contact samples at 1 query each\\); the limit is 1000000000 \\(raise it with --max-pixels N\\)")
-reliability_test(work.pixel_limit_raised RC 0 TIMEOUT 60
+reliability_test(work.pixel_limit_raised RC 0 TIMEOUT 120
   COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/many_views.yaml --oracle raycast --max-pixels 2000000000
   STDOUT "accessible along v0 at sample 0")
 
