@@ -1,7 +1,6 @@
 #include "io/scene_loader.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "core/stopwatch.hpp"
@@ -45,7 +44,22 @@ TriangleMesh read_shape(const Field& f) {
     return load_closed_mesh_file(value.resolve_path(read_string(value)), value);
 }
 
-AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
+// Contact samples of a whole scene, over every object: each takes memory while loading (and
+// a query of the target's later, which the CLI's work limit bounds). Without this bound a
+// 64 MiB file of curves of 10000 samples would need some 300 GB; 10 million take 0.5 GB.
+struct SampleBudget {
+    std::uint64_t limit = limit_from_environment("VISACCESS_MAX_CONTACT_SAMPLES", 10'000'000);
+    std::uint64_t taken = 0;
+    void take(std::uint64_t n, const Field& where) {
+        if (n > limit - taken)
+            where.fail("the scene's contact samples pass " + std::to_string(limit) + " here; the limit is " +
+                       std::to_string(limit) +
+                       " contact samples in a scene (raise it with the environment variable VISACCESS_MAX_CONTACT_SAMPLES)");
+        taken += n;
+    }
+};
+
+AccessInstance read_access(const Field& f, const std::set<std::string>& taken, SampleBudget& budget) {
     const MapReader a(f, {"name", "direction", "priority", "contact_curve"});
     AccessInstance inst;
     const Field name = a.required("name");
@@ -73,6 +87,7 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
         samples = static_cast<int>(read_integer(*v, 1, 10000));
         if (points.size() == 1 && samples != 1) v->fail("a contact curve of one point is a single contact point: its samples must be 1");
     }
+    budget.take(static_cast<std::uint64_t>(samples), curve.has("samples") ? curve.required("samples") : closing_field);
     auto sampled = sample_contact_curve(points, closing, samples);
     if (!sampled) closing_field.fail("the interpolated closing axis vanishes between two opposite closing vectors");
     for (const auto& s : *sampled)
@@ -82,7 +97,7 @@ AccessInstance read_access(const Field& f, const std::set<std::string>& taken) {
     return inst;
 }
 
-ObjectModel read_object_file(const Field& named_at) {
+ObjectModel read_object_file(const Field& named_at, SampleBudget& budget) {
     const Field doc = load_yaml_file(named_at.resolve_path(read_string(named_at)), named_at.where);
     check_format(doc, "visaccess/object-1");
     const MapReader obj(doc, {"format", "id", "shape", "accessibility"});
@@ -91,7 +106,7 @@ ObjectModel read_object_file(const Field& named_at) {
     model.mesh = read_shape(obj.required("shape"));
     std::set<std::string> names;
     for (const Field& a : read_sequence(obj.required("accessibility"), 1)) {
-        model.access.push_back(read_access(a, names));
+        model.access.push_back(read_access(a, names, budget));
         names.insert(model.access.back().name);
     }
     return model;
@@ -151,15 +166,10 @@ AlignedBox read_workspace(const Field& f) {
     return box;
 }
 
-// The grid must stay renderable: its edge is bounded for every direction at load time.
+// The grid must stay renderable: its edge is bounded for every direction at load time,
+// and a pixel may not be larger than the workspace.
 void check_grid_size(const AlignedBox& workspace, double resolution, const Field& where) {
-    const double edge = max_grid_edge(workspace, resolution);
-    if (edge > View::max_edge) {
-        char text[160];
-        std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
-                      resolution, edge, View::max_edge);
-        where.fail(text);
-    }
+    if (auto defect = grid_defect(workspace, resolution)) where.fail(*defect);
 }
 
 // What the conservative rule blocks that exact geometry lets pass (README, Conservative
@@ -371,13 +381,14 @@ World load_scene(const std::filesystem::path& scene_file) {
     world.gripper = read_gripper(scene.required("gripper"));
 
     std::set<std::string> ids;
+    SampleBudget sample_budget;
     for (const Field& o : read_sequence(scene.required("objects"), 1)) {
         const MapReader entry(o, {"id", "model", "pose"});
         const Field id = entry.required("id");
         Object obj;
         obj.id = read_string(id);
         if (!ids.insert(obj.id).second) id.fail("duplicate object id '" + obj.id + "'");
-        ObjectModel model = read_object_file(entry.required("model"));
+        ObjectModel model = read_object_file(entry.required("model"), sample_budget);
         if (auto p = entry.optional("pose")) obj.pose = read_pose(*p);
         obj.local = std::move(model.mesh);
         obj.world = obj.local.transformed(obj.pose);
