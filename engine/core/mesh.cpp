@@ -30,7 +30,20 @@ TriangleMesh TriangleMesh::transformed(const Pose& pose) const {
     return out;
 }
 
+const TriangleMesh::Summary* TriangleMesh::valid_summary() const {
+    if (!summary_ || summary_->vertex_count != vertices.size() || summary_->triangle_count != triangles.size())
+        return nullptr;
+    return &*summary_;
+}
+
+void TriangleMesh::seal() {
+    summary_.reset();
+    const std::uint64_t f = fingerprint(*this);
+    summary_ = Summary{f, bounds(), vertices.size(), triangles.size()};
+}
+
 AlignedBox TriangleMesh::bounds() const {
+    if (const Summary* s = valid_summary()) return s->bounds;
     AlignedBox b;
     for (const auto& v : vertices) b.extend(v);
     return b;
@@ -88,6 +101,7 @@ TriangleMesh make_cylinder(double radius, double height, int segments) {
 }
 
 std::uint64_t fingerprint(const TriangleMesh& mesh) {
+    if (const TriangleMesh::Summary* s = mesh.valid_summary()) return s->fingerprint;
     // FNV-1a over 32-bit words (every part below is a whole number of them), then a final
     // avalanche: fast on meshes of millions of vertices, and no collision in practice.
     std::uint64_t h = 1469598103934665603ull;

@@ -455,6 +455,7 @@ World load_scene(const std::filesystem::path& scene_file) {
         world.expect = read_expect(*e);
         check_expect_names(*world.expect, world.target_object());
     }
+    seal_meshes(world);
     return world;
 }
 

@@ -27,6 +27,16 @@ static Environment environment(const World& world, bool with_target) {
     return env;
 }
 
+void seal_meshes(World& world) {
+    for (auto* list : {&world.planes, &world.obstacles})
+        for (TriangleMesh& m : *list) m.seal();
+    for (Object& o : world.objects) {
+        o.local.seal();
+        o.world.seal();
+    }
+    world.gripper.mesh.seal();
+}
+
 Environment object_test_environment(const World& world) { return environment(world, false); }
 Environment gripper_test_environment(const World& world) { return environment(world, true); }
 

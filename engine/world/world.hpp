@@ -139,6 +139,10 @@ struct World {
     const Object& target_object() const { return objects[target]; }
 };
 
+// Seals every mesh of the world (TriangleMesh::seal): the loader does, after which the
+// world is read-only; a copied world calls it again.
+void seal_meshes(World& world);
+
 // The meshes of a test's environment and the region they are clipped to.
 // Points within `slack` of the boundary count as inside, so that geometry lying exactly on
 // a workspace face is kept by both oracles despite float rounding (GL interpolates
