@@ -40,6 +40,16 @@ bool inside_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
 
 }  // namespace
 
+std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < cells.cells.size(); ++i) {
+        const Cell& c = cells.cells[i];
+        const Vec3 half = Vec3::Constant(0.5 * c.edge);
+        if (reaches_clip(clip, c.centre - half, c.centre + half)) out.push_back(static_cast<std::uint32_t>(i));
+    }
+    return out;
+}
+
 CellSelector::CellSelector(const CellSet& cells) : cells_(&cells), fingerprint_(cells.fingerprint) {
     chunks_.reserve((cells.cells.size() + chunk_size - 1) / chunk_size);
     for (std::size_t begin = 0; begin < cells.cells.size(); begin += chunk_size) {

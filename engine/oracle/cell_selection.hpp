@@ -18,6 +18,10 @@ struct CellSelection {
     std::size_t size() const { return inside_clip.size() + straddling.size(); }
 };
 
+// Every cell that reaches the clip region, whatever the view: what a structure built once
+// for all views (the ray caster's BVH) holds.
+std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip);
+
 class CellSelector {
 public:
     // Groups consecutive cells (the octree visit keeps them close in space) into chunks with

@@ -1,12 +1,16 @@
 #include "oracle/raycast/raycast_oracle.hpp"
 
 #include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <atomic>
+#include <deque>
 #include <cfloat>
 #include <cmath>
-#include <exception>
+#include <cstring>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -36,9 +40,15 @@ constexpr float kNotCast = std::numeric_limits<float>::quiet_NaN();
 // back-face layers are always separated by the body's material and a front face.
 constexpr double kLayerMergeUlps = 256.0;
 
-// Each worker gets at least this many pixels: a thread costs tens of microseconds to
-// start, and a small footprint is cast in about that time on the calling thread alone.
-constexpr long long kPixelsPerWorker = 4096;
+// Each task gets at least this many pixels: a small footprint is cast on the calling
+// thread alone in about the time it takes to hand work to another.
+constexpr long long kPixelsPerTask = 4096;
+
+// Environment BVHs kept, most recent first: an analysis uses one, a bench interleaving two
+// worlds two.
+constexpr std::size_t kCachedEnvironments = 2;
+// Meshes added to one cached environment (switched on after a prepare() of it) kept at most.
+constexpr std::size_t kSwitchableMeshes = 4;
 
 // Environment depths are memoised per tile, allocated when a footprint first needs them,
 // so a large grid (up to View::max_edge) costs memory only where bodies are tested.
@@ -129,6 +139,26 @@ void keep_inside_clip(const RTCFilterFunctionNArguments* args) {
                      RTCRayN_org_z(args->ray, args->N, i) + t * RTCRayN_dir_z(args->ray, args->N, i));
         if (!clip.contains(p)) args->valid[i] = 0;
     }
+}
+
+// A mesh added to a cached environment (the target, for the gripper queries): kept in its
+// BVH and switched on and off per prepare() instead of rebuilding the BVH.
+struct SwitchableMesh {
+    const Clip* clip;
+    std::uint64_t fingerprint;
+    unsigned geometry = RTC_INVALID_GEOMETRY_ID;
+    bool on = false;  // written between queries only, read by every worker
+};
+
+void keep_if_switched_on(const RTCFilterFunctionNArguments* args) {
+    const auto& mesh = *static_cast<const SwitchableMesh*>(args->geometryUserPtr);
+    if (!mesh.on) {
+        for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+        return;
+    }
+    RTCFilterFunctionNArguments clipped = *args;
+    clipped.geometryUserPtr = const_cast<Clip*>(mesh.clip);
+    keep_inside_clip(&clipped);
 }
 
 // Octree cells as one Embree user geometry: float boxes built exactly as the GL vertex
@@ -233,8 +263,10 @@ void to_layers(std::vector<Hit>& hits, double merge) {
 class RaycastOracle final : public Oracle {
 public:
     explicit RaycastOracle(unsigned threads)
-        : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {
-        device_.reset(rtcNewDevice(nullptr));
+        : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
+          arena_(static_cast<int>(threads_)) {
+        // Embree's builders use the same number of threads as the queries.
+        device_.reset(rtcNewDevice(("threads=" + std::to_string(threads_)).c_str()));
         if (!device_)
             throw OracleFailure(std::string("Embree device creation failed: ") +
                                 embree_error_name(rtcGetDeviceError(nullptr)));
@@ -251,7 +283,7 @@ public:
     void set_conservative(bool on) override { conservative_next_ = on; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
-        env_scene_.reset();
+        env_ = nullptr;
         conservative_env_.reset();
         view_.emplace(view);
         clip_ = env.clip;
@@ -268,11 +300,10 @@ public:
             return;
         }
         layer_merge_ = kLayerMergeUlps * FLT_EPSILON * view.depth_range();
-        SceneHandle scene = new_scene();
-        for (const TriangleMesh* mesh : env.meshes) attach(scene.get(), *mesh, &keep_inside_clip, &clip_);
-        if (env.cells) attach_cells(scene.get(), *env.cells);
-        commit_environment(scene.get());
-        env_scene_ = std::move(scene);
+        EnvScene& e = environment_scene(env);
+        for (auto& m : e.switchable) m->on = false;
+        forget_depths();
+        env_ = &e;
     }
 
     void add_to_environment(const TriangleMesh& mesh_world) override {
@@ -281,10 +312,34 @@ public:
             conservative_env_->add(*view_, cut(mesh_world));
             return;
         }
-        SceneHandle scene = std::move(env_scene_);  // left unprepared if the rebuild fails
-        attach(scene.get(), mesh_world, &keep_inside_clip, &clip_);
-        commit_environment(scene.get());
-        env_scene_ = std::move(scene);
+        EnvScene& e = *env_;
+        const std::uint64_t key = fingerprint(mesh_world);
+        auto it = std::find_if(e.switchable.begin(), e.switchable.end(), [&](const auto& m) { return m->fingerprint == key; });
+        if (it == e.switchable.end()) {
+            // Built into the environment's BVH once, switched on from then on.
+            env_ = nullptr;  // left unprepared if the rebuild fails
+            try {
+                if (e.switchable.size() >= kSwitchableMeshes) {
+                    const auto off = std::find_if(e.switchable.begin(), e.switchable.end(), [](const auto& m) { return !m->on; });
+                    if (off != e.switchable.end()) {
+                        if ((*off)->geometry != RTC_INVALID_GEOMETRY_ID) rtcDetachGeometry(e.scene.get(), (*off)->geometry);
+                        e.switchable.erase(off);
+                    }
+                }
+                auto m = std::make_unique<SwitchableMesh>(SwitchableMesh{&clip_, key});
+                m->geometry = attach(e.scene.get(), mesh_world, &keep_if_switched_on, m.get());
+                e.switchable.push_back(std::move(m));
+                rtcCommitScene(e.scene.get());
+                errors_.check(device_.get(), "the environment build");
+            } catch (...) {
+                forget_scene(e);
+                throw;
+            }
+            it = std::prev(e.switchable.end());
+            env_ = &e;
+        }
+        (*it)->on = true;
+        forget_depths();
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
@@ -416,9 +471,63 @@ private:
         return total;
     }
 
+    // One environment's BVH, built once and used by every view and pass of it: a view's rays
+    // are cast in world coordinates and the clip region is part of the key, so nothing in it
+    // depends on the direction.
+    struct EnvScene {
+        std::uint64_t key = 0;
+        SceneHandle scene;
+        std::unique_ptr<CellBoxes> cells;  // its user geometry reads them
+        std::vector<std::unique_ptr<SwitchableMesh>> switchable;
+    };
+
+    // Everything the BVH is made of: the meshes' fingerprints in order, the cells' and the clip.
+    static std::uint64_t environment_key(const Environment& env) {
+        std::uint64_t h = 1469598103934665603ull;
+        const auto mix = [&h](std::uint64_t w) { h = (h ^ w) * 1099511628211ull; h ^= h >> 29; };
+        const auto mix_double = [&](double d) {
+            std::uint64_t w;
+            std::memcpy(&w, &d, sizeof w);
+            mix(w);
+        };
+        mix(env.meshes.size());
+        for (const TriangleMesh* m : env.meshes) mix(fingerprint(*m));
+        mix(env.cells ? env.cells->fingerprint : 0);
+        for (int k = 0; k < 3; ++k) mix_double(env.clip.workspace.min[k]), mix_double(env.clip.workspace.max[k]);
+        mix(env.clip.sphere_centre.has_value());
+        if (env.clip.sphere_centre)
+            for (int k = 0; k < 3; ++k) mix_double((*env.clip.sphere_centre)[k]);
+        mix_double(env.clip.sphere_radius);
+        return h;
+    }
+
+    EnvScene& environment_scene(const Environment& env) {
+        const std::uint64_t key = environment_key(env);
+        for (EnvScene& e : scenes_)
+            if (e.key == key) return e;
+        if (scenes_.size() >= kCachedEnvironments) scenes_.pop_front();
+        EnvScene e;
+        e.key = key;
+        e.scene = new_scene();
+        for (const TriangleMesh* mesh : env.meshes) attach(e.scene.get(), *mesh, &keep_inside_clip, &clip_);
+        if (env.cells) e.cells = attach_cells(e.scene.get(), *env.cells);
+        rtcCommitScene(e.scene.get());
+        errors_.check(device_.get(), "the environment build");
+        scenes_.push_back(std::move(e));
+        return scenes_.back();
+    }
+
+    void forget_scene(const EnvScene& e) {
+        for (auto it = scenes_.begin(); it != scenes_.end(); ++it)
+            if (&*it == &e) {
+                scenes_.erase(it);
+                return;
+            }
+    }
+
     void require_prepared() const {
         if (conservative_env_) return;
-        if (!env_scene_) throw OracleFailure("the ray-cast oracle was queried without a successful prepare()");
+        if (!env_) throw OracleFailure("the ray-cast oracle was queried without a successful prepare()");
     }
 
     SceneHandle new_scene() {
@@ -428,9 +537,9 @@ private:
         return scene;
     }
 
-    // Float vertices, as the GL oracle uploads them.
-    void attach(RTCScene scene, const TriangleMesh& mesh, RTCFilterFunctionN filter, void* user) {
-        if (mesh.triangles.empty()) return;
+    // Float vertices, as the GL oracle uploads them. Returns the geometry's id in the scene.
+    unsigned attach(RTCScene scene, const TriangleMesh& mesh, RTCFilterFunctionN filter, void* user) {
+        if (mesh.triangles.empty()) return RTC_INVALID_GEOMETRY_ID;
         RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
         errors_.check(device_.get(), "geometry creation");
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -449,36 +558,34 @@ private:
         rtcSetGeometryIntersectFilterFunction(g, filter);
         rtcSetGeometryUserData(g, user);
         rtcCommitGeometry(g);
-        rtcAttachGeometry(scene, g);
+        const unsigned id = rtcAttachGeometry(scene, g);
         rtcReleaseGeometry(g);  // the scene holds it now
         errors_.check(device_.get(), "geometry set-up");
+        return id;
     }
 
-    // The cells this view can see (the same selection as the GL oracle's) as one user geometry.
-    void attach_cells(RTCScene scene, const CellSet& cells) {
-        if (!selector_ || selector_->fingerprint() != cells.fingerprint) selector_.emplace(cells);
-        const CellSelection selection = selector_->select(*view_, clip_);
-        cell_boxes_ = CellBoxes{};
-        cell_boxes_.clip = &clip_;
-        for (const auto* list : {&selection.inside_clip, &selection.straddling})
-            for (const std::uint32_t i : *list) cell_boxes_.add(cells.cells[i]);
-        if (cell_boxes_.size() == 0) return;
+    // The cells that reach the clip region, of every view, as one user geometry (a cell out
+    // of a view's region lies off every ray of it).
+    std::unique_ptr<CellBoxes> attach_cells(RTCScene scene, const CellSet& cells) {
+        auto boxes = std::make_unique<CellBoxes>();
+        boxes->clip = &clip_;
+        for (const std::uint32_t i : cells_reaching(cells, clip_)) boxes->add(cells.cells[i]);
+        if (boxes->size() == 0) return boxes;
         RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_USER);
         errors_.check(device_.get(), "cell geometry creation");
-        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(cell_boxes_.size()));
-        rtcSetGeometryUserData(g, &cell_boxes_);
+        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(boxes->size()));
+        rtcSetGeometryUserData(g, boxes.get());
         rtcSetGeometryBoundsFunction(g, &cell_bounds, nullptr);
         rtcSetGeometryIntersectFunction(g, &cell_intersect);
         rtcCommitGeometry(g);
         rtcAttachGeometry(scene, g);
         rtcReleaseGeometry(g);
         errors_.check(device_.get(), "cell geometry set-up");
+        return boxes;
     }
 
-    // Builds the environment's BVH and forgets every memoised depth.
-    void commit_environment(RTCScene scene) {
-        rtcCommitScene(scene);
-        errors_.check(device_.get(), "the environment build");
+    // The environment changed (a prepare(), a mesh switched on): every memoised depth goes.
+    void forget_depths() {
         const View& view = *view_;
         tiles_x_ = (view.width() + kTile - 1) / kTile;
         tiles_.clear();
@@ -526,54 +633,43 @@ private:
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
             RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
-            rtcIntersect1(env_scene_.get(), &context, &rh);
+            rtcIntersect1(env_->scene.get(), &context, &rh);
             slot = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
         }
         return slot;
     }
 
-    // Runs row(y, scratch) for every row of rect on up to threads_ workers, which take rows
-    // in turn; per-pixel results do not depend on the worker, so the sum is deterministic.
+    // Runs row(y, scratch) for every row of rect as TBB tasks in this oracle's arena of
+    // threads_ threads; per-pixel results do not depend on the thread, and the sum is of
+    // integers, so the total is the same whatever the thread count.
     template <class Row>
     std::uint64_t for_rows(const PixelRect& rect, Row&& row) {
-        const auto workers = static_cast<unsigned>(
-            std::clamp<long long>(rect.area() / kPixelsPerWorker, 1, std::min<long long>(threads_, rect.height())));
-        std::atomic<int> next{rect.y0};
-        std::vector<std::uint64_t> totals(workers, 0);
-        std::vector<std::exception_ptr> failures(workers);
-        const auto work = [&](unsigned w) {
-            try {
-                std::vector<Hit> scratch;
-                for (int y; (y = next.fetch_add(1)) < rect.y1;) totals[w] += row(y, scratch);
-            } catch (...) {
-                failures[w] = std::current_exception();
-                next = rect.y1;
-            }
-        };
-        {
-            std::vector<std::jthread> pool;
-            for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-            work(0);
-        }
-        for (const auto& f : failures)
-            if (f) std::rethrow_exception(f);
-        std::uint64_t total = 0;
-        for (const std::uint64_t t : totals) total += t;
-        return total;
+        const int grain = static_cast<int>(std::max<long long>(1, kPixelsPerTask / std::max(1, rect.width())));
+        return arena_.execute([&] {
+            return tbb::parallel_reduce(
+                tbb::blocked_range<int>(rect.y0, rect.y1, grain), std::uint64_t{0},
+                [&](const tbb::blocked_range<int>& rows, std::uint64_t total) {
+                    std::vector<Hit> scratch;
+                    for (int y = rows.begin(); y < rows.end(); ++y) total += row(y, scratch);
+                    return total;
+                },
+                std::plus<>());
+        });
     }
 
     const unsigned threads_;
+    tbb::task_arena arena_;  // the queries' threads
     ErrorLog errors_;        // before the device: the device reports into it until released
     DeviceHandle device_;
     std::unordered_map<std::uint64_t, Body> bodies_;  // by fingerprint()
-    SceneHandle env_scene_;
-    std::optional<CellSelector> selector_;  // of the latest cell set prepared
-    CellBoxes cell_boxes_;                  // the environment's cells; its user geometry reads them
+    std::deque<EnvScene> scenes_;  // built environments, the latest last (a deque keeps their addresses)
+    EnvScene* env_ = nullptr;      // of the latest prepare(), in scenes_
+    std::optional<CellSelector> selector_;  // of the latest cell set prepared (conservative mode)
     std::optional<View> view_;
     Clip clip_;
     double tolerance_ = 0.0;
     bool conservative_next_ = false;                 // for the next prepare()
-    std::optional<ConservativeDepth> conservative_env_;  // in conservative mode, instead of env_scene_
+    std::optional<ConservativeDepth> conservative_env_;  // in conservative mode, instead of env_
     CutCache cut_;
     double layer_merge_ = 0.0;
     int tiles_x_ = 0;
