@@ -44,3 +44,11 @@ target_link_libraries(visaccess-bench-conservative PRIVATE visaccess_engine visa
 set_target_properties(visaccess-bench-conservative PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.conservative_runs COMMAND visaccess-bench-conservative --repeat 1 ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel.yaml)
 set_tests_properties(bench.conservative_runs PROPERTIES LABELS bench)
+
+# What geometry outside every sweep costs, both oracles, meshes of 100k and 1M triangles (issue 7).
+add_executable(visaccess-bench-speed speed_bench.cpp)
+target_link_libraries(visaccess-bench-speed PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(visaccess-bench-speed PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(visaccess-bench-speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME bench.speed_runs COMMAND visaccess-bench-speed --quick --repeat 1)
+set_tests_properties(bench.speed_runs PROPERTIES LABELS bench TIMEOUT 300)
