@@ -40,6 +40,11 @@ bool inside_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
 
 }  // namespace
 
+bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box) {
+    if (box.empty()) return false;
+    return may_cover_region(view, box.centre(), 0.5 * (box.max - box.min)) && reaches_clip(clip, box.min, box.max);
+}
+
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip) {
     std::vector<std::uint32_t> out;
     for (std::size_t i = 0; i < cells.cells.size(); ++i) {

@@ -18,6 +18,11 @@ struct CellSelection {
     std::size_t size() const { return inside_clip.size() + straddling.size(); }
 };
 
+// May geometry within `box` change a count of this view's queries? False when the box's
+// projection misses the view's region (a pixel of slack) or the box lies outside the clip
+// region: both oracles then leave the mesh out of the view's environment pass.
+bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box);
+
 // Every cell that reaches the clip region, whatever the view: what a structure built once
 // for all views (the ray caster's BVH) holds.
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip);

@@ -320,11 +320,14 @@ public:
         try {
             glClear(GL_DEPTH_BUFFER_BIT);
             check_gl("environment clear");
+            // A mesh this view's queries cannot see never reaches the rasterizer.
             if (conservative_) {
-                for (const TriangleMesh* m : env.meshes) draw_conservative_environment(cut(*m));
+                for (const TriangleMesh* m : env.meshes)
+                    if (in_view(*m)) draw_conservative_environment(cut(*m));
                 if (env.cells) draw_conservative_cells(*env.cells);
             } else {
-                for (const TriangleMesh* m : env.meshes) draw_environment(*m);
+                for (const TriangleMesh* m : env.meshes)
+                    if (in_view(*m)) draw_environment(*m);
                 if (env.cells) draw_cells(*env.cells);
             }
             finish();
@@ -336,6 +339,7 @@ public:
 
     void add_to_environment(const TriangleMesh& mesh) override {
         require_prepared();
+        if (!in_view(mesh)) return;
         if (conservative_) draw_conservative_environment(cut(mesh));
         else draw_environment(mesh);
         finish();
@@ -458,6 +462,8 @@ private:
         gpu.index_count = static_cast<GLsizei>(mesh.triangles.size() * 3);
         check_gl("mesh upload");
     }
+
+    bool in_view(const TriangleMesh& mesh) const { return may_reach_view(*view_, clip_, mesh.bounds()); }
 
     // A box lies wholly inside the clip region when all its corners do (both regions are convex).
     bool inside_clip(const TriangleMesh& mesh) const {

@@ -291,7 +291,8 @@ public:
         if (conservative_next_) {
             // No rays: the rule is evaluated on whole triangles (conservative_rule.hpp).
             ConservativeDepth depth(view.region());
-            for (const TriangleMesh* mesh : env.meshes) depth.add(view, cut(*mesh));
+            for (const TriangleMesh* mesh : env.meshes)
+                if (may_reach_view(view, clip_, mesh->bounds())) depth.add(view, cut(*mesh));
             if (env.cells) {
                 if (!selector_ || selector_->fingerprint() != env.cells->fingerprint) selector_.emplace(*env.cells);
                 depth.add(view, cut_cells(*env.cells, selector_->select(view, clip_), clip_, view.resolution() / 8));
@@ -309,7 +310,7 @@ public:
     void add_to_environment(const TriangleMesh& mesh_world) override {
         require_prepared();
         if (conservative_env_) {
-            conservative_env_->add(*view_, cut(mesh_world));
+            if (may_reach_view(*view_, clip_, mesh_world.bounds())) conservative_env_->add(*view_, cut(mesh_world));
             return;
         }
         EnvScene& e = *env_;
