@@ -4,6 +4,7 @@ add_library(visaccess_engine STATIC
   core/mesh.cpp
   core/pose.cpp
   core/safe_write.cpp
+  core/timers.cpp
   io/yaml_doc.cpp
   io/mesh_file.cpp
   io/point_cloud.cpp
@@ -24,6 +25,8 @@ add_library(visaccess_engine STATIC
   report/result_json.cpp
   report/summary.cpp
   report/png.cpp
+  report/bitmap_font.cpp
+  report/drawing.cpp
   report/query_picture.cpp
   compare/paired_oracle.cpp
   compare/result_diff.cpp

@@ -22,12 +22,19 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/timers.hpp"
 #include "oracle/cell_selection.hpp"
 #include "oracle/conservative_environment.hpp"
 #include "oracle/conservative_rule.hpp"
 
 namespace visaccess {
 namespace {
+
+// Rays cast by queries: one per body pixel, and one per environment pixel the first time it is needed.
+Counter rays_cast("raycast.rays_cast");
+// Environment BVHs built (or rebuilt with a mesh added): one per world, plus one for its target.
+Counter environment_builds("raycast.environment_builds");
+
 
 constexpr float kNoHit = std::numeric_limits<float>::infinity();
 constexpr float kNotCast = std::numeric_limits<float>::quiet_NaN();
@@ -331,6 +338,7 @@ public:
                 m->geometry = attach(e.scene.get(), mesh_world, &keep_if_switched_on, m.get());
                 e.switchable.push_back(std::move(m));
                 rtcCommitScene(e.scene.get());
+                environment_builds.add();
                 errors_.check(device_.get(), "the environment build");
             } catch (...) {
                 forget_scene(e);
@@ -372,7 +380,7 @@ public:
         const Vec3 direction = pose.linear().transpose() * view.forward();
         const auto range = static_cast<float>(view.depth_range());
         const std::uint64_t total = for_rows(rect, [&](int y, std::vector<Hit>& hits) {
-            std::uint64_t row_total = 0;
+            std::uint64_t row_total = 0, rays = static_cast<std::uint64_t>(rect.width());
             for (int x = rect.x0; x < rect.x1; ++x) {
                 const Vec3 origin = view.pixel_ray_origin(x, y);
                 hits.clear();
@@ -382,7 +390,7 @@ public:
                 rtcIntersect1(b.scene.get(), &ray.embree, &rh);
                 to_layers(hits, layer_merge_);
                 if (hits.empty() && !picture) continue;
-                const float env = environment_depth(x, y, origin);
+                const float env = environment_depth(x, y, origin, rays);
                 std::uint32_t occluded = 0;
                 for (const Hit& h : hits)
                     if (double(h.t) > double(env) + tolerance_) ++occluded;
@@ -394,6 +402,7 @@ public:
                     picture->occluded[i] = occluded;
                 }
             }
+            rays_cast.add(rays);
             return row_total;
         });
         errors_.check(device_.get(), "a query");
@@ -513,6 +522,7 @@ private:
         for (const TriangleMesh* mesh : env.meshes) attach(e.scene.get(), *mesh, &keep_inside_clip, &clip_);
         if (env.cells) e.cells = attach_cells(e.scene.get(), *env.cells);
         rtcCommitScene(e.scene.get());
+        environment_builds.add();
         errors_.check(device_.get(), "the environment build");
         scenes_.push_back(std::move(e));
         return scenes_.back();
@@ -628,13 +638,14 @@ private:
 
     // The nearest environment hit inside the clip, cast once per pixel and prepare().
     // Each pixel belongs to one row, each row to one worker: no two threads share a slot.
-    float environment_depth(int x, int y, const Vec3& origin) {
+    float environment_depth(int x, int y, const Vec3& origin, std::uint64_t& rays) {
         float& slot = tiles_[static_cast<std::size_t>(y / kTile) * tiles_x_ + x / kTile][(y % kTile) * kTile + x % kTile];
         if (std::isnan(slot)) {
             RTCIntersectContext context;
             rtcInitIntersectContext(&context);
             RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
             rtcIntersect1(env_->scene.get(), &context, &rh);
+            ++rays;
             slot = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
         }
         return slot;
