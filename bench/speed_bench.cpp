@@ -16,7 +16,7 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
@@ -33,11 +33,6 @@ The paper fixture with N triangles of meshes inside its neighbours, against the 
 GL oracle and the ray caster (one thread and the default). Medians of interleaved runs
 after a warm-up (default 5); the ratio's goal is at most 1.3.
 )";
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // A closed, outward-wound box of `size` at `centre`, each face a k x k grid (12 k^2 triangles).
 TriangleMesh tessellated_box(const Vec3& size, const Vec3& centre, int k) {
@@ -134,18 +129,11 @@ int main(int argc, char** argv) try {
         for (auto [oracle, label] : {std::pair<Oracle*, const char*>{gl.get(), "gl"}, {rc1.get(), "raycast x1"},
                                      {rc.get(), "raycast"}}) {
             const auto ca = counts(analyse(a, *oracle)), cb = counts(analyse(b, *oracle));
-            std::vector<double> ta, tb;
-            for (int i = 0; i < repeat; ++i) {
-                const Stopwatch s1;
-                analyse(a, *oracle);
-                ta.push_back(s1.elapsed_ms());
-                const Stopwatch s2;
-                analyse(b, *oracle);
-                tb.push_back(s2.elapsed_ms());
-            }
+            const auto m = measure_interleaved({1, repeat}, {[&] { analyse(a, *oracle); }, [&] { analyse(b, *oracle); }});
+            const double ta = m[0].summary().median, tb = m[1].summary().median;
             all_equal = all_equal && ca == cb;
-            std::printf("%-10zu %-12s %9.2f ms %11.2f ms %8.2f  %s\n", triangle_count(a), label, median(ta), median(tb),
-                        median(tb) / median(ta), ca == cb ? "equal" : "DIFFER");
+            std::printf("%-10zu %-12s %9.2f ms %11.2f ms %8.2f  %s\n", triangle_count(a), label, ta, tb, tb / ta,
+                        ca == cb ? "equal" : "DIFFER");
         }
     }
     std::printf("\n(the second world holds %s; goal: ratio <= 1.3)\n", "3x the first's triangles where no sweep passes");
