@@ -33,6 +33,7 @@ World with_points(const World& base, const std::vector<Vec3>& points, const Octr
     World w = base;
     w.octree = settings;
     w.cells = build_octree_cells(points, settings, w.target_object().centre, w.workspace);
+    seal_meshes(w);  // a copied world's meshes start unsealed
     return w;
 }
 
@@ -71,6 +72,7 @@ World with_boxes(const World& base, std::size_t count, Placement placement, std:
         w.obstacles.push_back(make_box(size, c));
         ++placed;
     }
+    seal_meshes(w);  // a copied world's meshes start unsealed
     return w;
 }
 
