@@ -51,8 +51,8 @@ constexpr double kLayerMergeUlps = 256.0;
 // thread alone in about the time it takes to hand work to another.
 constexpr long long kPixelsPerTask = 4096;
 
-// Environment BVHs kept, most recent first: an analysis uses one, a bench interleaving two
-// worlds two.
+// Environment BVHs kept (the earliest built goes first): an analysis uses one, a bench
+// interleaving two worlds two.
 constexpr std::size_t kCachedEnvironments = 2;
 // Meshes added to one cached environment (switched on after a prepare() of it) kept at most.
 constexpr std::size_t kSwitchableMeshes = 4;
