@@ -1,45 +1,91 @@
-# The engine library: everything but the command line, so tests link the same code.
-add_library(visaccess_engine STATIC
-  core/error.cpp
-  core/mesh.cpp
-  core/pose.cpp
-  core/safe_write.cpp
-  io/yaml_doc.cpp
-  io/mesh_file.cpp
-  io/point_cloud.cpp
-  io/scene_loader.cpp
-  oracle/view.cpp
-  oracle/cell_selection.cpp
-  oracle/conservative_environment.cpp
-  world/world.cpp
-  world/polygon.cpp
-  world/clip_geometry.cpp
-  world/contact_curve.cpp
-  world/octree.cpp
-  world/capture.cpp
-  analysis/contact_order.cpp
-  analysis/quality.cpp
-  analysis/analysis.cpp
-  analysis/expectation.cpp
-  report/result_json.cpp
-  report/summary.cpp
-  report/png.cpp
-  report/query_picture.cpp
-  compare/paired_oracle.cpp
-  compare/result_diff.cpp
-)
-target_include_directories(visaccess_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(visaccess_engine
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE visaccess_warnings yaml-cpp assimp::assimp PNG::PNG ${OCTOMAP_LIBRARIES})
-target_include_directories(visaccess_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+# The engine as layers, each its own static library linking only the layers below it:
+#
+#   core  <-  world  <-  io (files, the scene loader: it builds worlds)
+#              ^
+#   core  <-  oracle (view, cells, the Oracle interface)  <-  gl, raycast
+#   oracle, world  <-  analysis  <-  report;   oracle  <-  compare;   analysis  <-  exact
+#   everything  <-  cli (the visaccess executable)
+#
+# A layer's include path holds its own headers and those of the layers it links, nothing
+# else: its headers are linked one by one into build/layers/<layer>/<dir>/, so an include
+# reaching above the layer is a compile error, not a convention. Installed, the headers lie
+# under include/visaccess/<dir>/ (cmake/visaccessConfig.cmake.in).
+set(visaccess_engine_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(visaccess_layers_root ${PROJECT_BINARY_DIR}/layers)
+set(VISACCESS_INSTALLED_LAYERS "" CACHE INTERNAL "")
+
+# visaccess_layer(NAME DIR SOURCES ... [PUBLIC deps...] [PRIVATE deps...] [NOT_INSTALLED]):
+# the library visaccess_NAME from the current folder's SOURCES, with the headers of DIR
+# (relative to engine/, not its subfolders') as its own.
+function(visaccess_layer name dir)
+  cmake_parse_arguments(L "NOT_INSTALLED" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  set(target visaccess_${name})
+  add_library(${target} STATIC ${L_SOURCES})
+  add_library(visaccess::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  file(GLOB headers CONFIGURE_DEPENDS ${visaccess_engine_dir}/${dir}/*.hpp)
+  set(root ${visaccess_layers_root}/${name})
+  file(REMOVE_RECURSE ${root})
+  file(MAKE_DIRECTORY ${root}/${dir})
+  foreach(header ${headers})
+    get_filename_component(file ${header} NAME)
+    file(CREATE_LINK ${header} ${root}/${dir}/${file} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${root}>
+    $<INSTALL_INTERFACE:include/visaccess> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE $<BUILD_INTERFACE:visaccess_warnings> ${L_PRIVATE})
+  if(NOT L_NOT_INSTALLED)
+    install(FILES ${headers} DESTINATION include/visaccess/${dir})
+    set(VISACCESS_INSTALLED_LAYERS ${VISACCESS_INSTALLED_LAYERS} ${target} CACHE INTERNAL "")
+  endif()
+endfunction()
+
+visaccess_layer(core core
+  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/safe_write.cpp
+  PUBLIC Eigen3::Eigen)
+visaccess_layer(world world
+  SOURCES world/world.cpp world/polygon.cpp world/clip_geometry.cpp world/contact_curve.cpp
+          world/octree.cpp world/capture.cpp
+  PUBLIC visaccess_core
+  PRIVATE octomap octomath)
+target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+visaccess_layer(io io
+  SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
+  PUBLIC visaccess_world yaml-cpp
+  PRIVATE assimp::assimp)
+visaccess_layer(oracle oracle
+  SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp
+  PUBLIC visaccess_world)
+visaccess_layer(analysis analysis
+  SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/expectation.cpp
+  PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
+visaccess_layer(compare compare
+  SOURCES compare/paired_oracle.cpp compare/result_diff.cpp
+  PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
+visaccess_layer(report report
+  SOURCES report/result_json.cpp report/summary.cpp report/png.cpp report/query_picture.cpp
+  PUBLIC visaccess_analysis nlohmann_json::nlohmann_json
+  PRIVATE PNG::PNG)
 
 add_subdirectory(oracle/gl)
 add_subdirectory(oracle/raycast)
+
+# The engine: every layer but the command line and the exact-geometry checker, so tests,
+# benches and users (find_package(visaccess): visaccess::engine) link the same code.
+add_library(visaccess_engine INTERFACE)
+add_library(visaccess::engine ALIAS visaccess_engine)
+set_target_properties(visaccess_engine PROPERTIES EXPORT_NAME engine)
+target_link_libraries(visaccess_engine INTERFACE
+  visaccess_core visaccess_world visaccess_io visaccess_oracle visaccess_analysis
+  visaccess_compare visaccess_report visaccess_gl visaccess_raycast)
+
 add_subdirectory(exact)
 
+# The command line, on top of everything.
 add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
-target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_exact visaccess_warnings)
+target_include_directories(visaccess PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_exact visaccess_warnings CLI11::CLI11)
 set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(tests)

@@ -13,13 +13,16 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(VISACCESS_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build: address,undefined or undefined")
 set(sanitizers -fsanitize=${VISACCESS_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-target_compile_options(visaccess_engine PRIVATE -fsanitize=fuzzer-no-link ${sanitizers}
-  -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
 target_link_options(visaccess_engine INTERFACE -fsanitize=${VISACCESS_FUZZ_SANITIZERS})
-# The ignorelist is an input of every engine object: editing it rebuilds them.
-get_target_property(engine_sources visaccess_engine SOURCES)
-set_source_files_properties(${engine_sources} TARGET_DIRECTORY visaccess_engine
-  PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+# The layers the fuzzers reach (the oracles are never called from them).
+foreach(layer core world io oracle analysis compare report)
+  target_compile_options(visaccess_${layer} PRIVATE -fsanitize=fuzzer-no-link ${sanitizers}
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+  # The ignorelist is an input of every engine object: editing it rebuilds them.
+  get_target_property(layer_sources visaccess_${layer} SOURCES)
+  set_source_files_properties(${layer_sources} TARGET_DIRECTORY visaccess_${layer}
+    PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+endforeach()
 
 foreach(target scene object gripper mesh point_cloud)
   add_executable(fuzz_${target} fuzz_${target}.cpp)

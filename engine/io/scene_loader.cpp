@@ -8,7 +8,6 @@
 #include "io/mesh_file.hpp"
 #include "io/point_cloud.hpp"
 #include "io/yaml_doc.hpp"
-#include "oracle/view.hpp"
 #include "world/contact_curve.hpp"
 #include "world/polygon.hpp"
 
@@ -154,10 +153,10 @@ AlignedBox read_workspace(const Field& f) {
 // The grid must stay renderable: its edge is bounded for every direction at load time.
 void check_grid_size(const AlignedBox& workspace, double resolution, const Field& where) {
     const double edge = max_grid_edge(workspace, resolution);
-    if (edge > View::max_edge) {
+    if (edge > max_grid_pixels) {
         char text[160];
         std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
-                      resolution, edge, View::max_edge);
+                      resolution, edge, max_grid_pixels);
         where.fail(text);
     }
 }

@@ -5,10 +5,6 @@
 
 namespace visaccess {
 
-// Pixels needed to cover `extent`, in double: a tiny slack keeps an exact multiple
-// (0.6 m / 0.5 mm) from gaining a pixel to rounding.
-static double grid_cells(double extent, double res) { return std::max(1.0, std::ceil(extent / res - 1e-9)); }
-
 // Grid sizes and pixel coordinates are validated against View::max_edge at the boundary;
 // this only keeps a conversion to int defined whatever the input.
 static int to_pixels(double v) { return static_cast<int>(std::clamp(v, -1e9, 1e9)); }
@@ -84,10 +80,6 @@ PixelRect View::picture_rect(const PixelRect& f) const {
     const int m = std::max(12, std::max(f.width(), f.height()) / 4);
     return {std::max(f.x0 - m, region_.x0), std::max(f.y0 - m, region_.y0), std::min(f.x1 + m, region_.x1),
             std::min(f.y1 + m, region_.y1)};
-}
-
-double max_grid_edge(const AlignedBox& workspace, double resolution) {
-    return grid_cells((workspace.max - workspace.min).norm(), resolution);
 }
 
 PixelRect bounding_rect(const PixelRect& a, const PixelRect& b) {

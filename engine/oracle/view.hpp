@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/mesh.hpp"
+#include "world/world.hpp"
 
 namespace visaccess {
 
@@ -56,9 +57,8 @@ public:
         return r.empty() || (r.x0 >= region_.x0 && r.y0 >= region_.y0 && r.x1 <= region_.x1 && r.y1 <= region_.y1);
     }
 
-    // The largest grid edge accepted, in pixels: at 8192^2 the GL oracle's float depth and
-    // R32F picture buffers take 512 MiB, and GL renderbuffers are limited (llvmpipe: 16384).
-    static constexpr int max_edge = 8192;
+    // The largest grid edge accepted, in pixels: the world's limit (world/world.hpp).
+    static constexpr int max_edge = max_grid_pixels;
 
 private:
     Vec3 f_, u_, v_, origin_;
@@ -67,10 +67,6 @@ private:
     int width_, height_;
     PixelRect region_;
 };
-
-// Grid edge in pixels of a workspace seen along any direction is at most this
-// (the projection of a box is bounded by its diagonal). In double: it may be huge.
-double max_grid_edge(const AlignedBox& workspace, double resolution);
 
 // The smallest rect holding both.
 PixelRect bounding_rect(const PixelRect& a, const PixelRect& b);

@@ -2,9 +2,17 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace visaccess {
+
+// A tiny slack keeps an exact multiple (0.6 m / 0.5 mm) from gaining a pixel to rounding.
+double grid_cells(double extent, double resolution) { return std::max(1.0, std::ceil(extent / resolution - 1e-9)); }
+
+double max_grid_edge(const AlignedBox& workspace, double resolution) {
+    return grid_cells((workspace.max - workspace.min).norm(), resolution);
+}
 
 Clip world_clip(const World& world) {
     Clip clip;

@@ -139,6 +139,17 @@ struct World {
     const Object& target_object() const { return objects[target]; }
 };
 
+// The grid a world may ask of an oracle: the largest grid edge accepted, in pixels (at
+// 8192^2 the GL oracle's float depth and R32F picture buffers take 512 MiB, and GL
+// renderbuffers are limited; llvmpipe: 16384). A property of the world's workspace and
+// resolution, checked where a scene or an override sets them.
+inline constexpr int max_grid_pixels = 8192;
+// Pixels needed to cover `extent` metres at `resolution` (at least one), in double.
+double grid_cells(double extent, double resolution);
+// Grid edge in pixels of a workspace seen along any direction is at most this
+// (the projection of a box is bounded by its diagonal). In double: it may be huge.
+double max_grid_edge(const AlignedBox& workspace, double resolution);
+
 // The meshes of a test's environment and the region they are clipped to.
 // Points within `slack` of the boundary count as inside, so that geometry lying exactly on
 // a workspace face is kept by both oracles despite float rounding (GL interpolates

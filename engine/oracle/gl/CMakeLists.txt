@@ -10,11 +10,13 @@ add_custom_command(
   COMMENT "Generating the GL 3.3 core loader with glad"
   VERBATIM)
 add_library(visaccess_glad STATIC ${glad_dir}/src/gl.c)
-target_include_directories(visaccess_glad SYSTEM PUBLIC ${glad_dir}/include)
+target_include_directories(visaccess_glad SYSTEM PUBLIC $<BUILD_INTERFACE:${glad_dir}/include>)
 set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(visaccess_gl STATIC gl_context.cpp gl_oracle.cpp)
-target_link_libraries(visaccess_gl PUBLIC visaccess_engine PRIVATE visaccess_glad visaccess_warnings)
+visaccess_layer(gl oracle/gl
+  SOURCES gl_context.cpp gl_oracle.cpp
+  PUBLIC visaccess_oracle
+  PRIVATE visaccess_glad)
 if(VISACCESS_WITH_OSMESA)
   target_sources(visaccess_gl PRIVATE osmesa_context.cpp)
   target_link_libraries(visaccess_gl PRIVATE PkgConfig::OSMESA)

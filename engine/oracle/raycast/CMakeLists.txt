@@ -1,4 +1,4 @@
-add_library(visaccess_raycast STATIC raycast_oracle.cpp range_sensor.cpp)
-target_link_libraries(visaccess_raycast
-  PUBLIC visaccess_engine
-  PRIVATE embree Threads::Threads visaccess_warnings)
+visaccess_layer(raycast oracle/raycast
+  SOURCES raycast_oracle.cpp range_sensor.cpp
+  PUBLIC visaccess_oracle
+  PRIVATE embree Threads::Threads)
