@@ -20,6 +20,7 @@ find_package(embree 3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2 REQUIRED)  # the command line's parser (Debian's libcli11-dev)
 find_package(PkgConfig REQUIRED)
 if(VISACCESS_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -40,3 +41,29 @@ enable_testing()
 add_subdirectory(engine)
 add_subdirectory(bench)
 add_subdirectory(scenes)
+
+# Installing the engine (cmake --install): headers under include/visaccess/<layer>/, the
+# layers' static libraries, the visaccess executable and a package configuration exporting
+# visaccess::engine, so that find_package(visaccess) works from another project.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(visaccess_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/visaccess)
+install(TARGETS visaccess_engine ${VISACCESS_INSTALLED_LAYERS} visaccess_glad EXPORT visaccessTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS visaccess RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT visaccessTargets NAMESPACE visaccess:: DESTINATION ${visaccess_cmake_dir})
+configure_package_config_file(cmake/visaccessConfig.cmake.in ${PROJECT_BINARY_DIR}/visaccessConfig.cmake
+                              INSTALL_DESTINATION ${visaccess_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/visaccessConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/visaccessConfig.cmake ${PROJECT_BINARY_DIR}/visaccessConfigVersion.cmake
+        DESTINATION ${visaccess_cmake_dir})
+
+# The installed tree is enough for a project of one's own: install into the build folder,
+# build engine/tests/install/consumer against it, run it on the paper's scene.
+add_test(NAME install.consumer_builds_and_runs
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${PROJECT_BINARY_DIR}/install-test
+                 -DCONSUMER=${PROJECT_SOURCE_DIR}/engine/tests/install/consumer
+                 -DCONSUMER_BUILD=${PROJECT_BINARY_DIR}/install-test-consumer -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSCENE=${PROJECT_SOURCE_DIR}/scenes/paper_cereal_box.yaml
+                 -P ${PROJECT_SOURCE_DIR}/engine/tests/install/install_and_consume.cmake)
+set_tests_properties(install.consumer_builds_and_runs PROPERTIES LABELS install TIMEOUT 300)
