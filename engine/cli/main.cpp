@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
 #include "cli/world_commands.hpp"
@@ -34,48 +36,19 @@ using namespace visaccess;
 
 namespace {
 
-const char* main_help = R"(usage: visaccess COMMAND [ARGS]
+// What each command does, beside the options CLI11 lists; the usage line and the options
+// are generated from the parser below, so they cannot drift from it.
+const char* main_description = R"(Visibility-based grasp accessibility analysis (occlusion queries, orthographic views).
 
-Visibility-based grasp accessibility analysis (occlusion queries, orthographic views).
+Exit codes: 0 done, 1 failure (or unmet expectations for check), 2 bad input, 3 no GL.)";
 
-commands:
-  analyze SCENE   analyse a scene; prints a table, writes the result JSON
-  check SCENE     analyse a scene (or read a result) and check its expect: block
-  compare SCENE   run the GL oracle and the ray caster query by query; pictures of disagreements
-  diff A B        compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance
-  octree SCENE    write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)
-  capture SCENE   simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY
-  help COMMAND    the options of a command
+const char* analyze_description = R"(Runs the accessibility analysis of each SCENE (a visaccess/scene-1 file, or a folder: its
+*.yaml files in name order) and prints, for each access direction in priority order:
+retrievable, gripper samples tried, accessible; and the chosen access. Exit code 0
+whatever the answer. Several scenes run in one process on one oracle; a scene with bad
+input is reported and the others still run (the exit code is then 2).)";
 
-Exit codes: 0 done, 1 failure (or unmet expectations for check), 2 bad input, 3 no GL.
-)";
-
-const char* analyze_help = R"(usage: visaccess analyze SCENE [options]
-
-Runs the accessibility analysis of SCENE (a visaccess/scene-1 file) and prints, for each
-access direction in priority order: retrievable, gripper samples tried, accessible; and
-the chosen access. Exit code 0 whatever the answer.
-
-options:
-  --oracle gl|raycast        OpenGL occlusion queries (default) or the Embree ray caster
-  --backend osmesa|egl       GL context (default osmesa when built; egl uses a GPU device when present,
-                             unless VISACCESS_EGL_DEVICE=software)
-  --json FILE|-              write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr)
-  --mode near|far            override analysis.mode
-  --priority NAME=P          replace the priority of the target's access NAME (repeatable; over
-                             analysis.priorities)
-  --resolution R             override analysis.resolution (metres per pixel)
-  --conservative             analysis.conservative: true (no sweep that meets the environment reported free,
-                             however thin the obstacle; README, Conservative mode)
-  --threads N                ray-caster threads (default: all cores); counts do not depend on it
-  --images DIR               write a PNG of every query (environment depth | back faces | occluded in red),
-                             replacing the q*.png pictures of an earlier run there
-  --strip                    leave timings and machine-specific fields out of the JSON (as goldens keep it)
-)";
-
-const char* compare_help = R"(usage: visaccess compare SCENE [--images DIR | --exact] [analyze options]
-
-Runs the analysis on the GL oracle and asks every query of the ray caster too, on the same
+const char* compare_description = R"(Runs the analysis on the GL oracle and asks every query of the ray caster too, on the same
 pixel grid. Prints each query's two counts and their difference. Verdicts (zero against
 non-zero) must agree exactly, counts within the oracle-agreement tolerance (4 samples +
 0.5 %, see engine/compare/tolerance.hpp). On a disagreement writes a PNG of the query's
@@ -91,95 +64,189 @@ environment cut to the clip region; engine/exact/exact_sweep.hpp), for both orac
 modes (plain and conservative), and lists each false accept (the oracle says free, the
 exact geometry says the sweep meets something) and false reject, with its query and the
 obstacle responsible. Exits 1 when the scene's own mode (analysis.conservative, or
---conservative) has a false accept; the other mode's are reported only.
-)";
+--conservative) has a false accept; the other mode's are reported only.)";
 
-const char* diff_help = R"(usage: visaccess diff EXPECTED ACTUAL [--tolerance golden|agreement|exact]
-
-Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
+const char* diff_description = R"(Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
 0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
 finger length (exact: equal). Timings, renderer and oracle are not compared. Prints one
-line per difference; exit 1 when they differ.
-)";
+line per difference; exit 1 when they differ.)";
 
-const char* check_help = R"(usage: visaccess check SCENE [--result FILE] [analyze options]
-
-Checks the scene's expect: block against a fresh analysis, or against a result JSON
-written earlier by analyze (--result). Prints each expectation; exit 1 when any is unmet.
-)";
+const char* check_description = R"(Checks the scene's expect: block against a fresh analysis, or against a result JSON
+written earlier by analyze (--result). Prints each expectation; exit 1 when any is unmet.)";
 
 struct Options {
     std::string command;
-    std::string scene;
+    std::string scene;                // the scene of this run
+    std::vector<std::string> scenes;  // analyze: every scene asked for, folders expanded
     std::string oracle = "gl";
     std::optional<GlBackend> backend;
-    std::optional<std::string> json_out, result_in, mode, resolution, images, tolerance;
+    std::optional<std::string> json_out, json_dir, result_in, mode, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
     std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
-    bool help = false, strip = false, conservative = false, exact = false;
+    bool strip = false, conservative = false, exact = false;
 };
 
-Options parse(int argc, char** argv) {
+// Scene arguments as files: a folder stands for its *.yaml files, in name order (so a
+// batch's order, and its output, do not depend on the file system).
+std::vector<std::string> expand_scene_arguments(const std::vector<std::string>& args) {
+    std::vector<std::string> scenes;
+    for (const std::string& a : args) {
+        if (!fs::is_directory(a)) {
+            scenes.push_back(a);
+            continue;
+        }
+        std::vector<std::string> found;
+        for (const auto& entry : fs::directory_iterator(a))
+            if (entry.is_regular_file() && entry.path().extension() == ".yaml") found.push_back(entry.path().string());
+        if (found.empty()) throw UsageError("'" + a + "' is a folder without *.yaml scenes");
+        std::sort(found.begin(), found.end());
+        scenes.insert(scenes.end(), found.begin(), found.end());
+    }
+    return scenes;
+}
+
+// The options shared by the commands that analyse a scene, as given (checked in parse()).
+struct RawOptions {
+    std::string backend, threads;
+};
+
+void add_analysis_options(CLI::App& c, Options& o, RawOptions& raw) {
+    c.add_option("--oracle", o.oracle, "gl: OpenGL occlusion queries (default), raycast: the Embree ray caster");
+    c.add_option("--backend", raw.backend,
+                 "osmesa|egl: the GL context (default osmesa when built; egl uses a GPU device when present, "
+                 "unless VISACCESS_EGL_DEVICE=software)");
+    c.add_option("--mode", o.mode, "near|far: override analysis.mode");
+    c.add_option("--priority", o.priorities,
+                 "NAME=P: replace the priority of the target's access NAME (repeatable; over analysis.priorities)")
+        ->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->type_name("NAME=P");
+    c.add_option("--resolution", o.resolution, "override analysis.resolution (metres per pixel)")->type_name("R");
+    c.add_flag("--conservative", o.conservative,
+               "analysis.conservative: true (no sweep that meets the environment reported free, however thin "
+               "the obstacle; README, Conservative mode)");
+    c.add_option("--threads", raw.threads, "ray-caster threads (default: all cores); counts do not depend on it")->type_name("N");
+}
+
+// CLI11 parses; the values are checked here, with the messages the tests pin, and a
+// leftover argument (allow_extras) is named the way a user reads it.
+void check_leftovers(const CLI::App& c, const std::string& command) {
+    for (const std::string& a : c.remaining()) {
+        if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "' for " + command + " (try --help)");
+        throw UsageError("unexpected argument '" + a + "'");
+    }
+}
+
+Options parse(int argc, char** argv, int& help_exit) {
     Options o;
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty()) throw UsageError("no command (try 'visaccess --help')");
-    std::size_t i = 0;
-    o.command = args[i++];
-    if (o.command == "--help" || o.command == "-h") {
-        o.command = "help";
+    RawOptions raw;
+    CLI::App app(main_description, "visaccess");
+    app.require_subcommand(0, 1);
+    app.set_help_all_flag("--help-all", "every command's options");
+    CLI::App* analyze = app.add_subcommand("analyze", "analyse scenes; prints a table, writes the result JSON");
+    CLI::App* check = app.add_subcommand("check", "analyse a scene (or read a result) and check its expect: block");
+    CLI::App* compare = app.add_subcommand("compare", "run the GL oracle and the ray caster query by query; pictures of disagreements");
+    CLI::App* diff = app.add_subcommand("diff", "compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance");
+    // Parsed by their own code (cli/world_commands.cpp); listed here for the help.
+    app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
+    app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
+    CLI::App* help = app.add_subcommand("help", "the options of a command");
+    std::string help_topic;
+    help->add_option("COMMAND", help_topic);
+
+    analyze->footer(analyze_description);
+    analyze->add_option("SCENE", o.scenes, "scene files or folders of them")->required();
+    add_analysis_options(*analyze, o, raw);
+    analyze->add_option("--json", o.json_out, "write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr); one scene")
+        ->type_name("FILE|-");
+    analyze->add_option("--json-dir", o.json_dir, "write each scene's result JSON to DIR/SCENE_FILE_STEM.json (any number of scenes)")
+        ->type_name("DIR");
+    analyze->add_option("--images", o.images,
+                        "write a PNG of every query (environment depth | back faces | occluded in red), replacing the q*.png "
+                        "pictures of an earlier run there; with several scenes into DIR/SCENE_FILE_STEM/")
+        ->type_name("DIR");
+    analyze->add_flag("--strip", o.strip, "leave timings and machine-specific fields out of the JSON (as goldens keep it)");
+
+    check->footer(check_description);
+    check->add_option("SCENE", o.scenes, "the scene file")->required();
+    check->add_option("--result", o.result_in, "check this result JSON instead of a fresh analysis")->type_name("FILE");
+    add_analysis_options(*check, o, raw);
+
+    compare->footer(compare_description);
+    compare->add_option("SCENE", o.scenes, "the scene file")->required();
+    compare->add_option("--images", o.images, "where the pictures of disagreements go")->type_name("DIR");
+    compare->add_flag("--exact", o.exact, "decide every query on the exact geometry (FCL) instead of the ray caster");
+    add_analysis_options(*compare, o, raw);
+
+    diff->footer(diff_description);
+    diff->add_option("RESULTS", o.files, "EXPECTED ACTUAL: two result files, a golden and a fresh one")->expected(2)->required();
+    diff->add_option("--tolerance", o.tolerance, "golden (default), agreement or exact")->type_name("golden|agreement|exact");
+
+    for (CLI::App* c : {analyze, check, compare, diff}) c->allow_extras();
+    if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        help_exit = 0;
+        std::cout << app.help();
+        return o;
+    } catch (const CLI::CallForAllHelp&) {
+        help_exit = 0;
+        std::cout << app.help("", CLI::AppFormatMode::All);
+        return o;
+    } catch (const CLI::ParseError& e) {
+        // An unknown command, a missing value or argument: bad usage, exit 2.
+        const auto* parsed = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+        if (!parsed && !app.remaining().empty())
+            throw UsageError("unknown command '" + app.remaining().front() + "'");
+        const std::string what = e.what();
+        if (parsed == diff && what.find("RESULTS") != std::string::npos)
+            throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
+        if (parsed && what.find("SCENE is required") != std::string::npos)
+            throw UsageError(parsed->get_name() + " needs a SCENE file");
+        throw UsageError(what);
+    }
+    if (app.get_subcommands().empty()) {
+        if (!app.remaining().empty()) throw UsageError("unknown command '" + app.remaining().front() + "'");
+        throw UsageError("no command (try 'visaccess --help')");
+    }
+    const CLI::App* parsed = app.get_subcommands().front();
+    o.command = parsed->get_name();
+    if (parsed == help) {
+        help_exit = 0;
+        const CLI::App* topic = nullptr;
+        for (const CLI::App* c : app.get_subcommands({})) if (c->get_name() == help_topic) topic = c;
+        if (help_topic == "octree") std::cout << octree_help;
+        else if (help_topic == "capture") std::cout << capture_help;
+        else std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
     }
-    if (o.command == "help") {
-        if (i < args.size()) o.command = args[i], o.help = true;
-        return o;
+    check_leftovers(*parsed, o.command);
+
+    if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
+    if (!raw.backend.empty()) {
+        if (raw.backend == "osmesa") o.backend = GlBackend::osmesa;
+        else if (raw.backend == "egl") o.backend = GlBackend::egl;
+        else throw UsageError("--backend must be osmesa or egl");
     }
-    if (o.command != "analyze" && o.command != "check" && o.command != "compare" && o.command != "diff")
-        throw UsageError("unknown command '" + o.command + "'");
-    const auto value = [&](const std::string& flag) {
-        if (i >= args.size()) throw UsageError(flag + " needs a value");
-        return args[i++];
-    };
-    while (i < args.size()) {
-        const std::string a = args[i++];
-        if (a == "--help" || a == "-h") o.help = true;
-        else if (a == "--oracle") {
-            o.oracle = value(a);
-            if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
-        } else if (a == "--backend") {
-            const std::string b = value(a);
-            if (b == "osmesa") o.backend = GlBackend::osmesa;
-            else if (b == "egl") o.backend = GlBackend::egl;
-            else throw UsageError("--backend must be osmesa or egl");
-        } else if (a == "--json" && o.command == "analyze") o.json_out = value(a);
-        else if (a == "--result" && o.command == "check") o.result_in = value(a);
-        else if (a == "--images" && (o.command == "analyze" || o.command == "compare")) o.images = value(a);
-        else if (a == "--strip" && o.command == "analyze") o.strip = true;
-        else if (a == "--tolerance" && o.command == "diff") o.tolerance = value(a);
-        else if (a == "--mode" && o.command != "diff") o.mode = value(a);
-        else if (a == "--priority" && o.command != "diff") o.priorities.push_back(value(a));
-        else if (a == "--resolution" && o.command != "diff") o.resolution = value(a);
-        else if (a == "--conservative" && o.command != "diff") o.conservative = true;
-        else if (a == "--exact" && o.command == "compare") o.exact = true;
-        else if (a == "--threads" && o.command != "diff") {
-            const std::string n = value(a);
-            char* end = nullptr;
-            const long t = std::strtol(n.c_str(), &end, 10);
-            if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
-            o.threads = static_cast<unsigned>(t);
-        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "' for " + o.command + " (try --help)");
-        else if (o.command == "diff") o.files.push_back(a);
-        else if (o.scene.empty()) o.scene = a;
-        else throw UsageError("unexpected argument '" + a + "'");
+    if (!raw.threads.empty()) {
+        char* end = nullptr;
+        const long t = std::strtol(raw.threads.c_str(), &end, 10);
+        if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
+        o.threads = static_cast<unsigned>(t);
     }
-    if (o.help) return o;
     if (o.backend && o.oracle != "gl" && o.command != "compare") throw UsageError("--backend applies to --oracle gl only");
     if (o.threads && o.oracle != "raycast" && o.command != "compare") throw UsageError("--threads applies to --oracle raycast only");
-    if (o.command == "diff") {
-        if (o.files.size() != 2) throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
-    } else if (o.scene.empty()) {
-        throw UsageError(o.command + " needs a SCENE file");
+    if (o.command != "diff") {
+        if (o.command != "analyze" && o.scenes.size() > 1) throw UsageError("unexpected argument '" + o.scenes[1] + "'");
+        o.scenes = expand_scene_arguments(o.scenes);
+        o.scene = o.scenes.front();
+    }
+    if (o.command == "analyze") {
+        if (o.json_out && o.json_dir) throw UsageError("--json and --json-dir do not go together");
+        if (o.scenes.size() > 1 && o.json_out)
+            throw UsageError("--json names one file, for one scene; with " + std::to_string(o.scenes.size()) +
+                             " scenes use --json-dir DIR");
     }
     return o;
 }
@@ -195,9 +262,9 @@ void apply_overrides(const Options& o, World& world) {
         const double r = std::strtod(o.resolution->c_str(), &end);
         if (*end || !(r > 0) || !std::isfinite(r)) throw UsageError("--resolution must be a number above zero (metres)");
         const double edge = max_grid_edge(world.workspace, r);
-        if (edge > View::max_edge)
+        if (edge > max_grid_pixels)
             throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(static_cast<long long>(std::min(edge, 1e18))) +
-                             " pixels per edge over this workspace; the limit is " + std::to_string(View::max_edge));
+                             " pixels per edge over this workspace; the limit is " + std::to_string(max_grid_pixels));
         world.settings.resolution = r;
     }
     for (const std::string& p : o.priorities) {
@@ -237,9 +304,10 @@ double load(const Options& o, World& world) {
     return t.elapsed_ms();
 }
 
-AnalysisResult run_analysis(const Options& o, World& world, const AnalysisOptions& options = {}) {
+// `h` is made on first use and kept: a batch of scenes shares one oracle (one GL context).
+AnalysisResult run_analysis(const Options& o, World& world, OracleHandle& h, const AnalysisOptions& options = {}) {
     const double load_ms = load(o, world);
-    OracleHandle h = make_oracle(o);
+    if (!h.oracle) h = make_oracle(o);
     AnalysisResult r = analyse(world, *h.oracle, options);
     r.renderer = h.renderer;
     r.timing.load_ms = load_ms;
@@ -259,7 +327,7 @@ std::string sample_suffix(const QueryId& id) {
 // stack overflow.
 Json read_json(const std::string& path) { return read_result_file(path); }
 
-int cmd_analyze(const Options& o) {
+int analyze_one(const Options& o, OracleHandle& oracle) {
     // Refused before the analysis runs, not after it.
     if (o.json_out && *o.json_out != "-" && fs::is_directory(*o.json_out))
         throw UsageError("--json " + *o.json_out + ": it is a folder; name a file to write the result to");
@@ -278,7 +346,7 @@ int cmd_analyze(const Options& o) {
                       render_query_picture(*picture));
         };
     }
-    const AnalysisResult r = run_analysis(o, world, options);
+    const AnalysisResult r = run_analysis(o, world, oracle, options);
     const bool json_to_stdout = o.json_out && *o.json_out == "-";
     std::ostream& out = json_to_stdout ? std::cerr : std::cout;
     print_summary(out, r);
@@ -290,6 +358,44 @@ int cmd_analyze(const Options& o) {
         else write_atomically(*o.json_out, text);
     }
     return 0;
+}
+
+// analyze SCENE...: every scene in this process on one oracle, in the order given. With
+// --json-dir each result goes to DIR/STEM.json; a scene's bad input is reported and the
+// batch goes on (exit 2 at the end); no GL context (exit 3) ends it.
+int cmd_analyze(const Options& o) {
+    std::map<std::string, std::string> stems;
+    for (const std::string& scene : o.scenes) {
+        const std::string stem = fs::path(scene).stem().string();
+        if (!stems.emplace(stem, scene).second && (o.json_dir || (o.images && o.scenes.size() > 1)))
+            throw UsageError("'" + scene + "' and '" + stems[stem] + "' would write the same " + stem + ".json");
+    }
+    if (o.json_dir) fs::create_directories(*o.json_dir);
+    OracleHandle oracle;
+    const auto one = [&](const std::string& scene) {
+        Options run = o;
+        run.scene = scene;
+        const std::string stem = fs::path(scene).stem().string();
+        if (o.json_dir) run.json_out = (fs::path(*o.json_dir) / (stem + ".json")).string();
+        if (o.images && o.scenes.size() > 1) run.images = (fs::path(*o.images) / stem).string();
+        return analyze_one(run, oracle);
+    };
+    if (o.scenes.size() == 1) return one(o.scenes.front());
+    int worst = 0;
+    std::size_t failed = 0;
+    for (const std::string& scene : o.scenes) {
+        int rc = 0;
+        try {
+            rc = one(scene);
+        } catch (...) {
+            rc = report_current_error("visaccess");
+            if (rc == 3) return rc;  // no GL: no other scene can run either
+        }
+        failed += rc != 0;
+        worst = std::max(worst, rc);
+    }
+    std::cout << "analysed " << o.scenes.size() << " scenes, " << failed << " with errors\n";
+    return worst;
 }
 
 int cmd_check(const Options& o) {
@@ -313,7 +419,8 @@ int cmd_check(const Options& o) {
         if (const auto defect = result_document_defect(result))
             throw UsageError("'" + *o.result_in + "' is not a complete visaccess/result-1 result: " + *defect);
     } else {
-        result = result_to_json(run_analysis(o, world));
+        OracleHandle oracle;
+        result = result_to_json(run_analysis(o, world, oracle));
     }
     if (!world.expect) {
         std::cerr << o.scene << ": error: the scene has no expect: block\n";
@@ -457,15 +564,9 @@ int main(int argc, char** argv) {
                                 std::find(rest.begin(), rest.end(), "-h") != rest.end();
         if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
         if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
-        const Options o = parse(argc, argv);
-        if (o.command == "help" || o.help) {
-            const std::map<std::string, const char*> pages{
-                {"analyze", analyze_help}, {"check", check_help}, {"compare", compare_help}, {"diff", diff_help},
-                {"octree", octree_help}, {"capture", capture_help}};
-            const auto page = pages.find(o.command);
-            std::cout << (page != pages.end() ? page->second : main_help);
-            return 0;
-        }
+        int help_exit = -1;
+        const Options o = parse(argc, argv, help_exit);
+        if (help_exit >= 0) return help_exit;
         if (o.command == "analyze") return cmd_analyze(o);
         if (o.command == "compare") return cmd_compare(o);
         if (o.command == "diff") return cmd_diff(o);

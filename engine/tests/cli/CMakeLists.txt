@@ -38,7 +38,7 @@ cli_test(unknown_option RC 2
 cli_test(bad_resolution_override RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 0.00001
   STDERR "limit is 8192")
-cli_test(help RC 0 COMMAND $<TARGET_FILE:visaccess> analyze --help STDOUT "usage: visaccess analyze SCENE")
+cli_test(help RC 0 COMMAND $<TARGET_FILE:visaccess> analyze --help STDOUT "Usage: visaccess analyze \\[OPTIONS\\] SCENE\\.\\.\\.")
 cli_test(no_gl_context_exits_3 RC 3
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend egl
   ENV "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
@@ -125,3 +125,19 @@ cli_test(compare_exact_names_the_false_accepts RC 1
 cli_test(compare_exact_refuses_images RC 2
   COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact --images ${out}/exact_images
   STDERR "--images and --exact do not go together")
+
+# Many scenes in one process (analyze SCENE...): one result per scene in --json-dir, and a
+# scene with bad input reported while the others still run (exit 2 at the end).
+cli_test(analyze_many_scenes_in_one_process RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} ${PROJECT_SOURCE_DIR}/scenes/priority_ties_file_order.yaml --json-dir ${out}/batch --strip
+  CLEAN ${out}/batch GLOB ${out}/batch/*.json GLOB_COUNT 2
+  STDOUT "analysed 2 scenes, 0 with errors")
+cli_test(analyze_batch_goes_on_past_bad_input RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${data}/scenes/point_curve_samples.yaml ${paper} --oracle raycast
+  STDERR "bad_point_samples.yaml:12:7: error: a contact curve of one point"
+  STDOUT "accessible along -y at sample 4.*analysed 2 scenes, 1 with errors")
+cli_test(analyze_json_takes_one_scene RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} ${paper} --json ${out}/two.json
+  STDERR "visaccess: error: --json names one file, for one scene; with 2 scenes use --json-dir DIR")
+cli_test(help_of_a_command RC 0 COMMAND $<TARGET_FILE:visaccess> help diff
+  STDOUT "Usage: visaccess diff \\[OPTIONS\\] RESULTS")
