@@ -27,6 +27,29 @@ add_test(NAME bench.modes_runs COMMAND visaccess-bench-modes --repeat 1
          ${PROJECT_SOURCE_DIR}/scenes/quality_fig9.yaml --quality ${PROJECT_SOURCE_DIR}/scenes/quality_collar.yaml)
 set_tests_properties(bench.modes_runs PROPERTIES LABELS bench TIMEOUT 300)
 
+# visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
+# world_bench shares the generated scenes.
+add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
+target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
+target_link_libraries(visaccess-bench-world PRIVATE visaccess_bench_common)
+add_executable(visaccess-report report_main.cpp fcl_peer.cpp)
+target_link_libraries(visaccess-report PRIVATE visaccess_bench_common visaccess_exact visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(visaccess-report PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The report's plots and writers (label unit), and the whole report once, quickly (label bench).
+add_executable(test_report test_report.cpp)
+target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
+target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
+add_test(NAME unit.test_report COMMAND test_report)
+set_tests_properties(unit.test_report PROPERTIES LABELS unit)
+add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
+  "-DCOMMAND=$<TARGET_FILE:visaccess-report>|--quick|--repeat|1|--out|${PROJECT_BINARY_DIR}/bench-report"
+  -DRC=0 "-DSTDOUT=Accessibility test without quality measuring: GL/OSMesa [0-9]"
+  -DCLEAN=${PROJECT_BINARY_DIR}/bench-report "-DGLOB=${PROJECT_BINARY_DIR}/bench-report/plots/*.svg" -DGLOB_COUNT=5
+  -P ${PROJECT_SOURCE_DIR}/engine/tests/cli/run_cli.cmake)
+set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)
+
 # The thin-obstacle stress set (issue 10): generated scenes, both oracles and modes against
 # the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
 # the exact geometry blocks, and keep its resting contacts free.

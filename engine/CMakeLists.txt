@@ -42,7 +42,7 @@ function(visaccess_layer name dir)
 endfunction()
 
 visaccess_layer(core core
-  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/safe_write.cpp
+  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/safe_write.cpp core/timers.cpp
   PUBLIC Eigen3::Eigen)
 visaccess_layer(world world
   SOURCES world/world.cpp world/polygon.cpp world/clip_geometry.cpp world/contact_curve.cpp
@@ -64,7 +64,8 @@ visaccess_layer(compare compare
   SOURCES compare/paired_oracle.cpp compare/result_diff.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(report report
-  SOURCES report/result_json.cpp report/summary.cpp report/png.cpp report/query_picture.cpp
+  SOURCES report/result_json.cpp report/summary.cpp report/png.cpp report/bitmap_font.cpp report/drawing.cpp
+          report/query_picture.cpp
   PUBLIC visaccess_analysis nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)
 

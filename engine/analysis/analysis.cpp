@@ -4,10 +4,14 @@
 
 #include "analysis/contact_order.hpp"
 #include "analysis/quality.hpp"
-#include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 
 namespace visaccess {
 namespace {
+
+// Registered where they happen (core/timers.hpp); the result's timing_ms is booked from the same scopes.
+Stage analysis_stage("analysis"), environment_stage("analysis.environment"), query_stage("analysis.queries");
+Counter passes_counter("analysis.environment_passes"), queries_counter("analysis.queries");
 
 // Runs oracle calls and keeps the split between environment passes and queries.
 class TimedOracle {
@@ -16,22 +20,24 @@ public:
         : oracle_(oracle), timing_(timing), options_(options) {}
 
     void prepare(const View& view, const Environment& env, double tolerance) {
-        const Stopwatch t;
+        Stage::Scope t(environment_stage);
         oracle_.prepare(view, env, tolerance);
-        timing_.environment_ms += t.elapsed_ms();
+        timing_.environment_ms += t.stop();
         ++timing_.environment_passes;
+        passes_counter.add();
     }
     void add(const TriangleMesh& mesh) {
-        const Stopwatch t;
+        Stage::Scope t(environment_stage);
         oracle_.add_to_environment(mesh);
-        timing_.environment_ms += t.elapsed_ms();
+        timing_.environment_ms += t.stop();
     }
     std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
         QueryPicture picture;
-        const Stopwatch t;
+        Stage::Scope t(query_stage);
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
-        timing_.query_ms += t.elapsed_ms();
+        timing_.query_ms += t.stop();
         ++timing_.queries;
+        queries_counter.add();
         if (options_.observer) options_.observer(id, view, n, options_.pictures ? &picture : nullptr);
         return n;
     }
@@ -166,7 +172,7 @@ std::optional<Choice> choose(const std::vector<DirectionResult>& directions, boo
 }  // namespace
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options) {
-    const Stopwatch analysis;
+    Stage::Scope analysis(analysis_stage);
     const Object& target = world.target_object();
     const AnalysisSettings& s = world.settings;
     AnalysisResult result;
@@ -233,7 +239,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         result.directions.push_back(std::move(d));
     }
     result.choice = choose(result.directions, s.quality);
-    result.timing.analysis_ms = analysis.elapsed_ms();
+    result.timing.analysis_ms = analysis.stop();
     return result;
 }
 
