@@ -27,7 +27,14 @@ add_executable(test_oracles test_oracles.cpp)
 target_link_libraries(test_oracles PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
 foreach(oracle gl_osmesa gl_egl raycast)
   add_test(NAME unit.test_oracles.${oracle} COMMAND test_oracles ${oracle})
-  set_tests_properties(unit.test_oracles.${oracle} PROPERTIES LABELS unit)
+  # A missing GL context skips (check.hpp's SKIP), with its reason in the output.
+  set_tests_properties(unit.test_oracles.${oracle} PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endforeach()
 add_subdirectory(cli)
 add_subdirectory(reliability)
+
+# Without an EGL context the EGL cases skip with the reason (exit 77, ctest's SKIP_RETURN_CODE).
+cli_test(missing_gl_context_skips_the_oracle_cases RC 77
+  COMMAND $<TARGET_FILE:test_oracles> gl_egl
+  ENV "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
+  STDOUT "\\[skip\\] gl_egl_matches_hand_counts: no egl context: ")

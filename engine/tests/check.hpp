@@ -51,15 +51,27 @@ std::string show(const T& v) {
 // Thrown by REQUIRE to stop a case whose later checks would be meaningless.
 struct Abort {};
 
+// Thrown by SKIP: the case cannot run here (no GL context), which is not a failure. When
+// every case that ran was skipped, the exit code is skip_exit_code (ctest's
+// SKIP_RETURN_CODE: the test shows as skipped, with the reason in its output).
+struct Skip {
+    std::string reason;
+};
+inline constexpr int skip_exit_code = 77;
+
 inline int run_all(int argc, char** argv) {
     const std::string filter = argc > 1 ? argv[1] : "";
-    int passed = 0, failed = 0;
+    int passed = 0, failed = 0, skipped = 0;
     for (const Case& c : registry()) {
         if (!filter.empty() && std::string(c.name).find(filter) == std::string::npos) continue;
         failures_in_case() = 0;
         try {
             c.body();
         } catch (const Abort&) {
+        } catch (const Skip& s) {
+            std::cout << "[skip] " << c.name << ": " << s.reason << "\n";
+            ++skipped;
+            continue;
         } catch (const std::exception& e) {
             std::cerr << c.name << ": unexpected exception: " << e.what() << "\n";
             ++failures_in_case();
@@ -68,12 +80,13 @@ inline int run_all(int argc, char** argv) {
         std::cout << (ok ? "[pass] " : "[FAIL] ") << c.name << "\n";
         (ok ? passed : failed)++;
     }
-    if (passed + failed == 0) {
+    if (passed + failed + skipped == 0) {
         std::cout << "no case matches '" << filter << "'\n";
         return 1;
     }
-    std::cout << passed << " passed, " << failed << " failed\n";
-    return failed ? 1 : 0;
+    std::cout << passed << " passed, " << failed << " failed, " << skipped << " skipped\n";
+    if (failed) return 1;
+    return passed == 0 ? skip_exit_code : 0;
 }
 
 }  // namespace visaccess::test
@@ -89,6 +102,8 @@ inline int run_all(int argc, char** argv) {
     do {                                                                   \
         if (!(cond)) visaccess::test::fail(__FILE__, __LINE__, #cond);    \
     } while (0)
+
+#define SKIP(reason) throw visaccess::test::Skip{reason}
 
 #define REQUIRE(cond)                                                      \
     do {                                                                   \

@@ -149,27 +149,26 @@ void run_reuse(const char* oracle_name, const Factory& make) {
     CHECK_EQ(n, 100u);
 }
 
-bool context_available(GlBackend b) {
+// A machine without this GL context skips its cases (with the reason), it does not fail them.
+void require_context(GlBackend b) {
     try {
         make_gl_oracle(b);
-        return true;
     } catch (const ContextUnavailable& e) {
-        std::printf("  no %s context: %s\n", to_string(b), e.what());
-        return false;
+        SKIP(std::string("no ") + to_string(b) + " context: " + e.what());
     }
 }
 
 }  // namespace
 
 TEST_CASE(gl_osmesa_matches_hand_counts) {
-    REQUIRE(context_available(GlBackend::osmesa));
+    require_context(GlBackend::osmesa);
     run_cases("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
     run_reuse("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
 }
 
 // Failures are errors, never "0 samples".
 TEST_CASE(gl_osmesa_failures_throw) {
-    REQUIRE(context_available(GlBackend::osmesa));
+    require_context(GlBackend::osmesa);
     auto oracle = make_gl_oracle(GlBackend::osmesa);
     const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
     AlignedBox huge;  // 20 m at 1 mm: 20000 pixels per edge, beyond any GL renderbuffer here
@@ -195,7 +194,7 @@ TEST_CASE(gl_osmesa_failures_throw) {
 
 // A separate process from OSMesa's (ctest runs this case alone): GL entry points are global.
 TEST_CASE(gl_egl_matches_hand_counts) {
-    REQUIRE(context_available(GlBackend::egl));
+    require_context(GlBackend::egl);
     run_cases("egl", [] { return make_gl_oracle(GlBackend::egl); });
     run_reuse("egl", [] { return make_gl_oracle(GlBackend::egl); });
 }
