@@ -15,7 +15,7 @@ function(cli_test name)
     list(APPEND args "-DENV=${T_ENV}")
   endif()
   string(REPLACE ";" "|" command "${T_COMMAND}")  # one argument; run_cli.cmake splits it again
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${args} -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_cli.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
   if(DEFINED T_REQUIRES)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_REQUIRES})
@@ -141,3 +141,9 @@ cli_test(analyze_json_takes_one_scene RC 2
   STDERR "visaccess: error: --json names one file, for one scene; with 2 scenes use --json-dir DIR")
 cli_test(help_of_a_command RC 0 COMMAND $<TARGET_FILE:visaccess> help diff
   STDOUT "Usage: visaccess diff \\[OPTIONS\\] RESULTS")
+# Every fixture in one process: each result as its golden (the shared oracle changes nothing).
+add_test(NAME cli.batch_of_every_fixture_matches_the_goldens
+  COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
+          -DGOLDEN=${PROJECT_SOURCE_DIR}/golden -DOUT=${out}/batch_fixtures
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_matches_goldens.cmake)
+set_tests_properties(cli.batch_of_every_fixture_matches_the_goldens PROPERTIES LABELS cli TIMEOUT 600)
