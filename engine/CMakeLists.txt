@@ -59,6 +59,7 @@ visaccess_layer(oracle oracle
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/expectation.cpp
+          analysis/work_bound.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(compare compare
   SOURCES compare/paired_oracle.cpp compare/result_diff.cpp

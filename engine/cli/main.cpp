@@ -1,6 +1,8 @@
 // visaccess: the command line. Exit codes: 0 analysis done (whatever the answer),
 // 1 anything else, 2 bad input, 3 no GL context.
 #include <algorithm>
+#include <cerrno>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +19,7 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
+#include "analysis/work_bound.hpp"
 #include "cli/world_commands.hpp"
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
@@ -85,6 +88,7 @@ struct Options {
     std::vector<std::string> files;  // diff's two results
     std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
+    WorkLimits limits;
     bool strip = false, conservative = false, exact = false;
 };
 
@@ -109,7 +113,7 @@ std::vector<std::string> expand_scene_arguments(const std::vector<std::string>& 
 
 // The options shared by the commands that analyse a scene, as given (checked in parse()).
 struct RawOptions {
-    std::string backend, threads;
+    std::string backend, threads, max_queries, max_pixels;
 };
 
 void add_analysis_options(CLI::App& c, Options& o, RawOptions& raw) {
@@ -126,6 +130,12 @@ void add_analysis_options(CLI::App& c, Options& o, RawOptions& raw) {
                "analysis.conservative: true (no sweep that meets the environment reported free, however thin "
                "the obstacle; README, Conservative mode)");
     c.add_option("--threads", raw.threads, "ray-caster threads (default: all cores); counts do not depend on it")->type_name("N");
+    c.add_option("--max-queries", raw.max_queries,
+                 "refuse, before any rendering, a scene that may ask more than N occlusion queries (default 100000; "
+                 "1 per access instance + 1 per contact sample, more with quality or clearance)")->type_name("N");
+    c.add_option("--max-pixels", raw.max_pixels,
+                 "refuse a scene whose passes and queries may cover more than N pixels in all (default 1000000000; "
+                 "see README, Limits)")->type_name("N");
 }
 
 // CLI11 parses; the values are checked here, with the messages the tests pin, and a
@@ -235,6 +245,16 @@ Options parse(int argc, char** argv, int& help_exit) {
         if (*end || t < 1 || t > 1024) throw UsageError("--threads must be a whole number from 1 to 1024");
         o.threads = static_cast<unsigned>(t);
     }
+    for (const auto& [flag, text, limit] : {std::tuple{"--max-queries", &raw.max_queries, &o.limits.max_queries},
+                                            std::tuple{"--max-pixels", &raw.max_pixels, &o.limits.max_pixels}}) {
+        if (text->empty()) continue;
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long n = std::strtoull(text->c_str(), &end, 10);
+        if ((*text)[0] == '-' || *end || errno == ERANGE || n < 1)
+            throw UsageError(std::string(flag) + " must be a whole number above zero, got '" + *text + "'");
+        *limit = n;
+    }
     if (o.backend && o.oracle != "gl" && o.command != "compare") throw UsageError("--backend applies to --oracle gl only");
     if (o.threads && o.oracle != "raycast" && o.command != "compare") throw UsageError("--threads applies to --oracle raycast only");
     if (o.command != "diff") {
@@ -261,10 +281,7 @@ void apply_overrides(const Options& o, World& world) {
         char* end = nullptr;
         const double r = std::strtod(o.resolution->c_str(), &end);
         if (*end || !(r > 0) || !std::isfinite(r)) throw UsageError("--resolution must be a number above zero (metres)");
-        const double edge = max_grid_edge(world.workspace, r);
-        if (edge > max_grid_pixels)
-            throw UsageError("--resolution " + *o.resolution + " needs up to " + std::to_string(static_cast<long long>(std::min(edge, 1e18))) +
-                             " pixels per edge over this workspace; the limit is " + std::to_string(max_grid_pixels));
+        if (auto defect = grid_defect(world.workspace, r)) throw UsageError("--resolution " + *o.resolution + ": " + *defect);
         world.settings.resolution = r;
     }
     for (const std::string& p : o.priorities) {
@@ -279,6 +296,23 @@ void apply_overrides(const Options& o, World& world) {
             throw UsageError("--priority " + p + ": the target '" + world.target_object().id + "' has no access '" + name + "'");
     }
     if (o.conservative) world.settings.conservative = true;
+}
+
+// Refused before any rendering (and before a GL context is made): a scene that asks for
+// more work than the limits allow, with the count, the limit and the option that raises it.
+void check_work(const Options& o, const World& world) {
+    WorkBound w = query_bound(world);
+    const std::uint64_t per_sample = queries_per_sample(world);
+    const std::string of = " (" + std::to_string(w.access) + " access instances, " + std::to_string(w.samples) +
+                           " contact samples at " + std::to_string(per_sample) + (per_sample == 1 ? " query" : " queries") +
+                           " each)";
+    if (w.queries > o.limits.max_queries)
+        throw UsageError(o.scene + ": the analysis may ask up to " + std::to_string(w.queries) + " occlusion queries" + of +
+                         "; the limit is " + std::to_string(o.limits.max_queries) + " (raise it with --max-queries N)");
+    w = analysis_work_bound(world);
+    if (w.pixels > o.limits.max_pixels)
+        throw UsageError(o.scene + ": the analysis may cover up to " + std::to_string(w.pixels) + " pixels" + of +
+                         "; the limit is " + std::to_string(o.limits.max_pixels) + " (raise it with --max-pixels N)");
 }
 
 struct OracleHandle {
@@ -307,6 +341,7 @@ double load(const Options& o, World& world) {
 // `h` is made on first use and kept: a batch of scenes shares one oracle (one GL context).
 AnalysisResult run_analysis(const Options& o, World& world, OracleHandle& h, const AnalysisOptions& options = {}) {
     const double load_ms = load(o, world);
+    check_work(o, world);
     if (!h.oracle) h = make_oracle(o);
     AnalysisResult r = analyse(world, *h.oracle, options);
     r.renderer = h.renderer;
@@ -490,6 +525,7 @@ int cmd_compare(const Options& o) {
     if (o.exact) return cmd_compare_exact(o);
     World world;
     load(o, world);
+    check_work(o, world);
     Options gl_options = o;
     gl_options.oracle = "gl";
     OracleHandle gl = make_oracle(gl_options);

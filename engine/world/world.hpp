@@ -149,6 +149,10 @@ double grid_cells(double extent, double resolution);
 // Grid edge in pixels of a workspace seen along any direction is at most this
 // (the projection of a box is bounded by its diagonal). In double: it may be huge.
 double max_grid_edge(const AlignedBox& workspace, double resolution);
+// Why `resolution` cannot grid `workspace`, or nothing: a pixel larger than the workspace's
+// smallest edge (the grid could not tell its sides apart), or a grid beyond max_grid_pixels.
+// Checked at the boundary (the `resolution` key, --resolution); the text names the limit.
+std::optional<std::string> grid_defect(const AlignedBox& workspace, double resolution);
 
 // The meshes of a test's environment and the region they are clipped to.
 // Points within `slack` of the boundary count as inside, so that geometry lying exactly on

@@ -13,17 +13,19 @@ add_library(visaccess_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(visaccess_glad SYSTEM PUBLIC $<BUILD_INTERFACE:${glad_dir}/include>)
 set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# libOSMesa and libEGL are opened at run time (gl_library.hpp), not linked: only their
+# headers are used here.
 visaccess_layer(gl oracle/gl
-  SOURCES gl_context.cpp gl_oracle.cpp
+  SOURCES gl_context.cpp gl_library.cpp gl_oracle.cpp
   PUBLIC visaccess_oracle
-  PRIVATE visaccess_glad)
+  PRIVATE visaccess_glad ${CMAKE_DL_LIBS})
 if(VISACCESS_WITH_OSMESA)
   target_sources(visaccess_gl PRIVATE osmesa_context.cpp)
-  target_link_libraries(visaccess_gl PRIVATE PkgConfig::OSMESA)
+  target_include_directories(visaccess_gl SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(visaccess_gl PUBLIC VISACCESS_HAVE_OSMESA=1)
 endif()
 if(VISACCESS_WITH_EGL)
   target_sources(visaccess_gl PRIVATE egl_context.cpp)
-  target_link_libraries(visaccess_gl PRIVATE PkgConfig::EGL)
+  target_include_directories(visaccess_gl SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::EGL,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(visaccess_gl PUBLIC VISACCESS_HAVE_EGL=1)
 endif()
