@@ -40,6 +40,7 @@ set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 # The report's plots and writers (label unit), and the whole report once, quickly (label bench).
 add_executable(test_report test_report.cpp)
 target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
+target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
 add_test(NAME unit.test_report COMMAND test_report)
 set_tests_properties(unit.test_report PROPERTIES LABELS unit)
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}

@@ -4,7 +4,7 @@
 
 #include "report_writers.hpp"
 #include "svg_plot.hpp"
-#include "tests/check.hpp"
+#include "check.hpp"  // engine/tests/
 
 using namespace visaccess;
 using namespace visaccess::bench;

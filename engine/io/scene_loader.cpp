@@ -7,7 +7,6 @@
 #include "io/mesh_file.hpp"
 #include "io/point_cloud.hpp"
 #include "io/yaml_doc.hpp"
-#include "oracle/view.hpp"
 #include "world/contact_curve.hpp"
 #include "world/polygon.hpp"
 

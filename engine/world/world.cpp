@@ -2,9 +2,35 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace visaccess {
+
+// A tiny slack keeps an exact multiple (0.6 m / 0.5 mm) from gaining a pixel to rounding.
+double grid_cells(double extent, double resolution) { return std::max(1.0, std::ceil(extent / resolution - 1e-9)); }
+
+double max_grid_edge(const AlignedBox& workspace, double resolution) {
+    return grid_cells((workspace.max - workspace.min).norm(), resolution);
+}
+
+std::optional<std::string> grid_defect(const AlignedBox& workspace, double resolution) {
+    char text[200];
+    const double smallest_edge = (workspace.max - workspace.min).minCoeff();
+    if (resolution > smallest_edge) {
+        std::snprintf(text, sizeof text, "resolution %g m is larger than the workspace: the limit is its smallest edge, %g m",
+                      resolution, smallest_edge);
+        return text;
+    }
+    const double edge = max_grid_edge(workspace, resolution);
+    if (edge > max_grid_pixels) {
+        std::snprintf(text, sizeof text, "resolution %g m over this workspace needs up to %.4g pixels per edge; the limit is %d",
+                      resolution, edge, max_grid_pixels);
+        return text;
+    }
+    return std::nullopt;
+}
 
 Clip world_clip(const World& world) {
     Clip clip;
