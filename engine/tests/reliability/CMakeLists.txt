@@ -67,8 +67,20 @@ mesh_case(ply_no_end_header no_end_header.ply 2 "no_end_header.ply:10:1: error: 
   TIMEOUT 20)
 mesh_case(ply_header_never_ends header_never_ends.ply 2
   "header_never_ends.ply:[0-9]+:1: error: the PLY header has no 'end_header' line within its first 65536 bytes" TIMEOUT 20)
+# OBJ screened before assimp (its importer leaks the meshes it built when an index is out of range).
 mesh_case(obj_face_index_out_of_range obj_face_index_out_of_range.obj 2
-  "obj_face_index_out_of_range.yaml:11:5: error: cannot read mesh '[^']*obj_face_index_out_of_range.obj': OBJ: vertex index out of range")
+  "obj_face_index_out_of_range.obj:16:9: error: corner '99999' names vertex 99999, but 8 vertices come before this line")
+mesh_case(obj_corners_of_every_form_load obj_corners_of_every_form.obj 0 "")
+mesh_case(obj_relative_index_out_of_range obj_relative_index_out_of_range.obj 2
+  "obj_relative_index_out_of_range.obj:5:9: error: corner '-4' names vertex -4 \\(counted back from the last\\), but 3 vertices come before this line")
+mesh_case(obj_face_before_its_vertices obj_face_before_its_vertices.obj 2
+  "obj_face_before_its_vertices.obj:2:3: error: corner '1' names vertex 1, but 0 vertices come before this line")
+mesh_case(obj_normal_index_out_of_range obj_normal_index_out_of_range.obj 2
+  "obj_normal_index_out_of_range.obj:6:13: error: corner '3//2' names normal 2, but 1 normal comes before this line")
+mesh_case(obj_index_with_leading_zero obj_index_with_leading_zero.obj 2
+  "obj_index_with_leading_zero.obj:5:5: error: expected a corner 'v', 'v/t', 'v/t/n' or 'v//n' of indices")
+mesh_case(obj_line_continuation obj_line_continuation.obj 2
+  "obj_line_continuation.obj:5:7: error: a line continued with '.' is not supported")
 
 # --- Mesh limits: the message names the limit and how to raise it ---------------------------
 mesh_case(mesh_file_size_limit cube_ascii.ply 2
@@ -78,7 +90,7 @@ mesh_case(mesh_triangle_limit cube_binary_le.ply 2
   "cube_binary_le.ply:8:1: error: at byte offset [0-9]+: more than 11 triangles by face 5 of element 'face'; the limit is 11 triangles \\(raise it with the environment variable VISACCESS_MAX_TRIANGLES\\)"
   ENV "VISACCESS_MAX_TRIANGLES=11")
 mesh_case(mesh_triangle_limit_obj ../../data/objects/cube.obj 2
-  "mesh_triangle_limit_obj.yaml:11:5: error: mesh '[^']*cube.obj' has more than 11 triangles; the limit is 11 triangles"
+  "cube.obj:[0-9]+:1: error: more than 11 triangles by this face; the limit is 11 triangles \\(raise it with the environment variable VISACCESS_MAX_TRIANGLES\\)"
   ENV "VISACCESS_MAX_TRIANGLES=11")
 mesh_case(mesh_limit_raised cube_ascii.ply 0 "" ENV "VISACCESS_MAX_MESH_BYTES=436;VISACCESS_MAX_TRIANGLES=12")
 mesh_case(mesh_limit_malformed cube_ascii.ply 2
