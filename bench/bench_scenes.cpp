@@ -7,7 +7,7 @@
 namespace visaccess::bench {
 
 std::vector<Vec3> clutter_points(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed) {
-    Random rng{seed};
+    SplitMix64 rng{seed};
     std::vector<Vec3> pts;
     pts.reserve(n);
     while (pts.size() < n) {
@@ -57,7 +57,7 @@ World with_boxes(const World& base, std::size_t count, Placement placement, std:
     keep_clear.min.array() -= 0.01;
     keep_clear.max.array() += 0.01;
     const AlignedBox& ws = w.workspace;
-    Random rng{seed};
+    SplitMix64 rng{seed};
     std::size_t placed = 0;
     for (std::size_t tries = 0; placed < count; ++tries) {
         if (tries > 1000 * (count + 10)) throw std::runtime_error("the workspace has no room for the boxes asked for");

@@ -4,21 +4,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/splitmix64.hpp"
 #include "world/world.hpp"
 
 namespace visaccess::bench {
-
-// splitmix64: the same numbers on every machine and library.
-struct Random {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
-};
 
 // Points on the surfaces of random boxes in a box region: what a range sensor sees of clutter.
 std::vector<Vec3> clutter_points(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed);

@@ -16,6 +16,7 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
+#include "paper_bench_options.hpp"
 #include "core/timers.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
@@ -94,21 +95,11 @@ std::vector<std::uint64_t> counts(const AnalysisResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-    int repeat = 5;
-    bool quick = false;
-    std::string scene = (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string();
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        if (a == "--quick") quick = true;
-        else if (a == "--repeat" && i + 1 < argc) {
-            char* end = nullptr;
-            const long r = std::strtol(argv[++i], &end, 10);
-            if (*end || r < 1 || r > 1000) throw UsageError("--repeat must be a whole number from 1 to 1000");
-            repeat = static_cast<int>(r);
-        } else if (a == "--scene" && i + 1 < argc) scene = argv[++i];
-        else throw UsageError("unknown or incomplete option '" + a + "' (try --help)");
-    }
+    const auto options = bench::parse_paper_bench_options(argc, argv, help);
+    if (!options) return 0;
+    int repeat = options->repeat;
+    const bool quick = options->quick;
+    const std::string& scene = options->scene;
     const World paper = load_scene(scene);
     auto gl = make_gl_oracle(default_gl_backend());
     auto rc1 = make_raycast_oracle(1);

@@ -15,6 +15,7 @@
 #include "analysis/analysis.hpp"
 #include "bench_scenes.hpp"
 #include "core/error.hpp"
+#include "paper_bench_options.hpp"
 #include "core/timers.hpp"
 #include "io/point_cloud.hpp"
 #include "io/scene_loader.hpp"
@@ -64,21 +65,11 @@ double share_outside(const World& w) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-    int repeat = 5;
-    bool quick = false;
-    std::string scene = (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string();
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        if (a == "--quick") quick = true;
-        else if (a == "--repeat" && i + 1 < argc) {
-            char* end = nullptr;
-            const long r = std::strtol(argv[++i], &end, 10);
-            if (*end || r < 1 || r > 1000) throw UsageError("--repeat must be a whole number from 1 to 1000");
-            repeat = static_cast<int>(r);
-        } else if (a == "--scene" && i + 1 < argc) scene = argv[++i];
-        else throw UsageError("unknown or incomplete option '" + a + "' (try --help)");
-    }
+    const auto options = parse_paper_bench_options(argc, argv, help);
+    if (!options) return 0;
+    int repeat = options->repeat;
+    const bool quick = options->quick;
+    const std::string& scene = options->scene;
     if (quick) repeat = std::min(repeat, 3);
     const World paper = load_scene(scene);
     auto gl = make_gl_oracle(default_gl_backend());
@@ -106,7 +97,7 @@ int main(int argc, char** argv) try {
         }
     }
     {  // planes
-        Random rng{3};
+        SplitMix64 rng{3};
         std::vector<Vec3> pts;
         for (int i = 0; i < 180'000; ++i) pts.emplace_back(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.001, 0.001));
         for (int i = 0; i < 60'000; ++i) pts.emplace_back(rng.uniform(-0.3, 0.3), 0.3 + rng.uniform(-0.001, 0.001), rng.uniform(0, 0.5));

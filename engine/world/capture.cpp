@@ -7,6 +7,7 @@
 #include <iterator>
 #include <utility>
 
+#include "core/splitmix64.hpp"
 #include "core/timers.hpp"
 
 namespace visaccess {
@@ -22,22 +23,6 @@ constexpr std::size_t score_sample = 8192;
 constexpr int min_iterations = 50;
 constexpr int max_iterations = 1000;
 constexpr double confidence_miss = 0.001;  // 1 - 99.9 %
-
-// splitmix64: fixed output on every platform, unlike the std distributions.
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    // Uniform in [0, n): multiply-shift on the high 32 bits (a modulo past 2^32 points).
-    std::size_t below(std::size_t n) {
-        if (n > 0xffffffffull) return static_cast<std::size_t>(next() % n);
-        return static_cast<std::size_t>(((next() >> 32) * std::uint64_t{n}) >> 32);
-    }
-};
 
 // Hypotheses needed so that one of them is all inliers with 99.9 % probability when a
 // share w of the points are inliers: the least N with (1 - w^3)^N <= 0.001, by repeated
