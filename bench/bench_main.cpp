@@ -12,6 +12,7 @@
 
 #include "analysis/analysis.hpp"
 #include "compare/result_diff.hpp"
+#include "bench_options.hpp"
 #include "core/error.hpp"
 #include "core/timers.hpp"
 #include "io/scene_loader.hpp"
@@ -75,18 +76,9 @@ int main(int argc, char** argv) try {
             return argv[++i];
         };
         if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        else if (a == "--repeat") {
-            const std::string n = value();
-            char* end = nullptr;
-            const long r = std::strtol(n.c_str(), &end, 10);
-            if (n.empty() || *end || r < 1 || r > 100000) throw UsageError("--repeat must be a whole number from 1 to 100000");
-            repeat = static_cast<int>(r);
-        }
-        else if (a == "--backend") {
-            const std::string b = value();
-            if (b != "osmesa" && b != "egl") throw UsageError("--backend must be osmesa or egl");
-            backend = b == "osmesa" ? GlBackend::osmesa : GlBackend::egl;
-        } else if (a == "--json") json_out = value();
+        else if (a == "--repeat") repeat = bench::parse_repeat(value());
+        else if (a == "--backend") backend = bench::parse_backend(value());
+        else if (a == "--json") json_out = value();
         else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
         else scenes.push_back(a);
     }

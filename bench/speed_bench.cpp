@@ -16,7 +16,7 @@
 
 #include "analysis/analysis.hpp"
 #include "core/error.hpp"
-#include "paper_bench_options.hpp"
+#include "bench_options.hpp"
 #include "core/timers.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
@@ -95,7 +95,8 @@ std::vector<std::uint64_t> counts(const AnalysisResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-    const auto options = bench::parse_paper_bench_options(argc, argv, help);
+    const auto options = bench::parse_paper_bench_options(
+        argc, argv, help, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
     if (!options) return 0;
     int repeat = options->repeat;
     const bool quick = options->quick;

@@ -15,7 +15,7 @@
 #include "analysis/analysis.hpp"
 #include "bench_scenes.hpp"
 #include "core/error.hpp"
-#include "paper_bench_options.hpp"
+#include "bench_options.hpp"
 #include "core/timers.hpp"
 #include "io/point_cloud.hpp"
 #include "io/scene_loader.hpp"
@@ -65,7 +65,8 @@ double share_outside(const World& w) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-    const auto options = parse_paper_bench_options(argc, argv, help);
+    const auto options = parse_paper_bench_options(
+        argc, argv, help, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
     if (!options) return 0;
     int repeat = options->repeat;
     const bool quick = options->quick;
