@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "analysis/result_json.hpp"
 #include "compare/result_diff.hpp"
 #include "bench_options.hpp"
 #include "core/error.hpp"
@@ -18,7 +19,6 @@
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
-#include "report/result_json.hpp"
 
 using namespace visaccess;
 
@@ -86,10 +86,10 @@ int main(int argc, char** argv) try {
     {
         auto gl = make_gl_oracle(backend);
         auto rc = make_raycast_oracle();
-        Json report = {{"format", "visaccess/bench-1"}, {"renderer", gl_renderer(*gl)}, {"repeat", repeat},
+        Json report = {{"format", "visaccess/bench-1"}, {"renderer", gl->renderer()}, {"repeat", repeat},
                        {"scenes", Json::array()}};
         std::printf("GL: %s; ray caster: Embree 3; %d interleaved runs after one warm-up each\n\n",
-                    gl_renderer(*gl).c_str(), repeat);
+                    gl->renderer().c_str(), repeat);
         std::printf("%-28s %-8s %9s %9s %9s %9s %6s %5s   (medians, ms)\n", "scene", "oracle", "load", "analysis",
                     "env", "queries", "passes", "qry");
         int disagreeing_scenes = 0;
@@ -98,7 +98,7 @@ int main(int argc, char** argv) try {
             std::string name;  // the scene's own name, from its file
             bool agree = true;
             for (int run = -1; run < repeat && agree; ++run) {
-                Json answers[2];
+                AnalysisResult answers[2];
                 for (Oracle* o : {gl.get(), rc.get()}) {
                     const Stopwatch load;
                     const World world = load_scene(path);
@@ -106,7 +106,7 @@ int main(int argc, char** argv) try {
                     name = world.name;
                     const AnalysisResult r = analyse(world, *o);
                     if (run >= 0) (o == gl.get() ? gl_s : rc_s).add(r, load_ms);
-                    answers[o == gl.get() ? 0 : 1] = result_to_json(r);
+                    answers[o == gl.get() ? 0 : 1] = r;
                 }
                 // Timings of wrong answers are worth nothing: the two oracles must agree, every run.
                 const auto lines = diff_results(answers[0], answers[1], oracle_agreement);

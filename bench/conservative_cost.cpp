@@ -47,7 +47,7 @@ int run(int argc, char** argv) {
     if (scenes.empty()) throw UsageError("name at least one SCENE (try --help)");
     auto gl = make_gl_oracle(default_gl_backend());
     auto raycast = make_raycast_oracle(0);
-    std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; analysis ms\n\n", gl_renderer(*gl).c_str(),
+    std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; analysis ms\n\n", gl->renderer().c_str(),
                 repeat);
     std::printf("%-28s %10s %10s %7s %10s %10s %7s\n", "scene", "gl plain", "gl cons", "ratio", "rc plain", "rc cons", "ratio");
     for (const std::string& path : scenes) {

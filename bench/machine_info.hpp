@@ -2,7 +2,7 @@
 // What a timing report must say about the machine it ran on.
 #include <string>
 
-#include "report/result_json.hpp"
+#include "analysis/result_json.hpp"
 
 namespace visaccess::bench {
 
@@ -14,7 +14,7 @@ struct MachineInfo {
     std::string commit;          // of the source tree, "+dirty" when it has changes
 };
 
-// `gl_renderer` as gl_renderer() gives it: "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
+// `gl_renderer` as a GL oracle's renderer() gives it: "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
 MachineInfo describe_machine(const std::string& gl_renderer, const std::string& source_dir);
 Json to_json(const MachineInfo& m);
 

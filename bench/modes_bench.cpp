@@ -21,7 +21,6 @@
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
-#include "report/result_json.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;
@@ -85,7 +84,7 @@ std::optional<Timings> time_variants(const World& loaded, const std::vector<Vari
             }
             if (run > -1) continue;
             // Timings of wrong answers are worth nothing: checked on the warm-up run.
-            const auto lines = diff_results(result_to_json(r[0]), result_to_json(r[1]), oracle_agreement, one_pixel);
+            const auto lines = diff_results(r[0], r[1], oracle_agreement, one_pixel);
             if (!lines.empty()) {
                 std::printf("%s (%s): GL and ray-cast answers differ, no timings reported:\n", loaded.name.c_str(), variants[i].name);
                 for (const auto& l : lines) std::printf("  %s\n", l.c_str());
@@ -138,7 +137,7 @@ int main(int argc, char** argv) try {
     Oracle* const oracles[2] = {gl.get(), rc.get()};
     const char* oracle_names[2] = {"gl", "raycast"};
     std::printf("GL: %s; ray caster: Embree 3; medians of %d interleaved runs after one warm-up\n\n",
-                gl_renderer(*gl).c_str(), repeat);
+                gl->renderer().c_str(), repeat);
 
     // Paper VII-C. Far and near keep the scene's contact order; the two orders run in far mode.
     const std::vector<Variant> modes = {{"near", Mode::near, std::nullopt, std::nullopt},

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "analysis/result_json.hpp"
 #include "bench_scenes.hpp"
-#include "compare/result_diff.hpp"
 #include "core/error.hpp"
 #include "core/safe_write.hpp"
 #include "core/timers.hpp"
@@ -235,22 +235,21 @@ Json fixture_summaries(const fs::path& dir) {
     std::sort(files.begin(), files.end());
     Json out = Json::array();
     for (const fs::path& f : files) {
-        const Json r = read_result_file(f.string());
-        const Json& res = r.at("result");
+        const AnalysisResult r = read_result_file(f.string());
         std::string grid = "-";
-        for (const Json& d : r.at("directions"))
-            if (d.value("evaluated", false) && d.contains("grid")) {
-                grid = std::to_string(d["grid"][0].get<int>()) + " x " + std::to_string(d["grid"][1].get<int>());
+        for (const DirectionResult& d : r.directions)
+            if (d.evaluated) {
+                grid = std::to_string(d.grid_width) + " x " + std::to_string(d.grid_height);
                 break;
             }
-        const bool accessible = res.at("accessible").get<bool>();
-        out.push_back({{"scene", r.at("scene").get<std::string>()},
+        const DirectionResult* chosen = r.choice ? &r.directions[r.choice->direction] : nullptr;
+        out.push_back({{"scene", r.scene},
                        {"grid", grid},
-                       {"accessible", accessible},
-                       {"direction", accessible ? res.at("direction").get<std::string>() : "-"},
-                       {"sample", accessible ? std::to_string(res.at("sample_index").get<int>()) : "-"},
-                       {"queries", r.at("timing_ms").at("query_count")},
-                       {"analysis_ms", r.at("timing_ms").at("analysis")}});
+                       {"accessible", chosen != nullptr},
+                       {"direction", chosen ? chosen->name : "-"},
+                       {"sample", chosen ? std::to_string(chosen->gripper[r.choice->trial].index) : "-"},
+                       {"queries", r.timing.queries},
+                       {"analysis_ms", r.timing.analysis_ms}});
     }
     return out;
 }
@@ -261,7 +260,7 @@ int run_egl_part(const Args& a) {
     const RepeatPlan plan{1, a.repeat};
     Json j;
     j["rows"] = measure_oracle_rows({gl_contender(GlBackend::egl)}, w, plan, progress);
-    j["renderer"] = gl_renderer(*make_gl_oracle(GlBackend::egl));
+    j["renderer"] = make_gl_oracle(GlBackend::egl)->renderer();
     write_file_atomically(a.part_json, j.dump());
     return 0;
 }
@@ -326,13 +325,12 @@ int run_report(const Args& a) {
     std::vector<std::unique_ptr<Oracle>> oracles;
     for (const Contender& c : contenders) oracles.push_back(c.make());
     Oracle& gl = *oracles[0];
-    const std::string osmesa_renderer = gl_renderer(gl);
+    const std::string osmesa_renderer = gl.renderer();
     bool quality_built = false;
     {
         // Quality measuring exists once an analysis with quality: true measures overlaps.
-        const Json q = result_to_json(analyse(w.paper_quality, gl));
-        for (const Json& d : q["directions"])
-            for (const Json& t : d["gripper"]) quality_built = quality_built || !t.value("overlap", Json(nullptr)).is_null();
+        for (const DirectionResult& d : analyse(w.paper_quality, gl).directions)
+            for (const GripperTrial& t : d.gripper) quality_built = quality_built || t.overlap.has_value();
     }
     const MachineInfo machine = describe_machine(osmesa_renderer, VISACCESS_SOURCE_DIR);
     const std::string egl_renderer = egl["renderer"].get<std::string>();

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/timers.hpp"
-#include "report/result_json.hpp"
+#include "analysis/result_json.hpp"
 
 namespace visaccess::bench {
 

@@ -106,7 +106,7 @@ int main(int argc, char** argv) try {
     auto rc1 = make_raycast_oracle(1);
     auto rc = make_raycast_oracle();
     std::printf("GL: %s; ray caster: Embree 3 on TBB; medians of %d interleaved runs after a warm-up; ms\n\n",
-                gl_renderer(*gl).c_str(), repeat);
+                gl->renderer().c_str(), repeat);
     std::printf("%-10s %-12s %12s %14s %8s  %s\n", "N", "oracle", "N inside", "+3N outside", "ratio", "counts");
     bool all_equal = true;
     for (const std::size_t n : quick ? std::vector<std::size_t>{100'000} : std::vector<std::size_t>{100'000, 1'000'000}) {

@@ -76,7 +76,7 @@ int main(int argc, char** argv) try {
     auto gl = make_gl_oracle(default_gl_backend());
     auto rc = make_raycast_oracle();
     std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; all times in ms\n\n",
-                gl_renderer(*gl).c_str(), repeat);
+                gl->renderer().c_str(), repeat);
 
     {  // load
         const std::size_t n = quick ? 1'000'000 : 3'000'000;

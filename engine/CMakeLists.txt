@@ -3,7 +3,7 @@
 #   core  <-  world  <-  io (files, the scene loader: it builds worlds)
 #              ^
 #   core  <-  oracle (view, cells, the Oracle interface)  <-  gl, raycast
-#   oracle, world  <-  analysis  <-  report;   oracle  <-  compare;   analysis  <-  exact
+#   oracle, world  <-  analysis (and its result JSON)  <-  report, compare, exact
 #   everything  <-  cli (the visaccess executable)
 #
 # A layer's include path holds its own headers and those of the layers it links, nothing
@@ -59,13 +59,13 @@ visaccess_layer(oracle oracle
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/expectation.cpp
-          analysis/work_bound.cpp
+          analysis/work_bound.cpp analysis/result_json.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(compare compare
   SOURCES compare/paired_oracle.cpp compare/result_diff.cpp
-  PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
+  PUBLIC visaccess_analysis)
 visaccess_layer(report report
-  SOURCES report/result_json.cpp report/summary.cpp report/png.cpp report/bitmap_font.cpp report/drawing.cpp
+  SOURCES report/summary.cpp report/png.cpp report/bitmap_font.cpp report/drawing.cpp
           report/query_picture.cpp
   PUBLIC visaccess_analysis nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)

@@ -178,6 +178,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     AnalysisResult result;
     result.scene = world.name;
     result.oracle = oracle.name();
+    result.renderer = oracle.renderer();
     result.target = target.id;
     result.gripper = world.gripper.id;
     result.finger_length = world.gripper.finger_length;
@@ -192,6 +193,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         for (const Cell& c : world.cells->cells) ++o.cells_per_level[c.level];
         result.octree = o;
     }
+    result.timing.load_ms = world.build_timing.load_ms;
     result.timing.planes_ms = world.build_timing.planes_ms;
     result.timing.objects_ms = world.build_timing.objects_ms;
     result.timing.octree_ms = world.build_timing.octree_ms;

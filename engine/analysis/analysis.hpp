@@ -55,8 +55,11 @@ struct OctreeSummary {
     std::vector<std::size_t> cells_per_level;  // by OctreeSettings::levels index
 };
 
+// The only description of a result: analyse() fills every member, and
+// analysis/result_json.hpp writes it as visaccess/result-1 and reads it back.
 struct AnalysisResult {
-    std::string scene, oracle, target, renderer;
+    std::string scene, oracle, target;
+    std::string renderer;        // Oracle::renderer(); "" in a result read without it (a golden)
     std::string gripper;         // its id
     double finger_length = 0;    // L of the overlap, for comparing overlaps to a pixel
     AnalysisSettings settings;

@@ -1,49 +1,65 @@
 #include "analysis/expectation.hpp"
 
+#include <algorithm>
+
+#include "analysis/result_json.hpp"
+
 namespace visaccess {
 
-static std::string text(const nlohmann::ordered_json& v) { return v.is_null() ? "(absent)" : v.dump(); }
+namespace {
 
-std::vector<ExpectationCheck> check_expectations(const Expectation& x, const nlohmann::ordered_json& result) {
+std::string text(const Json& v) { return v.is_null() ? "(absent)" : v.dump(); }
+
+// The first direction of that name, or none.
+const DirectionResult* find_direction(const AnalysisResult& r, const std::string& name) {
+    const auto d = std::find_if(r.directions.begin(), r.directions.end(), [&](const DirectionResult& x) { return x.name == name; });
+    return d == r.directions.end() ? nullptr : &*d;
+}
+
+}  // namespace
+
+std::vector<ExpectationCheck> check_expectations(const Expectation& x, const AnalysisResult& result) {
     std::vector<ExpectationCheck> out;
-    const auto add = [&](std::string what, const nlohmann::ordered_json& expected, const nlohmann::ordered_json& actual) {
+    const auto add = [&](std::string what, const Json& expected, const Json& actual) {
         out.push_back({std::move(what), text(expected), text(actual), expected == actual});
     };
-    const auto& chosen = result.at("result");
-    const auto field = [](const nlohmann::ordered_json& o, const char* k) {
-        return o.is_object() && o.contains(k) ? o.at(k) : nlohmann::ordered_json();
-    };
-    if (x.accessible) add("result.accessible", *x.accessible, chosen.at("accessible"));
-    if (x.direction) add("result.direction", *x.direction, field(chosen, "direction"));
-    if (x.sample_index) add("result.sample_index", *x.sample_index, field(chosen, "sample_index"));
-    const auto direction = [&](const std::string& name) {
-        for (const auto& d : result.at("directions"))
-            if (d.at("name") == name) return d;
-        return nlohmann::ordered_json();
-    };
-    // A bisected value lies within the author's range; absent or null is unmet.
-    const auto in_range = [&](std::string what, const ValueRange& r, const nlohmann::ordered_json& actual) {
-        const nlohmann::ordered_json range = {r.min, r.max};
+    const DirectionResult* chosen = result.choice ? &result.directions[result.choice->direction] : nullptr;
+    const GripperTrial* trial = chosen ? &chosen->gripper[result.choice->trial] : nullptr;
+    if (x.accessible) add("result.accessible", *x.accessible, chosen != nullptr);
+    if (x.direction) add("result.direction", *x.direction, chosen ? Json(chosen->name) : Json());
+    if (x.sample_index) add("result.sample_index", *x.sample_index, trial ? Json(trial->index) : Json());
+    // A bisected value, as the result writes it, lies within the author's range; absent or
+    // not measured is unmet.
+    const auto in_range = [&](std::string what, const ValueRange& r, const std::optional<double>& value) {
+        const Json actual = measured_json(value);
         const bool met = actual.is_number() && actual.get<double>() >= r.min && actual.get<double>() <= r.max;
-        out.push_back({std::move(what), "within " + range.dump(), text(actual), met});
+        out.push_back({std::move(what), "within " + Json{r.min, r.max}.dump(), text(actual), met});
     };
-    if (x.overlap) in_range("result.overlap", *x.overlap, field(chosen, "overlap"));
-    if (x.clearance) in_range("result.clearance", *x.clearance, field(chosen, "clearance"));
+    const auto of_trial = [&](std::optional<double> GripperTrial::*member) {
+        return trial ? trial->*member : std::nullopt;
+    };
+    if (x.overlap) in_range("result.overlap", *x.overlap, of_trial(&GripperTrial::overlap));
+    if (x.clearance) in_range("result.clearance", *x.clearance, of_trial(&GripperTrial::clearance));
     for (const auto& e : x.direction_overlap) {
-        nlohmann::ordered_json best;  // the highest overlap of the direction's trials
-        const auto trials = field(direction(e.name), "gripper");
-        if (trials.is_array())
-            for (const auto& t : trials)
-                if (const auto o = field(t, "overlap"); o.is_number() && (best.is_null() || o.get<double>() > best.get<double>()))
-                    best = o;
+        std::optional<double> best;  // the highest overlap of the direction's trials
+        if (const DirectionResult* d = find_direction(result, e.name))
+            for (const GripperTrial& t : d->gripper)
+                if (t.overlap && (!best || *t.overlap > *best)) best = t.overlap;
         in_range("direction_overlap[" + e.name + "]", e.range, best);
     }
+    // Only an evaluated direction has an object test to be retrievable by.
     for (const auto& e : x.retrievable) {
-        const auto d = direction(e.name);
-        add("retrievable[" + e.name + "]", e.value, field(field(d, "object"), "retrievable"));
+        const DirectionResult* d = find_direction(result, e.name);
+        add("retrievable[" + e.name + "]", e.value, d && d->evaluated ? Json(d->retrievable) : Json());
     }
-    for (const auto& e : x.direction_accessible) add("accessible[" + e.name + "]", e.value, field(direction(e.name), "accessible"));
-    for (const auto& e : x.evaluated) add("evaluated[" + e.name + "]", e.value, field(direction(e.name), "evaluated"));
+    for (const auto& e : x.direction_accessible) {
+        const DirectionResult* d = find_direction(result, e.name);
+        add("accessible[" + e.name + "]", e.value, d ? Json(d->accessible) : Json());
+    }
+    for (const auto& e : x.evaluated) {
+        const DirectionResult* d = find_direction(result, e.name);
+        add("evaluated[" + e.name + "]", e.value, d ? Json(d->evaluated) : Json());
+    }
     return out;
 }
 

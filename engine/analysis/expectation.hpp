@@ -4,19 +4,18 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "analysis/analysis.hpp"
 #include "world/world.hpp"
 
 namespace visaccess {
 
 struct ExpectationCheck {
     std::string what;  // "result.accessible", "retrievable[-x]", ...
-    std::string expected, actual;
+    std::string expected, actual;  // as the result file would write them; "(absent)" where it has none
     bool met = false;
 };
 
-// One entry per expectation, on a visaccess/result-1 document.
-std::vector<ExpectationCheck> check_expectations(const Expectation& expect, const nlohmann::ordered_json& result);
+// One entry per expectation.
+std::vector<ExpectationCheck> check_expectations(const Expectation& expect, const AnalysisResult& result);
 
 }  // namespace visaccess

@@ -19,19 +19,18 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/expectation.hpp"
+#include "analysis/result_json.hpp"
 #include "analysis/work_bound.hpp"
 #include "cli/world_commands.hpp"
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
 #include "core/safe_write.hpp"
-#include "core/stopwatch.hpp"
 #include "exact/query_judge.hpp"
 #include "io/scene_loader.hpp"
 #include "oracle/gl/gl_oracle.hpp"
 #include "oracle/raycast/raycast_oracle.hpp"
 #include "report/query_picture.hpp"
-#include "report/result_json.hpp"
 #include "report/summary.hpp"
 
 namespace fs = std::filesystem;
@@ -73,7 +72,8 @@ const char* diff_description = R"(Compares two visaccess/result-1 files: setting
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
 0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
 finger length (exact: equal). Timings, renderer and oracle are not compared. Prints one
-line per difference; exit 1 when they differ.)";
+line per difference; exit 1 when they differ. A file that is no complete visaccess/result-1
+result (a member missing, of the wrong kind or unknown) is bad input: exit 2, naming it.)";
 
 const char* check_description = R"(Checks the scene's expect: block against a fresh analysis, or against a result JSON
 written earlier by analyze (--result). Prints each expectation; exit 1 when any is unmet.)";
@@ -315,38 +315,27 @@ void check_work(const Options& o, const World& world) {
                          "; the limit is " + std::to_string(o.limits.max_pixels) + " (raise it with --max-pixels N)");
 }
 
-struct OracleHandle {
-    std::unique_ptr<Oracle> oracle;
-    std::string renderer;
-};
-
-OracleHandle make_oracle(const Options& o) {
-    if (o.oracle == "raycast") return {make_raycast_oracle(o.threads), "Embree ray caster"};
-    auto gl = make_gl_oracle(o.backend.value_or(default_gl_backend()));
-    std::string renderer = gl_renderer(*gl);
-    return {std::move(gl), renderer};
+std::unique_ptr<Oracle> make_oracle(const Options& o) {
+    if (o.oracle == "raycast") return make_raycast_oracle(o.threads);
+    return make_gl_oracle(o.backend.value_or(default_gl_backend()));
 }
 
 // A unique temporary beside the target, synced, then renamed (core/safe_write.hpp): a
 // reader never sees half a file, and no temporary is left behind.
 void write_atomically(const fs::path& path, const std::string& text) { write_file_atomically(path, text); }
 
-double load(const Options& o, World& world) {
-    const Stopwatch t;
+void load(const Options& o, World& world) {
     world = load_scene(o.scene);
     apply_overrides(o, world);
-    return t.elapsed_ms();
 }
 
-// `h` is made on first use and kept: a batch of scenes shares one oracle (one GL context).
-AnalysisResult run_analysis(const Options& o, World& world, OracleHandle& h, const AnalysisOptions& options = {}) {
-    const double load_ms = load(o, world);
+// `oracle` is made on first use and kept: a batch of scenes shares one oracle (one GL context).
+AnalysisResult run_analysis(const Options& o, World& world, std::unique_ptr<Oracle>& oracle,
+                            const AnalysisOptions& options = {}) {
+    load(o, world);
     check_work(o, world);
-    if (!h.oracle) h = make_oracle(o);
-    AnalysisResult r = analyse(world, *h.oracle, options);
-    r.renderer = h.renderer;
-    r.timing.load_ms = load_ms;
-    return r;
+    if (!oracle) oracle = make_oracle(o);
+    return analyse(world, *oracle, options);
 }
 
 // A picture's name says the query: the sample, and a stand-off or growth step in micrometres.
@@ -358,11 +347,7 @@ std::string sample_suffix(const QueryId& id) {
     return suffix;
 }
 
-// Depth-limited (compare/result_diff.hpp): a file nested 100000 deep is bad input, not a
-// stack overflow.
-Json read_json(const std::string& path) { return read_result_file(path); }
-
-int analyze_one(const Options& o, OracleHandle& oracle) {
+int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle) {
     // Refused before the analysis runs, not after it.
     if (o.json_out && *o.json_out != "-" && fs::is_directory(*o.json_out))
         throw UsageError("--json " + *o.json_out + ": it is a folder; name a file to write the result to");
@@ -388,8 +373,7 @@ int analyze_one(const Options& o, OracleHandle& oracle) {
     print_summary(out, r);
     if (o.images) out << "wrote " << pictures << " query pictures to " << *o.images << "\n";
     if (o.json_out) {
-        const Json j = result_to_json(r);
-        const std::string text = (o.strip ? strip_run_specific(j) : j).dump(2) + "\n";
+        const std::string text = (o.strip ? stripped_result_json(r) : Json(r)).dump(2) + "\n";
         if (json_to_stdout) std::cout << text;
         else write_atomically(*o.json_out, text);
     }
@@ -407,7 +391,7 @@ int cmd_analyze(const Options& o) {
             throw UsageError("'" + scene + "' and '" + stems[stem] + "' would write the same " + stem + ".json");
     }
     if (o.json_dir) fs::create_directories(*o.json_dir);
-    OracleHandle oracle;
+    std::unique_ptr<Oracle> oracle;
     const auto one = [&](const std::string& scene) {
         Options run = o;
         run.scene = scene;
@@ -436,27 +420,22 @@ int cmd_analyze(const Options& o) {
 
 int cmd_check(const Options& o) {
     World world;
-    Json result;
+    AnalysisResult result;
     if (o.result_in) {
         load(o, world);
-        result = read_json(*o.result_in);
+        result = read_result_file(*o.result_in);
         // A result of another scene, or of other settings, says nothing about this one.
-        AnalysisResult header;  // what a result of this scene starts with
-        header.scene = world.name;
-        header.target = world.target_object().id;
-        header.settings = world.settings;
-        const Json own = result_to_json(header);
-        for (const char* key : {"format", "scene", "target", "settings"})
-            if (!result.contains(key) || !same_json(result[key], own[key]))
+        const std::pair<const char*, std::pair<Json, Json>> own[] = {
+            {"scene", {result.scene, world.name}},
+            {"target", {result.target, world.target_object().id}},
+            {"settings", {result.settings, world.settings}}};
+        for (const auto& [key, values] : own)
+            if (values.first != values.second)
                 throw UsageError("'" + *o.result_in + "' is not a result of " + o.scene + " with these settings (its '" +
-                                 key + "' is " + (result.contains(key) ? result[key].dump() : "missing") + ", expected " +
-                                 own[key].dump() + ")");
-        // A file that looks like this scene's result but lacks what the checks read.
-        if (const auto defect = result_document_defect(result))
-            throw UsageError("'" + *o.result_in + "' is not a complete visaccess/result-1 result: " + *defect);
+                                 key + "' is " + values.first.dump() + ", expected " + values.second.dump() + ")");
     } else {
-        OracleHandle oracle;
-        result = result_to_json(run_analysis(o, world, oracle));
+        std::unique_ptr<Oracle> oracle;
+        result = run_analysis(o, world, oracle);
     }
     if (!world.expect) {
         std::cerr << o.scene << ": error: the scene has no expect: block\n";
@@ -485,7 +464,7 @@ int cmd_compare_exact(const Options& o) {
         for (const std::string oracle : {"gl", "raycast"}) {
             Options run = o;
             run.oracle = oracle;
-            OracleHandle h = make_oracle(run);
+            const std::unique_ptr<Oracle> oracle_of_run = make_oracle(run);
             World w = world;
             w.settings.conservative = conservative;
             std::size_t queries = 0, accepts = 0, rejects = 0;
@@ -510,7 +489,7 @@ int cmd_compare_exact(const Options& o) {
                 }
                 ++queries;
             };
-            analyse(w, *h.oracle, options);
+            analyse(w, *oracle_of_run, options);
             std::printf("%-8s %-13s %8zu %14zu %14zu\n", oracle.c_str(), mode.c_str(), queries, accepts, rejects);
         }
     }
@@ -528,9 +507,9 @@ int cmd_compare(const Options& o) {
     check_work(o, world);
     Options gl_options = o;
     gl_options.oracle = "gl";
-    OracleHandle gl = make_oracle(gl_options);
+    const std::unique_ptr<Oracle> gl = make_oracle(gl_options);
     auto raycast = make_raycast_oracle(o.threads);
-    PairedOracle paired(*gl.oracle, *raycast, oracle_agreement);
+    PairedOracle paired(*gl, *raycast, oracle_agreement);
     // The scene's name is the user's text: made a safe file name, it cannot climb out.
     const fs::path dir = o.images ? fs::path(*o.images) : fs::path("visaccess-compare") / safe_file_name(world.name);
     std::printf("%-5s %-10s %-8s %6s %10s %10s %8s %9s  %s\n", "query", "direction", "body", "sample", "gl", "raycast",
@@ -558,14 +537,14 @@ int cmd_compare(const Options& o) {
     // Bisections follow GL's answers above; the ray caster's own bisections must end within
     // a step of them (compare/tolerance.hpp), and the verdicts and the choice must be the same.
     if (world.settings.quality || world.settings.clearance) {
-        const auto lines = diff_results(result_to_json(gl_result), result_to_json(analyse(world, *raycast)), oracle_agreement, one_pixel);
+        const auto lines = diff_results(gl_result, analyse(world, *raycast), oracle_agreement, one_pixel);
         for (const auto& l : lines) std::printf("bisected  %s\n", l.c_str());
         std::printf("%s: stand-offs, overlaps and clearances of GL and the ray caster's own bisections: %s (tolerance %s)\n",
                     world.name.c_str(), lines.empty() ? "agree" : (std::to_string(lines.size()) + " differ").c_str(), one_pixel.name);
         disagreements += lines.size();
     }
     std::printf("%s: %zu queries, %s (gl: %s; tolerance %s: %llu samples + %.1f %%)\n", world.name.c_str(), queries,
-                disagreements ? (std::to_string(disagreements) + " disagree").c_str() : "all agree", gl.renderer.c_str(),
+                disagreements ? (std::to_string(disagreements) + " disagree").c_str() : "all agree", gl->renderer().c_str(),
                 oracle_agreement.name, static_cast<unsigned long long>(oracle_agreement.absolute), 100 * oracle_agreement.relative);
     return disagreements ? 1 : 0;
 }
@@ -582,7 +561,7 @@ int cmd_diff(const Options& o) {
                                     : t == "exact" ? &exact_counts : nullptr;
     if (!tolerance) throw UsageError("--tolerance must be golden, agreement or exact");
     const BisectionTolerance& lengths = tolerance == &exact_counts ? exact_bisection : one_pixel;
-    const auto lines = diff_results(read_json(expected_path), read_json(o.files[1]), *tolerance, lengths);
+    const auto lines = diff_results(read_result_file(expected_path), read_result_file(o.files[1]), *tolerance, lengths);
     for (const auto& l : lines) std::cout << "  " << l << "\n";
     std::cout << expected_path << " vs " << o.files[1] << ": "
               << (lines.empty() ? "same" : std::to_string(lines.size()) + " difference(s)") << " (tolerance "

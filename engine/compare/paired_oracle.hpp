@@ -22,6 +22,7 @@ public:
     PairedOracle(Oracle& primary, Oracle& secondary, CountTolerance tolerance)
         : primary_(primary), secondary_(secondary), tolerance_(tolerance) {}
     std::string name() const override { return primary_.name() + "+" + secondary_.name(); }
+    std::string renderer() const override { return primary_.renderer() + " + " + secondary_.renderer(); }
     void set_conservative(bool on) override {
         primary_.set_conservative(on);
         secondary_.set_conservative(on);

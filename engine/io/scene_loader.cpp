@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/stopwatch.hpp"
+#include "core/timers.hpp"
 #include "io/mesh_file.hpp"
 #include "io/point_cloud.hpp"
 #include "io/yaml_doc.hpp"
@@ -12,6 +13,9 @@
 
 namespace visaccess {
 namespace {
+
+// The whole load of a scene (core/timers.hpp); the world keeps it as its build_timing.load_ms.
+Stage load_stage("scene.load");
 
 // An object database entry, in its own frame.
 struct ObjectModel {
@@ -366,6 +370,7 @@ void check_expect_names(const Expectation& x, const Object& target) {
 }  // namespace
 
 World load_scene(const std::filesystem::path& scene_file) {
+    Stage::Scope load(load_stage);
     const Field doc = load_yaml_file(scene_file, {scene_file.string(), 1, 1});
     check_format(doc, "visaccess/scene-1");
     const MapReader scene(doc, {"format", "name", "workspace", "analysis", "gripper", "target", "objects", "planes",
@@ -466,6 +471,7 @@ World load_scene(const std::filesystem::path& scene_file) {
         check_expect_names(*world.expect, world.target_object());
     }
     seal_meshes(world);
+    world.build_timing.load_ms = load.stop();
     return world;
 }
 

@@ -29,6 +29,9 @@ class Oracle {
 public:
     virtual ~Oracle() = default;
     virtual std::string name() const = 0;  // "gl" or "raycast"
+    // What answers the queries, for the result's `renderer` (GL: its backend, renderer and
+    // version); an oracle with nothing more to say is described by its name.
+    virtual std::string renderer() const { return name(); }
 
     // From the next prepare() on: count by the conservative pixel rule (conservative_rule.hpp)
     // instead of at pixel centres. Oracles without it refuse to be set.

@@ -1,26 +1,33 @@
 // Tolerances, result diffs (what a broken golden prints) and the lockstep oracle pair.
+#include "analysis/result_json.hpp"
 #include "check.hpp"
 #include "compare/paired_oracle.hpp"
 #include "compare/result_diff.hpp"
 
 using namespace visaccess;
-using Json = nlohmann::ordered_json;
 
 namespace {
 
-Json result() {
+// Two directions: -x blocked at the object, -y free at its one sample (read through the
+// typed reader, as diff reads a file).
+AnalysisResult result() {
     return Json::parse(R"({
       "format": "visaccess/result-1", "scene": "s", "target": "t",
-      "settings": {"resolution": 0.001},
+      "settings": {"resolution": 0.001, "contact_tolerance": 0.0005, "locality_radius": null, "mode": "near",
+                   "contact_order": "center", "quality": false, "min_overlap": 0.0, "priorities": {},
+                   "clearance": false, "min_clearance": 0.0, "conservative": false},
+      "gripper": {"id": "g", "finger_length": 0.05},
       "directions": [
         {"name": "-x", "priority": 2, "direction": [-1, 0, 0], "evaluated": true, "grid": [10, 10],
          "object": {"occluded_samples": 1000, "retrievable": false}, "gripper": [], "accessible": false},
         {"name": "-y", "priority": 1, "direction": [0, 0, -1], "evaluated": true, "grid": [10, 10],
          "object": {"occluded_samples": 0, "retrievable": true},
-         "gripper": [{"index": 1, "point": [0, 0, 0.3], "occluded_samples": 0, "accessible": true, "overlap": null}],
+         "gripper": [{"index": 1, "point": [0, 0, 0.3], "occluded_samples": 0, "accessible": true,
+                      "stand_off": null, "overlap": null, "clearance": null}],
          "accessible": true}],
-      "result": {"accessible": true, "direction": "-y", "sample_index": 1, "contact_point": [0, 0, 0.3], "overlap": null}
-    })");
+      "result": {"accessible": true, "direction": "-y", "sample_index": 1, "contact_point": [0, 0, 0.3],
+                 "stand_off": null, "overlap": null, "clearance": null}
+    })").get<AnalysisResult>();
 }
 
 bool mentions(const std::vector<std::string>& lines, const std::string& fragment) {
@@ -65,55 +72,72 @@ TEST_CASE(tolerance_is_absolute_plus_relative) {
 TEST_CASE(identical_results_have_no_diff) { CHECK(diff_results(result(), result(), exact_counts).empty()); }
 
 TEST_CASE(broken_golden_reports_each_difference_readably) {
-    Json golden = result();
-    golden["directions"][0]["object"]["occluded_samples"] = 900;           // count beyond tolerance
-    golden["directions"][1]["gripper"][0]["accessible"] = false;           // a verdict
-    golden["result"]["sample_index"] = 2;                                  // the chosen access
+    AnalysisResult golden = result();
+    golden.directions[0].object_occluded_samples = 900;  // count beyond tolerance
+    golden.directions[1].gripper[0].accessible = false;  // a verdict
+    // The chosen access is one of the samples tried: another sample index moves both.
+    golden.directions[1].gripper[0].index = 2;
     const auto lines = diff_results(golden, result(), golden_counts);
     for (const auto& l : lines) std::printf("  %s\n", l.c_str());
-    CHECK_EQ(lines.size(), 3u);
+    CHECK_EQ(lines.size(), 4u);
     CHECK(mentions(lines, "directions[\"-x\"].object.occluded_samples: expected 900, got 1000 (differs by 100"));
     CHECK(mentions(lines, "directions[\"-y\"].gripper[0].accessible: expected false, got true"));
+    CHECK(mentions(lines, "directions[\"-y\"].gripper[0].index: expected 2, got 1"));
     CHECK(mentions(lines, "result.sample_index: expected 2, got 1"));
 }
 
 TEST_CASE(bisected_values_agree_within_one_pixel) {
-    Json a = result();
-    a["gripper"] = {{"id", "g"}, {"finger_length", 0.05}};
-    a["directions"][1]["gripper"][0]["stand_off"] = 0.0200;
-    a["directions"][1]["gripper"][0]["overlap"] = 0.6;
-    a["directions"][1]["gripper"][0]["clearance"] = 0.010;
-    Json b = a;
-    b["directions"][1]["gripper"][0]["stand_off"] = 0.0209;   // 0.9 pixel (1 mm)
-    b["directions"][1]["gripper"][0]["overlap"] = 0.6 - 0.018;  // 0.9 mm over 5 cm
-    b["directions"][1]["gripper"][0]["clearance"] = 0.0109;
+    AnalysisResult a = result();
+    GripperTrial& ta = a.directions[1].gripper[0];
+    ta.stand_off = 0.0200;
+    ta.overlap = 0.6;
+    ta.clearance = 0.010;
+    AnalysisResult b = a;
+    GripperTrial& tb = b.directions[1].gripper[0];
+    tb.stand_off = 0.0209;     // 0.9 pixel (1 mm)
+    tb.overlap = 0.6 - 0.018;  // 0.9 mm over 5 cm
+    tb.clearance = 0.0109;
     CHECK(diff_results(a, b, golden_counts).empty());
-    CHECK_EQ(diff_results(a, b, exact_counts, exact_bisection).size(), 3u);
-    b["directions"][1]["gripper"][0]["overlap"] = 0.6 - 0.022;  // 1.1 mm over 5 cm
-    b["directions"][1]["gripper"][0]["clearance"] = nullptr;    // measured against not
+    // Each of the trial's three, and the same three of the chosen access.
+    CHECK_EQ(diff_results(a, b, exact_counts, exact_bisection).size(), 6u);
+    tb.overlap = 0.6 - 0.022;  // 1.1 mm over 5 cm
+    tb.clearance.reset();      // measured against not
     const auto lines = diff_results(a, b, golden_counts);
     for (const auto& l : lines) std::printf("  %s\n", l.c_str());
-    CHECK_EQ(lines.size(), 2u);
+    CHECK_EQ(lines.size(), 4u);
     CHECK(mentions(lines, "directions[\"-y\"].gripper[0].overlap: expected 0.6, got 0.578 (differs by"));
+    CHECK(mentions(lines, "result.overlap: expected 0.6, got 0.578 (differs by"));
     CHECK(mentions(lines, "one-pixel tolerance allows 0.02"));
     CHECK(mentions(lines, "directions[\"-y\"].gripper[0].clearance: expected 0.01, got null"));
 }
 
 TEST_CASE(counts_within_tolerance_pass_but_a_flipped_verdict_never_does) {
-    Json near = result();
-    near["directions"][0]["object"]["occluded_samples"] = 1003;
+    AnalysisResult near = result();
+    near.directions[0].object_occluded_samples = 1003;
     CHECK(diff_results(result(), near, golden_counts).empty());
     CHECK_EQ(diff_results(result(), near, exact_counts).size(), 1u);
-    Json flipped = result();
-    flipped["directions"][1]["object"]["occluded_samples"] = 2;  // within 4 samples, but non-zero
+    AnalysisResult flipped = result();
+    flipped.directions[1].object_occluded_samples = 2;  // within 4 samples, but non-zero
     const auto lines = diff_results(result(), flipped, golden_counts);
     CHECK(mentions(lines, "the verdict differs"));
 }
 
 TEST_CASE(different_samples_tried_is_a_difference) {
-    Json more = result();
-    more["directions"][1]["gripper"].push_back(more["directions"][1]["gripper"][0]);
+    AnalysisResult more = result();
+    more.directions[1].gripper.push_back(more.directions[1].gripper[0]);
     CHECK(mentions(diff_results(result(), more, golden_counts), "samples tried"));
+}
+
+TEST_CASE(another_choice_names_its_direction_and_sample) {
+    AnalysisResult none = result();
+    none.choice.reset();
+    const auto lines = diff_results(result(), none, golden_counts);
+    for (const auto& l : lines) std::printf("  %s\n", l.c_str());
+    CHECK_EQ(lines.size(), 4u);
+    CHECK(mentions(lines, "result.accessible: expected true, got false"));
+    CHECK(mentions(lines, "result.direction: expected \"-y\", got null"));
+    CHECK(mentions(lines, "result.sample_index: expected 1, got null"));
+    CHECK(mentions(lines, "result.contact_point: expected [0.0,0.0,0.3], got null"));
 }
 
 TEST_CASE(paired_oracle_follows_the_primary_and_pictures_disagreements) {

@@ -115,8 +115,9 @@ struct CaptureSummary {
     std::size_t octree_points = 0;        // left for the octree
 };
 
-// Time spent building the world from range data (parts of loading).
+// Time spent loading the scene, and the parts of it that built the world from range data.
 struct WorldBuildTiming {
+    double load_ms = 0;  // the whole load_scene(), the parts below included
     double planes_ms = 0, objects_ms = 0, octree_ms = 0;
 };
 

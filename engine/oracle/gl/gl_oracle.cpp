@@ -303,6 +303,9 @@ public:
     }
 
     std::string name() const override { return "gl"; }
+    std::string renderer() const override {
+        return std::string(to_string(context().backend())) + ": " + context().renderer();
+    }
     const GlContext& context() const { return *context_; }
     void set_conservative(bool on) override { conservative_next_ = on; }
 
@@ -702,10 +705,5 @@ private:
 }  // namespace
 
 std::unique_ptr<Oracle> make_gl_oracle(GlBackend backend) { return std::make_unique<GlOracle>(backend); }
-
-std::string gl_renderer(const Oracle& oracle) {
-    const auto* gl = dynamic_cast<const GlOracle*>(&oracle);
-    return gl ? std::string(to_string(gl->context().backend())) + ": " + gl->context().renderer() : "";
-}
 
 }  // namespace visaccess

@@ -10,7 +10,5 @@ namespace visaccess {
 // drawn with depth test GREATER inside a GL_SAMPLES_PASSED occlusion query.
 // Throws ContextUnavailable when no context can be made.
 std::unique_ptr<Oracle> make_gl_oracle(GlBackend backend);
-// The GL renderer and version of a GL oracle ("" for another oracle).
-std::string gl_renderer(const Oracle& oracle);
 
 }  // namespace visaccess

@@ -287,6 +287,7 @@ public:
     }
 
     std::string name() const override { return "raycast"; }
+    std::string renderer() const override { return "Embree ray caster"; }
     void set_conservative(bool on) override { conservative_next_ = on; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
