@@ -22,6 +22,7 @@ visaccess_unit_test(test_range_sensor visaccess_raycast)
 visaccess_unit_test(test_world_loading)
 visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
+visaccess_unit_test(test_result_json)
 
 # Every oracle on one table of hand-counted cases; each GL backend in its own process.
 add_executable(test_oracles test_oracles.cpp)
