@@ -64,6 +64,11 @@ cli_test(missing_golden_says_how_to_bless RC 1
   COMMAND $<TARGET_FILE:visaccess> diff ${data}/no_such_golden.json ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
   REQUIRES paper_cereal_box.osmesa
   STDERR "scripts/bless no_such_golden")
+# A result is read by its type (analysis/result_json.hpp): thin_obstacle's golden with one key
+# misspelt ("occluded_sample") is bad input naming the member, not a difference to report.
+cli_test(diff_refuses_a_result_with_a_misspelt_member RC 2
+  COMMAND $<TARGET_FILE:visaccess> diff ${PROJECT_SOURCE_DIR}/golden/thin_obstacle.json ${data}/results/thin_obstacle_misspelt.json
+  STDERR "visaccess: error: '[^']*thin_obstacle_misspelt.json' is not a visaccess/result-1 result: its 'directions\\[0\\]\\.object\\.occluded_sample' is not a member of a visaccess/result-1 result")
 cli_test(compare_agrees_on_the_paper RC 0
   COMMAND $<TARGET_FILE:visaccess> compare ${paper} --resolution 0.001
   STDOUT "paper_cereal_box: 13 queries, all agree")
