@@ -99,9 +99,12 @@ class Members {
 public:
     Members(const Json& j, std::initializer_list<const char*> known) : j_(j) {
         if (!j.is_object()) wrong_kind(j, "an object");
-        for (const auto& [key, value] : j.items())
+        // (No structured binding here: clang 14, the fuzz builds' compiler, cannot capture one.)
+        for (const auto& member : j.items()) {
+            const std::string& key = member.key();
             if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
                 throw ResultFormatError(key, "is not a member of a visaccess/result-1 result", false);
+        }
     }
     bool has(const char* key) const { return j_.contains(key); }
     template <class Read>
@@ -392,10 +395,12 @@ void read_timing(const Json& j, AnalysisResult& r) {
     }
     m("per_direction", [&](const Json& v) {
         if (!v.is_object()) wrong_kind(v, "an object of direction names and milliseconds");
-        for (const auto& [name, ms] : v.items())
+        for (const auto& member : v.items()) {
+            const std::string& name = member.key();
             if (std::none_of(r.directions.begin(), r.directions.end(),
                              [&](const DirectionResult& d) { return d.evaluated && d.name == name; }))
                 throw ResultFormatError(name, "is not an evaluated direction", false);
+        }
         for (DirectionResult& d : r.directions) {
             if (!d.evaluated) continue;
             if (!v.contains(d.name)) throw ResultFormatError("", "has no '" + d.name + "'", true);
