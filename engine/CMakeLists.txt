@@ -7,9 +7,10 @@
 #   everything  <-  cli (the visaccess executable)
 #
 # A layer's include path holds its own headers and those of the layers it links, nothing
-# else: its headers are linked one by one into build/layers/<layer>/<dir>/, so an include
-# reaching above the layer is a compile error, not a convention. Installed, the headers lie
-# under include/visaccess/<dir>/ (cmake/visaccessConfig.cmake.in).
+# else: its headers are linked one by one into build/layers/<layer>/visaccess/<dir>/, so an
+# include reaching above the layer is a compile error, not a convention. Every include names
+# the project ("visaccess/core/mesh.hpp"), in the source as in an installed tree, where the
+# headers lie under include/visaccess/<dir>/ (cmake/visaccessConfig.cmake.in).
 set(visaccess_engine_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(visaccess_layers_root ${PROJECT_BINARY_DIR}/layers)
 set(VISACCESS_INSTALLED_LAYERS "" CACHE INTERNAL "")
@@ -26,14 +27,12 @@ function(visaccess_layer name dir)
   file(GLOB headers CONFIGURE_DEPENDS ${visaccess_engine_dir}/${dir}/*.hpp)
   set(root ${visaccess_layers_root}/${name})
   file(REMOVE_RECURSE ${root})
-  file(MAKE_DIRECTORY ${root}/${dir})
+  file(MAKE_DIRECTORY ${root}/visaccess/${dir})
   foreach(header ${headers})
     get_filename_component(file ${header} NAME)
-    file(CREATE_LINK ${header} ${root}/${dir}/${file} SYMBOLIC)
+    file(CREATE_LINK ${header} ${root}/visaccess/${dir}/${file} SYMBOLIC)
   endforeach()
-  target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${root}>
-    $<INSTALL_INTERFACE:include/visaccess> $<INSTALL_INTERFACE:include>)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}> $<INSTALL_INTERFACE:include>)
   target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE $<BUILD_INTERFACE:visaccess_warnings> ${L_PRIVATE})
   if(NOT L_NOT_INSTALLED)
     install(FILES ${headers} DESTINATION include/visaccess/${dir})
