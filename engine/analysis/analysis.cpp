@@ -1,6 +1,7 @@
 #include "analysis/analysis.hpp"
 
 #include <algorithm>
+#include <span>
 
 #include "analysis/contact_order.hpp"
 #include "analysis/quality.hpp"
@@ -31,16 +32,30 @@ public:
         oracle_.add_to_environment(mesh);
         timing_.environment_ms += t.stop();
     }
-    std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, const QueryId& id) {
+    // One query asked and used at once (with pictures, every query goes this way).
+    std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, QueryId id) {
         QueryPicture picture;
         Stage::Scope t(query_stage);
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
         timing_.query_ms += t.stop();
-        ++timing_.queries;
-        queries_counter.add();
-        if (options_.observer) options_.observer(id, view, n, options_.pictures ? &picture : nullptr);
+        id.query = {&body, pose};
+        report(view, id, n, options_.pictures ? &picture : nullptr);
         return n;
     }
+    // Queries asked together, ahead of their use: each is reported when the analysis uses it.
+    std::vector<std::uint64_t> ask(std::span<const BodyQuery> queries) {
+        Stage::Scope t(query_stage);
+        std::vector<std::uint64_t> counts = oracle_.batch_occluded_samples(queries);
+        timing_.query_ms += t.stop();
+        return counts;
+    }
+    // A query the analysis used: counted and observed.
+    void report(const View& view, const QueryId& id, std::uint64_t n, const QueryPicture* picture = nullptr) {
+        ++timing_.queries;
+        queries_counter.add();
+        if (options_.observer) options_.observer(id, view, n, picture);
+    }
+    bool batches() const { return !options_.pictures; }
 
 private:
     Oracle& oracle_;
@@ -94,7 +109,13 @@ public:
     SampleTester(const World& world, TimedOracle& timed, const View& view, const DirectionResult& d)
         : world_(world), s_(world.settings), timed_(timed), view_(view), d_(d) {}
 
-    GripperTrial test(std::size_t k, const ContactSample& sample) {
+    // The gripper at the contact point, the first query of every sample.
+    BodyQuery contact_query(const ContactSample& sample) const {
+        return {&world_.gripper.mesh, gripper_pose(sample.point, d_.direction, sample.closing)};
+    }
+
+    // `contact`: the count of contact_query(sample) when it was asked ahead (reported here).
+    GripperTrial test(std::size_t k, const ContactSample& sample, const std::uint64_t* contact) {
         const Vec3 approach = d_.direction;
         const auto pose_at = [&](double stand_off) {
             return gripper_pose(sample.point - stand_off * approach, approach, sample.closing);
@@ -102,7 +123,13 @@ public:
         GripperTrial trial;
         trial.index = k;
         trial.point = sample.point;
-        trial.occluded_samples = query(k, world_.gripper.mesh, pose_at(0), 0, 0);
+        if (contact) {
+            const BodyQuery q = contact_query(sample);
+            timed_.report(view_, {d_.name, "gripper", k, 0, 0, q}, *contact);
+            trial.occluded_samples = *contact;
+        } else {
+            trial.occluded_samples = query(k, world_.gripper.mesh, pose_at(0), 0, 0);
+        }
         bool free = trial.occluded_samples == 0;
         double stand_off = 0;
         if (s_.quality) {
@@ -227,8 +254,25 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             // for every sample, stand-off and clearance step of this direction.
             timed.add(target.world);
             SampleTester tester(world, timed, view, d);
-            for (std::size_t k : contact_order(access->samples, s.contact_order)) {
-                d.gripper.push_back(tester.test(k, access->samples[k]));
+            const std::vector<std::size_t> order = contact_order(access->samples, s.contact_order);
+            // The samples' contact queries are asked together: in near mode all of them (every
+            // sample is tested); in far mode in windows doubling from one, since the first
+            // accessible sample ends the direction (asked ahead: at most twice the work of
+            // the samples reached, in a logarithmic number of waits).
+            std::vector<std::uint64_t> contact;
+            std::size_t asked = 0, window = s.mode == Mode::far ? 1 : order.size();
+            for (std::size_t i = 0; i < order.size(); ++i) {
+                if (timed.batches() && i == asked) {
+                    std::vector<BodyQuery> batch;
+                    for (std::size_t j = i; j < std::min(order.size(), i + window); ++j)
+                        batch.push_back(tester.contact_query(access->samples[order[j]]));
+                    contact = timed.ask(batch);
+                    asked += batch.size();
+                    window *= 2;
+                }
+                const std::size_t k = order[i];
+                const std::uint64_t* ahead = timed.batches() ? &contact[i - (asked - contact.size())] : nullptr;
+                d.gripper.push_back(tester.test(k, access->samples[k], ahead));
                 if (d.gripper.back().accessible) {
                     d.accessible = found = true;
                     if (s.mode == Mode::far) break;

@@ -74,9 +74,12 @@ struct QueryId {
     std::optional<std::size_t> sample;
     double stand_off = 0;       // gripper: metres back from the contact point along the approach
     double grown = 0;           // gripper: metres grown sideways (a clearance step)
+    BodyQuery query{};          // the body asked about and its pose (valid while the observer runs)
 };
 
-// Called after every query with its count, and its picture when pictures are asked for.
+// Called after every query the analysis uses, in the order it uses them, with its count,
+// and its picture when pictures are asked for. Queries asked ahead of need (a direction's
+// samples asked together in far mode) and not reached are neither observed nor counted.
 using QueryObserver = std::function<void(const QueryId&, const View&, std::uint64_t occluded, const QueryPicture*)>;
 
 struct AnalysisOptions {

@@ -1,30 +1,59 @@
 #include "compare/paired_oracle.hpp"
 
+#include "core/error.hpp"
+
 namespace visaccess {
 
 void PairedOracle::prepare(const View& view, const Environment& env, double contact_tolerance) {
+    pairs_.clear();
     primary_.prepare(view, env, contact_tolerance);
     secondary_.prepare(view, env, contact_tolerance);
 }
 
 void PairedOracle::add_to_environment(const TriangleMesh& mesh_world) {
+    pairs_.clear();
     primary_.add_to_environment(mesh_world);
     secondary_.add_to_environment(mesh_world);
 }
 
-std::uint64_t PairedOracle::occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) {
-    last_ = QueryPair{};
-    last_.primary = primary_.occluded_samples(body, pose, picture);
-    last_.secondary = secondary_.occluded_samples(body, pose, nullptr);
-    last_.verdicts_agree = (last_.primary == 0) == (last_.secondary == 0);
-    last_.counts_agree = tolerance_.accepts(last_.primary, last_.secondary);
-    if (!last_.agrees()) {
-        last_.primary_picture.emplace();
-        last_.secondary_picture.emplace();
-        primary_.occluded_samples(body, pose, &*last_.primary_picture);
-        secondary_.occluded_samples(body, pose, &*last_.secondary_picture);
+PairedOracle::Key PairedOracle::key(const BodyQuery& query) {
+    const auto& m = query.pose.matrix();
+    return {fingerprint(*query.body), std::vector<double>(m.data(), m.data() + m.size())};
+}
+
+QueryPair PairedOracle::compare(const BodyQuery& query, std::uint64_t primary, std::uint64_t secondary) {
+    QueryPair p;
+    p.primary = primary;
+    p.secondary = secondary;
+    p.verdicts_agree = (primary == 0) == (secondary == 0);
+    p.counts_agree = tolerance_.accepts(primary, secondary);
+    if (!p.agrees()) {
+        p.primary_picture.emplace();
+        p.secondary_picture.emplace();
+        primary_.occluded_samples(*query.body, query.pose, &*p.primary_picture);
+        secondary_.occluded_samples(*query.body, query.pose, &*p.secondary_picture);
     }
-    return last_.primary;
+    pairs_[key(query)] = p;
+    return p;
+}
+
+std::uint64_t PairedOracle::occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) {
+    const BodyQuery query{&body, pose};
+    const std::uint64_t primary = primary_.occluded_samples(body, pose, picture);
+    return compare(query, primary, secondary_.occluded_samples(body, pose, nullptr)).primary;
+}
+
+std::vector<std::uint64_t> PairedOracle::batch_occluded_samples(std::span<const BodyQuery> queries) {
+    std::vector<std::uint64_t> primary = primary_.batch_occluded_samples(queries);
+    const std::vector<std::uint64_t> secondary = secondary_.batch_occluded_samples(queries);
+    for (std::size_t i = 0; i < queries.size(); ++i) compare(queries[i], primary[i], secondary[i]);
+    return primary;
+}
+
+const QueryPair& PairedOracle::pair(const BodyQuery& query) const {
+    const auto it = pairs_.find(key(query));
+    if (it == pairs_.end()) throw OracleFailure("no paired answer for this query since the environment changed");
+    return it->second;
 }
 
 }  // namespace visaccess

@@ -1,8 +1,11 @@
 #pragma once
-// Runs two oracles in lockstep, query by query: the analysis follows the primary (GL);
+// Runs two oracles in lockstep, batch by batch: the analysis follows the primary (GL);
 // each query is also asked of the secondary (the ray caster). On a disagreement both are
 // asked again with pictures, so that the caller can show where they differ.
+#include <map>
 #include <optional>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "compare/tolerance.hpp"
@@ -29,14 +32,19 @@ public:
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;
-    // The comparison of the latest query.
-    const QueryPair& last() const { return last_; }
+    std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override;
+    // The comparison of a query asked since the environment last changed (the analysis
+    // may use a query after others asked later: QueryId::query names it).
+    const QueryPair& pair(const BodyQuery& query) const;
 
 private:
+    using Key = std::pair<std::uint64_t, std::vector<double>>;  // the body's fingerprint, the pose
+    static Key key(const BodyQuery& query);
+    QueryPair compare(const BodyQuery& query, std::uint64_t primary, std::uint64_t secondary);
     Oracle& primary_;
     Oracle& secondary_;
     CountTolerance tolerance_;
-    QueryPair last_;
+    std::map<Key, QueryPair> pairs_;  // of the prepared environment
 };
 
 }  // namespace visaccess

@@ -4,6 +4,7 @@
 // tolerance? Every back-face layer counts (as GL_SAMPLES_PASSED counts fragments).
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct QueryPicture {
     std::size_t index(int x, int y) const {
         return static_cast<std::size_t>(y - rect.y0) * rect.width() + (x - rect.x0);
     }
+};
+
+// One query of a batch: `body` (its own frame) placed at `pose`.
+struct BodyQuery {
+    const TriangleMesh* body = nullptr;
+    Pose pose = Pose::Identity();
 };
 
 class Oracle {
@@ -45,6 +52,16 @@ public:
     // picture, also fills it. Throws OracleFailure rather than report a failed query.
     virtual std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose,
                                            QueryPicture* picture = nullptr) = 0;
+    // The counts of every query, in order, on the prepared environment: the numbers
+    // occluded_samples() gives one by one, but an oracle may issue them all before reading
+    // any (GL waits on the rasterizer once) or answer them side by side (the ray caster).
+    // Throws OracleFailure rather than report a failed query. Without an override, one by one.
+    virtual std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) {
+        std::vector<std::uint64_t> counts;
+        counts.reserve(queries.size());
+        for (const BodyQuery& q : queries) counts.push_back(occluded_samples(*q.body, q.pose));
+        return counts;
+    }
 };
 
 }  // namespace visaccess

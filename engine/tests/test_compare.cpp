@@ -120,16 +120,35 @@ TEST_CASE(paired_oracle_follows_the_primary_and_pictures_disagreements) {
     FixedOracle gl(5), rc(5), zero(0);
     const TriangleMesh box = make_box({1, 1, 1});
     PairedOracle same(gl, rc, oracle_agreement);
+    const BodyQuery query{&box, Pose::Identity()};
     CHECK_EQ(same.occluded_samples(box, Pose::Identity(), nullptr), 5u);
-    CHECK(same.last().agrees());
-    CHECK(!same.last().primary_picture);
+    CHECK(same.pair(query).agrees());
+    CHECK(!same.pair(query).primary_picture);
 
     PairedOracle differ(gl, zero, oracle_agreement);
     CHECK_EQ(differ.occluded_samples(box, Pose::Identity(), nullptr), 5u);  // the primary's answer
-    CHECK(!differ.last().verdicts_agree);
-    REQUIRE(differ.last().primary_picture && differ.last().secondary_picture);  // asked again, with pictures
-    CHECK_EQ(differ.last().primary_picture->occluded[0], 5u);
+    CHECK(!differ.pair(query).verdicts_agree);
+    REQUIRE(differ.pair(query).primary_picture && differ.pair(query).secondary_picture);  // asked again, with pictures
+    CHECK_EQ(differ.pair(query).primary_picture->occluded[0], 5u);
     CHECK_EQ(zero.calls, 2);
+}
+
+TEST_CASE(paired_oracle_keeps_every_pair_of_a_batch_until_the_environment_changes) {
+    FixedOracle gl(5), zero(0);
+    const TriangleMesh box = make_box({1, 1, 1});
+    const BodyQuery here{&box, Pose::Identity()};
+    const BodyQuery there{&box, Pose(Eigen::Translation3d(0.5, 0, 0))};
+    PairedOracle differ(gl, zero, oracle_agreement);
+    const std::vector<BodyQuery> batch{here, there};
+    const std::vector<std::uint64_t> counts = differ.batch_occluded_samples(batch);
+    CHECK_EQ(counts.size(), 2u);
+    CHECK_EQ(counts[1], 5u);
+    // Looked up in any order after the batch, as the analysis uses queries asked ahead.
+    CHECK(!differ.pair(there).verdicts_agree);
+    CHECK(differ.pair(here).primary_picture.has_value());
+    CHECK_EQ(zero.calls, 4);  // two in the batch, two again with pictures
+    differ.prepare(View({0, 0, 1}, make_box({1, 1, 1}).bounds(), 0.1, 0.1), Environment{}, 0.001);
+    CHECK_THROWS(OracleFailure, differ.pair(here));
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -275,8 +276,7 @@ public:
                                      conservative_geometry_main;
         conservative_env_.build(env_vertex_shader, rule + conservative_env_main, geometry);
         conservative_body_.build(env_vertex_shader, rule + conservative_body_main, geometry);
-        glGenQueries(1, &query_);
-        glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+                glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
         GLint dims[2] = {0, 0};
         glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
         max_size_ = std::min({max_size_, dims[0], dims[1]});
@@ -291,7 +291,7 @@ public:
         glDeleteBuffers(1, &cells_.instances);
         glDeleteProgram(cells_clipped_.id);
         glDeleteProgram(cells_unclipped_.id);
-        glDeleteQueries(1, &query_);
+        if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
@@ -351,13 +351,82 @@ public:
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
+        if (!picture) {
+            const BodyQuery query{&body, pose};
+            return batch_occluded_samples({&query, 1})[0];
+        }
         require_prepared();
-        const PixelRect rect = view_->footprint(body.bounds(), pose);
-        if (!view_->in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
+        const PixelRect rect = footprint(body, pose);
         if (rect.empty()) {
-            if (picture) *picture = empty_picture(rect);
+            *picture = empty_picture(rect);
             return 0;
         }
+        ensure_queries(1);
+        begin_queries();
+        const Program& program = issue(body, pose, rect, queries_[0]);
+        const GLuint64 samples = read_query(queries_[0]);
+        fill_picture(upload(body), program, view_->picture_rect(rect), samples, *picture);
+        end_queries();
+        return samples;
+    }
+
+    // Every query is issued before the first result is read: the rasterizer works through
+    // them all and the oracle waits on it once, not once per query.
+    std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override {
+        require_prepared();
+        std::vector<std::uint64_t> counts(queries.size(), 0);
+        std::vector<PixelRect> rects;
+        rects.reserve(queries.size());
+        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));
+        ensure_queries(queries.size());
+        begin_queries();
+        std::vector<std::size_t> issued;  // queries with pixels to draw: the rest count 0
+        for (std::size_t i = 0; i < queries.size(); ++i)
+            if (!rects[i].empty()) {
+                issue(*queries[i].body, queries[i].pose, rects[i], queries_[issued.size()]);
+                issued.push_back(i);
+            }
+        for (std::size_t n = 0; n < issued.size(); ++n) counts[issued[n]] = read_query(queries_[n]);
+        end_queries();
+        return counts;
+    }
+
+private:
+    // The pixels a query may count (the body's footprint), which must lie in the view's region.
+    PixelRect footprint(const TriangleMesh& body, const Pose& pose) const {
+        const PixelRect rect = view_->footprint(body.bounds(), pose);
+        if (!view_->in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
+        return rect;
+    }
+
+    // Enough occlusion query objects for a batch of `count`, kept for the next batches.
+    void ensure_queries(std::size_t count) {
+        if (queries_.size() >= count) return;
+        const std::size_t old = queries_.size();
+        queries_.resize(count);
+        glGenQueries(static_cast<GLsizei>(count - old), queries_.data() + old);
+        check_gl("occlusion query objects");
+    }
+
+    // The state every query of a batch shares: the environment's depth tested, not written.
+    static void begin_queries() {
+        glEnable(GL_SCISSOR_TEST);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER);
+        glDepthMask(GL_FALSE);
+        glDrawBuffer(GL_NONE);
+    }
+    void end_queries() const {
+        glDisable(GL_CULL_FACE);
+        glDepthMask(GL_TRUE);
+        const PixelRect& region = view_->region();
+        glScissor(region.x0, region.y0, region.width(), region.height());
+        check_gl("occlusion queries");
+    }
+
+    // Draws one body's back faces over its footprint `rect` inside `query`; returns the
+    // program it drew with (pictures draw again with it).
+    const Program& issue(const TriangleMesh& body, const Pose& pose, const PixelRect& rect, GLuint query) {
         const GpuMesh& gpu = upload(body);
         const Program& program = conservative_ ? conservative_body_ : body_;
         glUseProgram(program.id);
@@ -373,29 +442,24 @@ public:
             glCullFace(GL_FRONT);  // back faces only
         }
         // The query costs only the pixels of the body's footprint; counts are unchanged.
-        glEnable(GL_SCISSOR_TEST);
         glScissor(rect.x0, rect.y0, rect.width(), rect.height());
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_GREATER);
-        glDepthMask(GL_FALSE);
-        glDrawBuffer(GL_NONE);
         glBindVertexArray(gpu.vao);
-        glBeginQuery(GL_SAMPLES_PASSED, query_);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
         glEndQuery(GL_SAMPLES_PASSED);
-        GLuint64 samples = 0;
-        glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
         check_gl("occlusion query");
-        if (picture) fill_picture(gpu, program, view_->picture_rect(rect), samples, *picture);
-        glDisable(GL_CULL_FACE);
-        glDepthMask(GL_TRUE);
-        const PixelRect& region = view_->region();
-        glScissor(region.x0, region.y0, region.width(), region.height());
+        return program;
+    }
+
+    // Waits for the query's result; a failed wait throws, never reads as 0.
+    static GLuint64 read_query(GLuint query) {
+        GLuint64 samples = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
+        check_gl("occlusion query result");
         return samples;
     }
 
-private:
     void require_prepared() const {
         if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
     }
@@ -690,7 +754,8 @@ private:
     CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
     GpuCells cells_;
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
-    GLuint query_ = 0, fbo_ = 0, depth_ = 0, colour_ = 0;
+    std::vector<GLuint> queries_;  // occlusion queries, one per query of the largest batch yet
+    GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
     std::optional<View> view_;  // of the latest prepare()

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
@@ -14,6 +15,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -50,6 +52,10 @@ constexpr double kLayerMergeUlps = 256.0;
 // Each task gets at least this many pixels: a small footprint is cast on the calling
 // thread alone in about the time it takes to hand work to another.
 constexpr long long kPixelsPerTask = 4096;
+// Environment rays per task of a batch.
+constexpr std::size_t kRaysPerTask = 1024;
+// A memoised depth being cast by the current batch (depths are never negative).
+constexpr float kPending = -1.0f;
 
 // Environment BVHs kept (the earliest built goes first): an analysis uses one, a bench
 // interleaving two worlds two.
@@ -352,55 +358,40 @@ public:
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
+        if (!picture) {
+            const BodyQuery query{&body, pose};
+            return batch_occluded_samples({&query, 1})[0];
+        }
         require_prepared();
         const View& view = *view_;
-        if (picture) {
-            *picture = QueryPicture{};
-            picture->depth_range = static_cast<float>(view.depth_range());
-        }
+        *picture = QueryPicture{};
+        picture->depth_range = static_cast<float>(view.depth_range());
         if (body.triangles.empty()) return 0;
         if (conservative_env_) return conservative_samples(body, pose, picture);
         const Body& b = body_scene(body);
-        const PixelRect footprint = view.footprint(b.bounds, pose);
-        if (!view.in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
-        // With a picture, its surroundings are cast too (no body hits there: counts unchanged).
-        const PixelRect rect = picture ? view.picture_rect(footprint) : footprint;
-        if (picture) {
-            const auto n = static_cast<std::size_t>(rect.area());
-            picture->rect = rect;
-            picture->env_depth.assign(n, kNoHit);
-            picture->body_depth.assign(n, kNoHit);
-            picture->occluded.assign(n, 0);
-        }
+        const PixelRect footprint = checked_footprint(b, pose);
+        // Its surroundings are cast too (no body hits there: counts unchanged).
+        const PixelRect rect = view.picture_rect(footprint);
+        const auto n = static_cast<std::size_t>(rect.area());
+        picture->rect = rect;
+        picture->env_depth.assign(n, kNoHit);
+        picture->body_depth.assign(n, kNoHit);
+        picture->occluded.assign(n, 0);
         if (rect.empty()) return 0;
         allocate_tiles(rect);
-
-        // The body's BVH stays in its own frame; each ray goes there instead (t is unchanged).
-        const Pose to_body = pose.inverse();
-        const Vec3 direction = pose.linear().transpose() * view.forward();
-        const auto range = static_cast<float>(view.depth_range());
+        const BodyFrame frame(view, pose);
         const std::uint64_t total = for_rows(rect, [&](int y, std::vector<Hit>& hits) {
             std::uint64_t row_total = 0, rays = static_cast<std::uint64_t>(rect.width());
             for (int x = rect.x0; x < rect.x1; ++x) {
                 const Vec3 origin = view.pixel_ray_origin(x, y);
-                hits.clear();
-                BodyRay ray{{}, b.normals.data(), direction, &hits};
-                rtcInitIntersectContext(&ray.embree);
-                RTCRayHit rh = make_ray(to_body * origin, direction, range);
-                rtcIntersect1(b.scene.get(), &ray.embree, &rh);
-                to_layers(hits, layer_merge_);
-                if (hits.empty() && !picture) continue;
+                body_layers(b, frame, origin, hits);
                 const float env = environment_depth(x, y, origin, rays);
-                std::uint32_t occluded = 0;
-                for (const Hit& h : hits)
-                    if (double(h.t) > double(env) + tolerance_) ++occluded;
+                const std::uint32_t occluded = occluded_layers(hits, env);
                 row_total += occluded;
-                if (picture) {
-                    const std::size_t i = picture->index(x, y);
-                    picture->env_depth[i] = env;
-                    if (!hits.empty()) picture->body_depth[i] = hits.back().t;
-                    picture->occluded[i] = occluded;
-                }
+                const std::size_t i = picture->index(x, y);
+                picture->env_depth[i] = env;
+                if (!hits.empty()) picture->body_depth[i] = hits.back().t;
+                picture->occluded[i] = occluded;
             }
             rays_cast.add(rays);
             return row_total;
@@ -409,12 +400,141 @@ public:
         return total;
     }
 
+    // The queries side by side, in three steps so that no two threads write one memoised
+    // depth: every body ray of every query (in parallel), then the environment rays of the
+    // pixels some body hit and no earlier query cast (each once, in parallel), then the
+    // counts. The rays cast are those of the queries one by one, and every count is an
+    // integer sum of per-pixel results: the same whatever the thread count.
+    std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override {
+        require_prepared();
+        std::vector<std::uint64_t> counts(queries.size(), 0);
+        if (conservative_env_) {
+            // Its depth is complete after prepare(): the queries only read it.
+            arena_.execute([&] {
+                tbb::parallel_for(std::size_t{0}, queries.size(), [&](std::size_t i) {
+                    if (!queries[i].body->triangles.empty())
+                        counts[i] = conservative_samples(*queries[i].body, queries[i].pose, nullptr);
+                });
+            });
+            return counts;
+        }
+        const View& view = *view_;
+        // Bodies and footprints first (BVH builds and the region check are not thread-safe work).
+        std::vector<RowSpan> spans;
+        std::vector<const Body*> bodies(queries.size(), nullptr);
+        for (std::size_t i = 0; i < queries.size(); ++i) {
+            if (queries[i].body->triangles.empty()) continue;
+            bodies[i] = &body_scene(*queries[i].body);
+            const PixelRect rect = checked_footprint(*bodies[i], queries[i].pose);
+            if (rect.empty()) continue;
+            allocate_tiles(rect);
+            const int rows = static_cast<int>(std::max<long long>(1, kPixelsPerTask / rect.width()));
+            for (int y = rect.y0; y < rect.y1; y += rows) spans.push_back({i, rect.x0, rect.x1, y, std::min(y + rows, rect.y1)});
+        }
+
+        // 1. Body rays: each span's back-face layers per pixel the body covers.
+        std::vector<SpanLayers> layers(spans.size());
+        arena_.execute([&] {
+            tbb::parallel_for(std::size_t{0}, spans.size(), [&](std::size_t k) {
+                const RowSpan& r = spans[k];
+                const BodyFrame frame(view, queries[r.query].pose);
+                std::vector<Hit> hits;
+                SpanLayers& out = layers[k];
+                for (int y = r.y0; y < r.y1; ++y)
+                    for (int x = r.x0; x < r.x1; ++x) {
+                        body_layers(*bodies[r.query], frame, view.pixel_ray_origin(x, y), hits);
+                        if (hits.empty()) continue;
+                        out.pixels.push_back({x, y, static_cast<std::uint32_t>(out.t.size()), static_cast<std::uint32_t>(hits.size())});
+                        for (const Hit& h : hits) out.t.push_back(h.t);
+                    }
+                rays_cast.add(static_cast<std::uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0));
+            });
+        });
+        errors_.check(device_.get(), "a query");
+
+        // 2. Environment rays where a body has layers and no depth is memoised yet, once each.
+        std::vector<std::pair<int, int>> uncast;
+        for (const SpanLayers& l : layers)
+            for (const PixelLayers& p : l.pixels) {
+                float& slot = depth_slot(p.x, p.y);
+                if (std::isnan(slot)) {
+                    slot = kPending;
+                    uncast.emplace_back(p.x, p.y);
+                }
+            }
+        arena_.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, uncast.size(), kRaysPerTask), [&](const auto& range) {
+                for (std::size_t k = range.begin(); k < range.end(); ++k) {
+                    const auto [x, y] = uncast[k];
+                    depth_slot(x, y) = cast_environment(view.pixel_ray_origin(x, y));
+                }
+            });
+        });
+        rays_cast.add(uncast.size());
+        errors_.check(device_.get(), "a query");
+
+        // 3. The counts: layers more than the tolerance behind the environment.
+        for (std::size_t k = 0; k < spans.size(); ++k)
+            for (const PixelLayers& p : layers[k].pixels) {
+                const float env = depth_slot(p.x, p.y);
+                for (std::uint32_t j = 0; j < p.count; ++j) counts[spans[k].query] += double(layers[k].t[p.first + j]) > double(env) + tolerance_;
+            }
+        return counts;
+    }
+
 private:
     struct Body {
         SceneHandle scene;
         std::vector<Vec3> normals;
         AlignedBox bounds;
     };
+
+    // Rows [y0, y1) of one query's footprint, columns [x0, x1): one task of a batch.
+    struct RowSpan {
+        std::size_t query;
+        int x0, x1, y0, y1;
+    };
+    // One pixel's back-face layers: t[first, first + count) of its span.
+    struct PixelLayers {
+        int x, y;
+        std::uint32_t first, count;
+    };
+    struct SpanLayers {
+        std::vector<PixelLayers> pixels;  // those the body covers
+        std::vector<float> t;
+    };
+
+    // A pose's rays in the body's frame: its BVH stays in its own frame and each ray goes
+    // there instead (t is unchanged).
+    struct BodyFrame {
+        Pose to_body;
+        Vec3 direction;
+        BodyFrame(const View& view, const Pose& pose)
+            : to_body(pose.inverse()), direction(pose.linear().transpose() * view.forward()) {}
+    };
+
+    // The back-face layers of the body along one pixel's ray, nearest first, into `hits`.
+    void body_layers(const Body& b, const BodyFrame& frame, const Vec3& origin, std::vector<Hit>& hits) const {
+        hits.clear();
+        BodyRay ray{{}, b.normals.data(), frame.direction, &hits};
+        rtcInitIntersectContext(&ray.embree);
+        RTCRayHit rh = make_ray(frame.to_body * origin, frame.direction, static_cast<float>(view_->depth_range()));
+        rtcIntersect1(b.scene.get(), &ray.embree, &rh);
+        to_layers(hits, layer_merge_);
+    }
+
+    std::uint32_t occluded_layers(const std::vector<Hit>& hits, float env) const {
+        std::uint32_t occluded = 0;
+        for (const Hit& h : hits)
+            if (double(h.t) > double(env) + tolerance_) ++occluded;
+        return occluded;
+    }
+
+    PixelRect checked_footprint(const Body& b, const Pose& pose) const {
+        const PixelRect footprint = view_->footprint(b.bounds, pose);
+        if (!view_->in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
+        return footprint;
+    }
 
     // The conservative environment: per pixel of the view's region, the least near bound of
     // the environment's triangles there (+inf where none touches).
@@ -636,17 +756,26 @@ private:
             }
     }
 
-    // The nearest environment hit inside the clip, cast once per pixel and prepare().
+    float& depth_slot(int x, int y) {
+        return tiles_[static_cast<std::size_t>(y / kTile) * tiles_x_ + x / kTile][(y % kTile) * kTile + x % kTile];
+    }
+
+    // The nearest environment hit inside the clip along one pixel's ray (+inf where none).
+    float cast_environment(const Vec3& origin) const {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
+        rtcIntersect1(env_->scene.get(), &context, &rh);
+        return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
+    }
+
+    // The environment depth, cast once per pixel and prepare().
     // Each pixel belongs to one row, each row to one worker: no two threads share a slot.
     float environment_depth(int x, int y, const Vec3& origin, std::uint64_t& rays) {
-        float& slot = tiles_[static_cast<std::size_t>(y / kTile) * tiles_x_ + x / kTile][(y % kTile) * kTile + x % kTile];
+        float& slot = depth_slot(x, y);
         if (std::isnan(slot)) {
-            RTCIntersectContext context;
-            rtcInitIntersectContext(&context);
-            RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
-            rtcIntersect1(env_->scene.get(), &context, &rh);
+            slot = cast_environment(origin);
             ++rays;
-            slot = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
         }
         return slot;
     }
