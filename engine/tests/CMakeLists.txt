@@ -39,3 +39,9 @@ cli_test(missing_gl_context_skips_the_oracle_cases RC 77
   COMMAND $<TARGET_FILE:test_oracles> gl_egl
   ENV "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   STDOUT "\\[skip\\] gl_egl_matches_hand_counts: no egl context: ")
+
+# Batches against the same queries one by one: the ray caster and OSMesa (skipped without it).
+add_executable(test_batch_queries test_batch_queries.cpp)
+target_link_libraries(test_batch_queries PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+add_test(NAME unit.test_batch_queries COMMAND test_batch_queries)
+set_tests_properties(unit.test_batch_queries PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
