@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <deque>
 #include <cfloat>
 #include <cmath>
@@ -52,9 +53,7 @@ constexpr double kLayerMergeUlps = 256.0;
 // Each task gets at least this many pixels: a small footprint is cast on the calling
 // thread alone in about the time it takes to hand work to another.
 constexpr long long kPixelsPerTask = 4096;
-// Environment rays per task of a batch.
-constexpr std::size_t kRaysPerTask = 1024;
-// A memoised depth being cast by the current batch (depths are never negative).
+// A memoised depth being cast by another task (depths are never negative).
 constexpr float kPending = -1.0f;
 
 // Environment BVHs kept (the earliest built goes first): an analysis uses one, a bench
@@ -400,10 +399,9 @@ public:
         return total;
     }
 
-    // The queries side by side, in three steps so that no two threads write one memoised
-    // depth: every body ray of every query (in parallel), then the environment rays of the
-    // pixels some body hit and no earlier query cast (each once, in parallel), then the
-    // counts. The rays cast are those of the queries one by one, and every count is an
+    // The queries side by side: every row span of every query is a task, and a pixel's
+    // environment depth is cast once by whichever task needs it first (the others wait
+    // for it). The rays cast are those of the queries one by one, and every count is an
     // integer sum of per-pixel results: the same whatever the thread count.
     std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override {
         require_prepared();
@@ -431,54 +429,25 @@ public:
             const int rows = static_cast<int>(std::max<long long>(1, kPixelsPerTask / rect.width()));
             for (int y = rect.y0; y < rect.y1; y += rows) spans.push_back({i, rect.x0, rect.x1, y, std::min(y + rows, rect.y1)});
         }
-
-        // 1. Body rays: each span's back-face layers per pixel the body covers.
-        std::vector<SpanLayers> layers(spans.size());
+        std::vector<std::uint64_t> span_counts(spans.size(), 0);
         arena_.execute([&] {
             tbb::parallel_for(std::size_t{0}, spans.size(), [&](std::size_t k) {
                 const RowSpan& r = spans[k];
                 const BodyFrame frame(view, queries[r.query].pose);
                 std::vector<Hit> hits;
-                SpanLayers& out = layers[k];
+                std::uint64_t occluded = 0, rays = static_cast<std::uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
                 for (int y = r.y0; y < r.y1; ++y)
                     for (int x = r.x0; x < r.x1; ++x) {
-                        body_layers(*bodies[r.query], frame, view.pixel_ray_origin(x, y), hits);
-                        if (hits.empty()) continue;
-                        out.pixels.push_back({x, y, static_cast<std::uint32_t>(out.t.size()), static_cast<std::uint32_t>(hits.size())});
-                        for (const Hit& h : hits) out.t.push_back(h.t);
+                        const Vec3 origin = view.pixel_ray_origin(x, y);
+                        body_layers(*bodies[r.query], frame, origin, hits);
+                        if (!hits.empty()) occluded += occluded_layers(hits, environment_depth(x, y, origin, rays));
                     }
-                rays_cast.add(static_cast<std::uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0));
+                span_counts[k] = occluded;
+                rays_cast.add(rays);
             });
         });
         errors_.check(device_.get(), "a query");
-
-        // 2. Environment rays where a body has layers and no depth is memoised yet, once each.
-        std::vector<std::pair<int, int>> uncast;
-        for (const SpanLayers& l : layers)
-            for (const PixelLayers& p : l.pixels) {
-                float& slot = depth_slot(p.x, p.y);
-                if (std::isnan(slot)) {
-                    slot = kPending;
-                    uncast.emplace_back(p.x, p.y);
-                }
-            }
-        arena_.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, uncast.size(), kRaysPerTask), [&](const auto& range) {
-                for (std::size_t k = range.begin(); k < range.end(); ++k) {
-                    const auto [x, y] = uncast[k];
-                    depth_slot(x, y) = cast_environment(view.pixel_ray_origin(x, y));
-                }
-            });
-        });
-        rays_cast.add(uncast.size());
-        errors_.check(device_.get(), "a query");
-
-        // 3. The counts: layers more than the tolerance behind the environment.
-        for (std::size_t k = 0; k < spans.size(); ++k)
-            for (const PixelLayers& p : layers[k].pixels) {
-                const float env = depth_slot(p.x, p.y);
-                for (std::uint32_t j = 0; j < p.count; ++j) counts[spans[k].query] += double(layers[k].t[p.first + j]) > double(env) + tolerance_;
-            }
+        for (std::size_t k = 0; k < spans.size(); ++k) counts[spans[k].query] += span_counts[k];
         return counts;
     }
 
@@ -494,16 +463,6 @@ private:
         std::size_t query;
         int x0, x1, y0, y1;
     };
-    // One pixel's back-face layers: t[first, first + count) of its span.
-    struct PixelLayers {
-        int x, y;
-        std::uint32_t first, count;
-    };
-    struct SpanLayers {
-        std::vector<PixelLayers> pixels;  // those the body covers
-        std::vector<float> t;
-    };
-
     // A pose's rays in the body's frame: its BVH stays in its own frame and each ray goes
     // there instead (t is unchanged).
     struct BodyFrame {
@@ -769,15 +728,21 @@ private:
         return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
     }
 
-    // The environment depth, cast once per pixel and prepare().
-    // Each pixel belongs to one row, each row to one worker: no two threads share a slot.
+    // The environment depth, cast once per pixel and prepare(). Tasks of a batch may share a
+    // pixel: the first to claim its slot casts, any other waits the one ray for it.
     float environment_depth(int x, int y, const Vec3& origin, std::uint64_t& rays) {
-        float& slot = depth_slot(x, y);
-        if (std::isnan(slot)) {
-            slot = cast_environment(origin);
+        std::atomic_ref<float> slot(depth_slot(x, y));
+        float depth = slot.load(std::memory_order_acquire);
+        if (depth != kPending && !std::isnan(depth)) return depth;
+        float expected = kNotCast;  // compared bit for bit, so the NaN matches
+        if (slot.compare_exchange_strong(expected, kPending, std::memory_order_acq_rel)) {
+            depth = cast_environment(origin);
+            slot.store(depth, std::memory_order_release);
             ++rays;
+            return depth;
         }
-        return slot;
+        while ((depth = slot.load(std::memory_order_acquire)) == kPending) std::this_thread::yield();
+        return depth;
     }
 
     // Runs row(y, scratch) for every row of rect as TBB tasks in this oracle's arena of
