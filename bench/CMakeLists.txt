@@ -75,3 +75,11 @@ target_compile_definitions(visaccess-bench-speed PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-bench-speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.speed_runs COMMAND visaccess-bench-speed --quick --repeat 1)
 set_tests_properties(bench.speed_runs PROPERTIES LABELS bench TIMEOUT 300)
+
+# The least program for the analysis' GL work (libOSMesa linked), against which a whole
+# visaccess process is timed (bench/speed_process); its counts are the analysis' own.
+if(VISACCESS_WITH_OSMESA)
+  add_executable(visaccess-bench-minimal-osmesa minimal_osmesa.cpp)
+  target_link_libraries(visaccess-bench-minimal-osmesa PRIVATE visaccess_engine visaccess_glad PkgConfig::OSMESA visaccess_warnings)
+  set_target_properties(visaccess-bench-minimal-osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()

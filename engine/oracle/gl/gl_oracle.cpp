@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -246,6 +247,39 @@ struct Program {
     }
 };
 
+// A program compiled the first time a pass needs it: an analysis in plain mode never
+// compiles the conservative mode's, nor a scene without octree cells the cells' (shader
+// compilation is most of a GL oracle's start-up).
+class LazyProgram {
+public:
+    LazyProgram(std::string vertex, std::string fragment, std::string geometry = "")
+        : vertex_(std::move(vertex)), fragment_(std::move(fragment)), geometry_(std::move(geometry)) {}
+    LazyProgram(const LazyProgram&) = delete;
+    LazyProgram& operator=(const LazyProgram&) = delete;
+    ~LazyProgram() {
+        if (built_) glDeleteProgram(built_->id);
+    }
+    const Program& get() {
+        if (!built_) {
+            Program p;
+            p.build(vertex_, fragment_, geometry_);
+            built_ = p;
+        }
+        return *built_;
+    }
+
+private:
+    std::string vertex_, fragment_, geometry_;
+    std::optional<Program> built_;
+};
+
+std::string conservative_fragment(const char* main) {
+    return std::string(conservative_fragment_header) + conservative::conservative_rule_glsl + main;
+}
+std::string conservative_geometry() {
+    return std::string(conservative_geometry_header) + conservative::conservative_rule_glsl + conservative_geometry_main;
+}
+
 struct GpuMesh {
     GLuint vao = 0, vbo = 0, ebo = 0;
     GLsizei index_count = 0;
@@ -266,17 +300,7 @@ class GlOracle final : public Oracle {
 public:
     explicit GlOracle(GlBackend backend) : context_(make_gl_context(backend)) {
         enable_debug_output();
-        env_.build(env_vertex_shader, env_fragment_shader);
-        env_unclipped_.build(env_vertex_shader, env_unclipped_fragment_shader);
-        cells_clipped_.build(cell_vertex_shader, env_fragment_shader);
-        cells_unclipped_.build(cell_vertex_shader, env_unclipped_fragment_shader);
-        body_.build(body_vertex_shader, body_fragment_shader);
-        const std::string rule = std::string(conservative_fragment_header) + conservative::conservative_rule_glsl;
-        const std::string geometry = std::string(conservative_geometry_header) + conservative::conservative_rule_glsl +
-                                     conservative_geometry_main;
-        conservative_env_.build(env_vertex_shader, rule + conservative_env_main, geometry);
-        conservative_body_.build(env_vertex_shader, rule + conservative_body_main, geometry);
-                glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+        glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
         GLint dims[2] = {0, 0};
         glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
         max_size_ = std::min({max_size_, dims[0], dims[1]});
@@ -289,17 +313,10 @@ public:
         glDeleteBuffers(1, &cells_.vbo);
         glDeleteBuffers(1, &cells_.ebo);
         glDeleteBuffers(1, &cells_.instances);
-        glDeleteProgram(cells_clipped_.id);
-        glDeleteProgram(cells_unclipped_.id);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
-        glDeleteProgram(env_.id);
-        glDeleteProgram(env_unclipped_.id);
-        glDeleteProgram(body_.id);
-        glDeleteProgram(conservative_env_.id);
-        glDeleteProgram(conservative_body_.id);
     }
 
     std::string name() const override { return "gl"; }
@@ -428,7 +445,7 @@ private:
     // program it drew with (pictures draw again with it).
     const Program& issue(const TriangleMesh& body, const Pose& pose, const PixelRect& rect, GLuint query) {
         const GpuMesh& gpu = upload(body);
-        const Program& program = conservative_ ? conservative_body_ : body_;
+        const Program& program = conservative_ ? conservative_body_.get() : body_.get();
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world() * pose.matrix());
         glUniform1i(program.write_depth, 0);
@@ -546,10 +563,10 @@ private:
     void draw_environment(const TriangleMesh& mesh) {
         const GpuMesh& gpu = upload(mesh);
         const bool clipped = !inside_clip(mesh);
-        const Program& program = clipped ? env_ : env_unclipped_;
+        const Program& program = clipped ? env_.get() : env_unclipped_.get();
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
-        if (clipped) set_clip_uniforms(env_);
+        if (clipped) set_clip_uniforms(program);
         draw_into_depth(gpu, "environment pass");
     }
 
@@ -579,9 +596,10 @@ private:
         draw_conservative_environment(upload(mesh));
     }
     void draw_conservative_environment(const GpuMesh& gpu) {
-        glUseProgram(conservative_env_.id);
-        set_matrix(conservative_env_.clip_from_model, view_->clip_from_world());
-        set_conservative_uniforms(conservative_env_, 0);
+        const Program& program = conservative_env_.get();
+        glUseProgram(program.id);
+        set_matrix(program.clip_from_model, view_->clip_from_world());
+        set_conservative_uniforms(program, 0);
         draw_into_depth(gpu, "conservative environment pass");
     }
 
@@ -643,7 +661,7 @@ private:
         for (const bool clipped : {false, true}) {
             const auto count = static_cast<GLsizei>(clipped ? selection.straddling.size() : selection.inside_clip.size());
             if (count > 0) {
-                const Program& program = clipped ? cells_clipped_ : cells_unclipped_;
+                const Program& program = clipped ? cells_clipped_.get() : cells_unclipped_.get();
                 glUseProgram(program.id);
                 set_matrix(program.clip_from_model, view_->clip_from_world());
                 if (clipped) set_clip_uniforms(program);
@@ -748,8 +766,14 @@ private:
     }
 
     std::unique_ptr<GlContext> context_;
-    Program env_, env_unclipped_, cells_clipped_, cells_unclipped_, body_;
-    Program conservative_env_, conservative_body_;
+    // After the context: deleted before it goes.
+    LazyProgram env_{env_vertex_shader, env_fragment_shader};
+    LazyProgram env_unclipped_{env_vertex_shader, env_unclipped_fragment_shader};
+    LazyProgram cells_clipped_{cell_vertex_shader, env_fragment_shader};
+    LazyProgram cells_unclipped_{cell_vertex_shader, env_unclipped_fragment_shader};
+    LazyProgram body_{body_vertex_shader, body_fragment_shader};
+    LazyProgram conservative_env_{env_vertex_shader, conservative_fragment(conservative_env_main), conservative_geometry()};
+    LazyProgram conservative_body_{env_vertex_shader, conservative_fragment(conservative_body_main), conservative_geometry()};
     bool conservative_next_ = false, conservative_ = false;  // set for the next prepare, and in force
     CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
     GpuCells cells_;
