@@ -114,11 +114,12 @@ void run_refusal(const Factory& make) {
     CHECK_THROWS(OracleFailure, oracle->batch_occluded_samples(batch));
 }
 
-void require_context(GlBackend b) {
+// The OSMesa oracle; on a machine without that context, a skip with the reason.
+std::unique_ptr<Oracle> osmesa_or_skip() {
     try {
-        make_gl_oracle(b);
+        return make_gl_oracle(GlBackend::osmesa);
     } catch (const ContextUnavailable& e) {
-        SKIP(std::string("no ") + to_string(b) + " context: " + e.what());
+        SKIP(std::string("no osmesa context: ") + e.what());
     }
 }
 
@@ -133,9 +134,8 @@ TEST_CASE(raycast_batches_match_queries_one_by_one_on_any_thread_count) {
 }
 
 TEST_CASE(gl_batches_match_queries_one_by_one) {
-    require_context(GlBackend::osmesa);
-    run("osmesa", [] { return make_gl_oracle(GlBackend::osmesa); });
-    run_refusal([] { return make_gl_oracle(GlBackend::osmesa); });
+    run("osmesa", osmesa_or_skip);
+    run_refusal(osmesa_or_skip);
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
