@@ -2,7 +2,7 @@
 // What a timing report must say about the machine it ran on.
 #include <string>
 
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 
 namespace visaccess::bench {
 

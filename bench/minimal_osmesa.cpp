@@ -18,8 +18,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 using namespace visaccess;
 

@@ -20,19 +20,19 @@
 #include <unistd.h>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/analysis/result_json.hpp"
 #include "bench_scenes.hpp"
-#include "core/error.hpp"
-#include "core/safe_write.hpp"
-#include "core/timers.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/safe_write.hpp"
+#include "visaccess/core/timers.hpp"
 #include "fcl_peer.hpp"
 #include "floor.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 #include "machine_info.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
-#include "report/query_picture.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/report/query_picture.hpp"
 #include "report_writers.hpp"
 #include "svg_plot.hpp"
 

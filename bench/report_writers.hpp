@@ -4,8 +4,8 @@
 // both are views of it.
 #include <string>
 
-#include "core/timers.hpp"
-#include "analysis/result_json.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/analysis/result_json.hpp"
 
 namespace visaccess::bench {
 

@@ -1,11 +1,11 @@
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 #include <algorithm>
 #include <span>
 
-#include "analysis/contact_order.hpp"
-#include "analysis/quality.hpp"
-#include "core/timers.hpp"
+#include "visaccess/analysis/contact_order.hpp"
+#include "visaccess/analysis/quality.hpp"
+#include "visaccess/core/timers.hpp"
 
 namespace visaccess {
 namespace {

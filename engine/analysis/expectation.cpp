@@ -1,8 +1,8 @@
-#include "analysis/expectation.hpp"
+#include "visaccess/analysis/expectation.hpp"
 
 #include <algorithm>
 
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 
 namespace visaccess {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "world/world.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 

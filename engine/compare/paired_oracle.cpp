@@ -1,6 +1,6 @@
-#include "compare/paired_oracle.hpp"
+#include "visaccess/compare/paired_oracle.hpp"
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 

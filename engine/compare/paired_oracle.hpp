@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "compare/tolerance.hpp"
-#include "oracle/oracle.hpp"
+#include "visaccess/compare/tolerance.hpp"
+#include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess {
 

@@ -1,8 +1,8 @@
-#include "compare/result_diff.hpp"
+#include "visaccess/compare/result_diff.hpp"
 
 #include <cmath>
 
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 
 namespace visaccess {
 namespace {

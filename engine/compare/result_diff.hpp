@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "compare/tolerance.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/compare/tolerance.hpp"
 
 namespace visaccess {
 

@@ -3,9 +3,9 @@
 // writer: a document the reader accepts is written, read and written again to the same text
 // (the first write may round a value to the nanometre; after it nothing may move), and it
 // differs from itself in nothing. Seeds: golden/ (every bundled scene's result).
-#include "analysis/result_json.hpp"
-#include "compare/tolerance.hpp"
-#include "compare/result_diff.hpp"
+#include "visaccess/analysis/result_json.hpp"
+#include "visaccess/compare/tolerance.hpp"
+#include "visaccess/compare/result_diff.hpp"
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "check.hpp"
-#include "core/timers.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 

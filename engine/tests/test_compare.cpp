@@ -1,8 +1,8 @@
 // Tolerances, result diffs (what a broken golden prints) and the lockstep oracle pair.
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 #include "check.hpp"
-#include "compare/paired_oracle.hpp"
-#include "compare/result_diff.hpp"
+#include "visaccess/compare/paired_oracle.hpp"
+#include "visaccess/compare/result_diff.hpp"
 
 using namespace visaccess;
 

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "check.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

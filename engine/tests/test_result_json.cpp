@@ -8,11 +8,11 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "analysis/result_json.hpp"
+#include "visaccess/analysis/result_json.hpp"
 #include "check.hpp"
-#include "core/error.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;
