@@ -39,6 +39,7 @@ target_compile_options(visaccess_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 
 enable_testing()
+include(cmake/CheckCases.cmake)  # one ctest entry per check.hpp case
 add_subdirectory(engine)
 add_subdirectory(bench)
 add_subdirectory(scenes)

@@ -41,8 +41,7 @@ set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(test_report test_report.cpp)
 target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
 target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
-add_test(NAME unit.test_report COMMAND test_report)
-set_tests_properties(unit.test_report PROPERTIES LABELS unit)
+visaccess_check_cases(test_report PREFIX unit.test_report LABELS unit)
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
   "-DCOMMAND=$<TARGET_FILE:visaccess-report>|--quick|--repeat|1|--out|${PROJECT_BINARY_DIR}/bench-report"
   -DRC=0 "-DSTDOUT=Accessibility test without quality measuring: GL/OSMesa [0-9]"

@@ -1,9 +1,9 @@
-# Unit tests: plain executables built on check.hpp, one ctest entry each (label `unit`).
+# Unit tests: plain executables built on check.hpp, one ctest entry per case
+# (unit.EXECUTABLE.CASE, label `unit`; cmake/CheckCases.cmake).
 function(visaccess_unit_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE visaccess_engine visaccess_warnings ${ARGN})
-  add_test(NAME unit.${name} COMMAND ${name})
-  set_tests_properties(unit.${name} PROPERTIES LABELS unit
+  visaccess_check_cases(${name} PREFIX unit.${name} LABELS unit
     ENVIRONMENT "VISACCESS_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 endfunction()
 
@@ -23,14 +23,13 @@ visaccess_unit_test(test_world_loading)
 visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
 
-# Every oracle on one table of hand-counted cases; each GL backend in its own process.
+# Every oracle on one table of hand-counted cases. Each case is its own process (GL entry
+# points are global: OSMesa and EGL never share one); a case runs the whole table on its
+# oracle, so that a GL context is made once per oracle, not once per row. A missing GL
+# context skips (check.hpp's SKIP), with its reason in the output.
 add_executable(test_oracles test_oracles.cpp)
 target_link_libraries(test_oracles PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-foreach(oracle gl_osmesa gl_egl raycast)
-  add_test(NAME unit.test_oracles.${oracle} COMMAND test_oracles ${oracle})
-  # A missing GL context skips (check.hpp's SKIP), with its reason in the output.
-  set_tests_properties(unit.test_oracles.${oracle} PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
-endforeach()
+visaccess_check_cases(test_oracles PREFIX unit.test_oracles LABELS unit SKIP_RETURN_CODE 77)
 add_subdirectory(cli)
 add_subdirectory(reliability)
 

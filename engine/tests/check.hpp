@@ -5,7 +5,10 @@
 //   TEST_CASE(box_has_twelve_triangles) { CHECK_EQ(make_box({1, 1, 1}).triangles.size(), 12u); }
 //   int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
 //
-// A case name given on the command line runs only the cases whose names contain it.
+// How ctest runs them (cmake/CheckCases.cmake): `--list` prints every case name, one a
+// line; `--case NAME` runs that case alone, so that each case is its own ctest entry.
+// By hand, a word given on the command line runs the cases whose names contain it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -17,7 +20,7 @@
 namespace visaccess::test {
 
 struct Case {
-    const char* name;
+    std::string name;
     std::function<void()> body;
 };
 
@@ -31,8 +34,13 @@ inline int& failures_in_case() {
     return n;
 }
 
+// TEST_CASE registers through this; a table of cases registers each row with add_case.
+inline void add_case(std::string name, std::function<void()> body) {
+    registry().push_back({std::move(name), std::move(body)});
+}
+
 struct Register {
-    Register(const char* name, std::function<void()> body) { registry().push_back({name, std::move(body)}); }
+    Register(const char* name, std::function<void()> body) { add_case(name, std::move(body)); }
 };
 
 inline void fail(const char* file, int line, const std::string& what) {
@@ -59,11 +67,41 @@ struct Skip {
 };
 inline constexpr int skip_exit_code = 77;
 
+// A case name becomes part of a ctest name and a command-line argument: letters, digits
+// and underscores only, and no two alike.
+inline std::string registry_defect() {
+    std::vector<std::string> names;
+    for (const Case& c : registry()) {
+        const bool plain = !c.name.empty() && std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+            return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_';
+        });
+        if (!plain) return "case name '" + c.name + "' must be letters, digits and underscores";
+        names.push_back(c.name);
+    }
+    std::sort(names.begin(), names.end());
+    const auto twice = std::adjacent_find(names.begin(), names.end());
+    return twice == names.end() ? "" : "two cases are named '" + *twice + "'";
+}
+
 inline int run_all(int argc, char** argv) {
-    const std::string filter = argc > 1 ? argv[1] : "";
+    if (const std::string defect = registry_defect(); !defect.empty()) {
+        std::cerr << defect << "\n";
+        return 1;
+    }
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (first == "--list") {
+        for (const Case& c : registry()) std::cout << c.name << "\n";
+        return 0;
+    }
+    const bool exact = first == "--case";
+    if (exact && argc != 3) {
+        std::cerr << "usage: " << argv[0] << " [--list | --case NAME | WORD]\n";
+        return 1;
+    }
+    const std::string filter = exact ? argv[2] : first;
     int passed = 0, failed = 0, skipped = 0;
     for (const Case& c : registry()) {
-        if (!filter.empty() && std::string(c.name).find(filter) == std::string::npos) continue;
+        if (exact ? c.name != filter : c.name.find(filter) == std::string::npos) continue;
         failures_in_case() = 0;
         try {
             c.body();
@@ -81,7 +119,7 @@ inline int run_all(int argc, char** argv) {
         (ok ? passed : failed)++;
     }
     if (passed + failed + skipped == 0) {
-        std::cout << "no case matches '" << filter << "'\n";
+        std::cout << (exact ? "no case named '" : "no case matches '") << filter << "'\n";
         return 1;
     }
     std::cout << passed << " passed, " << failed << " failed, " << skipped << " skipped\n";

@@ -109,8 +109,7 @@ reliability_test(mesh.sparse_stl_beyond_the_default_limit RC 2
 add_executable(test_safe_write test_safe_write.cpp)
 target_link_libraries(test_safe_write PRIVATE visaccess_engine visaccess_warnings Threads::Threads)
 target_include_directories(test_safe_write PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-add_test(NAME reliability.test_safe_write COMMAND test_safe_write)
-set_tests_properties(reliability.test_safe_write PROPERTIES LABELS reliability TIMEOUT 60)
+visaccess_check_cases(test_safe_write PREFIX reliability.test_safe_write LABELS reliability TIMEOUT 60)
 
 # --- Huge numbers (defect 5): refused on load, the limit in the message ----------------------
 reliability_test(huge_contact_point RC 2
