@@ -5,9 +5,11 @@
 // at x = (i + 0.5) mm, y = (j + 0.5) mm. The body is a 20 x 30 x 10 mm box at
 // x 40-60, y 35-65, z 20-30 mm: its footprint holds 600 pixel centres, its one back face
 // (the bottom, z = 20 mm) one layer per pixel.
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,42 +25,59 @@ constexpr double mm = 0.001;
 
 TriangleMesh box_mm(Vec3 lo, Vec3 hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
 
+// The body every case queries unless it says otherwise.
+const TriangleMesh the_body = box_mm({40, 35, 20}, {60, 65, 30});
+// Samples: pixels of the body's footprint (x 40-60 mm, y 35-65 mm), one back-face layer each.
+constexpr std::uint64_t footprint = 20 * 30;
+
 struct Case {
     const char* name;
-    std::vector<TriangleMesh> environment;  // prepared
-    std::vector<TriangleMesh> added;        // add_to_environment after prepare
-    TriangleMesh body;
+    std::vector<TriangleMesh> environment = {};  // prepared
+    std::vector<TriangleMesh> added = {};        // add_to_environment after prepare
+    TriangleMesh body = the_body;
     double tolerance = 0.5 * mm;
-    std::optional<double> sphere_radius;  // around the body's centre
+    std::optional<double> sphere_radius = {};  // around the body's centre
     double workspace_top = 100 * mm;
     std::uint64_t expected;
 };
 
 std::vector<Case> cases() {
-    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
-    TriangleMesh two_layers = body;
+    TriangleMesh two_layers = the_body;
     two_layers.append(box_mm({40, 35, 40}, {60, 65, 50}));
     const TriangleMesh plate_above = box_mm({10, 10, 80}, {90, 90, 82});
+    const TriangleMesh surface_inside = box_mm({10, 10, 19}, {90, 90, 20.2});  // 0.2 mm into the body's bottom
     return {
-        {"plate above: whole footprint occluded", {plate_above}, {}, body, 0.5 * mm, {}, 100 * mm, 600},
-        {"plate below: nothing in front", {box_mm({10, 10, 5}, {90, 90, 7})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"plate over half the body (x < 50 mm)", {box_mm({10, 10, 80}, {50, 90, 82})}, {}, body, 0.5 * mm, {}, 100 * mm, 300},
-        {"surface 0.2 mm inside, tolerance 0.5 mm: contact", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"surface 0.2 mm inside, tolerance 0.1 mm: occluded", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.1 * mm, {}, 100 * mm, 600},
-        {"plate outside the workspace (top at 70 mm): clipped", {plate_above}, {}, body, 0.5 * mm, {}, 70 * mm, 0},
-        {"plate outside the locality sphere (r = 40 mm): clipped", {plate_above}, {}, body, 0.5 * mm, 40 * mm, 100 * mm, 0},
-        {"plate inside the locality sphere (r = 60 mm): kept", {plate_above}, {}, body, 0.5 * mm, 60 * mm, 100 * mm, 600},
-        {"non-convex body, plate above: two back-face layers", {plate_above}, {}, two_layers, 0.5 * mm, {}, 100 * mm, 1200},
-        {"plate between the layers: only the lower one", {box_mm({10, 10, 34}, {90, 90, 36})}, {}, two_layers, 0.5 * mm, {}, 100 * mm, 600},
-        {"rod 1.5 pixels wide over x 49.3-50.8 mm: two columns", {box_mm({49.3, 0, 80}, {50.8, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 60},
-        {"rod 0.6 pixel wide between centres: missed (no conservative raster)", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"added to the environment after prepare", {}, {plate_above}, body, 0.5 * mm, {}, 100 * mm, 600},
-        {"open environment mesh seen from behind (a single triangle)", {[] {
+        {.name = "plate above: whole footprint occluded", .environment = {plate_above}, .expected = footprint},
+        {.name = "plate below: nothing in front", .environment = {box_mm({10, 10, 5}, {90, 90, 7})}, .expected = 0},
+        {.name = "plate over half the body (x < 50 mm)", .environment = {box_mm({10, 10, 80}, {50, 90, 82})},
+         .expected = 10 * 30},
+        {.name = "surface 0.2 mm inside, tolerance 0.5 mm: contact", .environment = {surface_inside}, .expected = 0},
+        {.name = "surface 0.2 mm inside, tolerance 0.1 mm: occluded", .environment = {surface_inside},
+         .tolerance = 0.1 * mm, .expected = footprint},
+        {.name = "plate outside the workspace (top at 70 mm): clipped", .environment = {plate_above},
+         .workspace_top = 70 * mm, .expected = 0},
+        {.name = "plate outside the locality sphere (r = 40 mm): clipped", .environment = {plate_above},
+         .sphere_radius = 40 * mm, .expected = 0},
+        {.name = "plate inside the locality sphere (r = 60 mm): kept", .environment = {plate_above},
+         .sphere_radius = 60 * mm, .expected = footprint},
+        {.name = "non-convex body, plate above: two back-face layers", .environment = {plate_above}, .body = two_layers,
+         .expected = 2 * footprint},
+        {.name = "plate between the layers: only the lower one", .environment = {box_mm({10, 10, 34}, {90, 90, 36})},
+         .body = two_layers, .expected = footprint},
+        // Pixel centres at x = 49.5 and 50.5 mm lie under the rod: two columns of 30 rows.
+        {.name = "rod 1.5 pixels wide over x 49.3-50.8 mm: two columns", .environment = {box_mm({49.3, 0, 80}, {50.8, 100, 81})},
+         .expected = 2 * 30},
+        {.name = "rod 0.6 pixel wide between centres: missed (no conservative raster)",
+         .environment = {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, .expected = 0},
+        {.name = "added to the environment after prepare", .added = {plate_above}, .expected = footprint},
+        {.name = "open environment mesh seen from behind (a single triangle)",
+         .environment = {[] {
              TriangleMesh t;
              t.vertices = {{0, 0, 0.09}, {0, 0.2, 0.09}, {0.2, 0, 0.09}};  // facing down: seen from its back
              t.triangles = {{0, 1, 2}};
              return t;
-         }()}, {}, body, 0.5 * mm, {}, 100 * mm, 600},
+         }()},
+         .expected = footprint},
     };
 }
 
@@ -71,20 +90,30 @@ std::vector<Case> cases() {
 // (x in [60, 61], the body's edge x = 60 on its left side) T2 touches rows 34-65 (32), T1
 // only its corner's rows 64-65 (2): 34.
 std::vector<Case> conservative_cases() {
-    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
+    constexpr std::uint64_t columns_49_and_50 = (18 + 17) + (17 + 18);
+    constexpr std::uint64_t column_60 = 32 + 2;
+    const TriangleMesh thin_rod = box_mm({49.6, 0, 80}, {50.2, 100, 81});  // 0.6 pixel, between centres
     return {
-        {"conservative: rod 0.6 pixel wide between centres: both columns", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 70},
-        {"conservative: rod 1.5 pixels wide over x 49.3-50.8 mm: the same columns", {box_mm({49.3, 0, 80}, {50.8, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 70},
-        {"conservative: rod 0.4 mm beside the body (x 60.4-61): blocked within a pixel", {box_mm({60.4, 0, 80}, {61, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 34},
-        {"conservative: rod 1.4 mm beside the body (x 61.4-62): free", {box_mm({61.4, 0, 80}, {62, 100, 81})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"conservative: surface 0.2 mm inside, tolerance 0.5 mm: flat contact", {box_mm({10, 10, 19}, {90, 90, 20.2})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"conservative: plate below: nothing in front", {box_mm({10, 10, 5}, {90, 90, 7})}, {}, body, 0.5 * mm, {}, 100 * mm, 0},
-        {"conservative: rod outside the workspace (top at 70 mm): clipped", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, {}, 70 * mm, 0},
+        {.name = "conservative: rod 0.6 pixel wide between centres: both columns", .environment = {thin_rod},
+         .expected = columns_49_and_50},
+        {.name = "conservative: rod 1.5 pixels wide over x 49.3-50.8 mm: the same columns",
+         .environment = {box_mm({49.3, 0, 80}, {50.8, 100, 81})}, .expected = columns_49_and_50},
+        {.name = "conservative: rod 0.4 mm beside the body (x 60.4-61): blocked within a pixel",
+         .environment = {box_mm({60.4, 0, 80}, {61, 100, 81})}, .expected = column_60},
+        {.name = "conservative: rod 1.4 mm beside the body (x 61.4-62): free", .environment = {box_mm({61.4, 0, 80}, {62, 100, 81})},
+         .expected = 0},
+        {.name = "conservative: surface 0.2 mm inside, tolerance 0.5 mm: flat contact",
+         .environment = {box_mm({10, 10, 19}, {90, 90, 20.2})}, .expected = 0},
+        {.name = "conservative: plate below: nothing in front", .environment = {box_mm({10, 10, 5}, {90, 90, 7})}, .expected = 0},
+        {.name = "conservative: rod outside the workspace (top at 70 mm): clipped", .environment = {thin_rod},
+         .workspace_top = 70 * mm, .expected = 0},
         // The rod lies 55 mm and more from the body's centre (50, 50, 25): within 60 mm for
         // |y - 50| <= 24 mm, over every row of the body.
-        {"conservative: rod outside the locality sphere (r = 40 mm): cut", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, 40 * mm, 100 * mm, 0},
-        {"conservative: rod crossing the locality sphere (r = 60 mm): kept", {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, {}, body, 0.5 * mm, 60 * mm, 100 * mm, 70},
-        {"conservative: rod added after prepare", {}, {box_mm({49.6, 0, 80}, {50.2, 100, 81})}, body, 0.5 * mm, {}, 100 * mm, 70},
+        {.name = "conservative: rod outside the locality sphere (r = 40 mm): cut", .environment = {thin_rod},
+         .sphere_radius = 40 * mm, .expected = 0},
+        {.name = "conservative: rod crossing the locality sphere (r = 60 mm): kept", .environment = {thin_rod},
+         .sphere_radius = 60 * mm, .expected = columns_49_and_50},
+        {.name = "conservative: rod added after prepare", .added = {thin_rod}, .expected = columns_49_and_50},
     };
 }
 
@@ -139,14 +168,15 @@ void run_reuse(const char* oracle_name, const Factory& make) {
         return oracle->occluded_samples(*body, Pose::Identity());
     };
     plate.emplace(box_mm({10, 10, 80}, {90, 90, 82}));
-    body.emplace(box_mm({40, 35, 20}, {60, 65, 30}));
-    CHECK_EQ(count(), 600u);
-    plate.emplace(box_mm({10, 10, 80}, {50, 90, 82}));  // covers half the body now
-    body.emplace(box_mm({40, 35, 20}, {60, 45, 30}));   // and the body is a third as deep
+    body.emplace(the_body);
+    CHECK_EQ(count(), footprint);
+    plate.emplace(box_mm({10, 10, 80}, {50, 90, 82}));  // covers half the body now (x < 50 mm)
+    body.emplace(box_mm({40, 35, 20}, {60, 45, 30}));   // and the body is a third as deep (y 35-45 mm)
     const std::uint64_t n = count();
-    std::printf("  %-8s reused oracle, meshes rebuilt in place: samples = %llu, expected = 100\n", oracle_name,
-                static_cast<unsigned long long>(n));
-    CHECK_EQ(n, 100u);
+    constexpr std::uint64_t expected = 10 * 10;
+    std::printf("  %-8s reused oracle, meshes rebuilt in place: samples = %llu, expected = %llu\n", oracle_name,
+                static_cast<unsigned long long>(n), static_cast<unsigned long long>(expected));
+    CHECK_EQ(n, expected);
 }
 
 // A machine without this GL context skips its cases (with the reason), it does not fail them.
@@ -170,7 +200,7 @@ TEST_CASE(gl_osmesa_matches_hand_counts) {
 TEST_CASE(gl_osmesa_failures_throw) {
     require_context(GlBackend::osmesa);
     auto oracle = make_gl_oracle(GlBackend::osmesa);
-    const TriangleMesh body = box_mm({40, 35, 20}, {60, 65, 30});
+    const TriangleMesh& body = the_body;
     AlignedBox huge;  // 20 m at 1 mm: 20000 pixels per edge, beyond any GL renderbuffer here
     huge.min = Vec3::Zero();
     huge.max = Vec3(20, 20, 0.1);
