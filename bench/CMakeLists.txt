@@ -74,3 +74,9 @@ target_compile_definitions(visaccess-bench-speed PRIVATE VISACCESS_SOURCE_DIR="$
 set_target_properties(visaccess-bench-speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_test(NAME bench.speed_runs COMMAND visaccess-bench-speed --quick --repeat 1)
 set_tests_properties(bench.speed_runs PROPERTIES LABELS bench TIMEOUT 300)
+
+# Every bench reads its options through CLI11 (bench/bench_options.hpp), as visaccess does.
+foreach(bench visaccess-bench visaccess-bench-world visaccess-bench-modes visaccess-report visaccess-stress-thin
+        visaccess-bench-conservative visaccess-bench-speed)
+  target_link_libraries(${bench} PRIVATE CLI11::CLI11)
+endforeach()

@@ -24,9 +24,7 @@ using namespace visaccess;
 
 namespace {
 
-const char* help = R"(usage: visaccess-bench [--repeat N] [--backend osmesa|egl] [--json FILE] SCENE...
-
-Analyses each scene N times (default 15) on the GL oracle and on the Embree ray caster,
+const char* description = R"(Analyses each scene N times (default 15) on the GL oracle and on the Embree ray caster,
 alternating, after one warm-up run each (shader compilation, BVH caches). Prints the
 median of each timer per oracle and the ray-cast / GL ratio. The two oracles' answers
 are compared on every run (oracle-agreement tolerance); any difference exits 1.
@@ -69,19 +67,12 @@ int main(int argc, char** argv) try {
     GlBackend backend = default_gl_backend();
     std::string json_out;
     std::vector<std::string> scenes;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        else if (a == "--repeat") repeat = bench::parse_repeat(value());
-        else if (a == "--backend") backend = bench::parse_backend(value());
-        else if (a == "--json") json_out = value();
-        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-        else scenes.push_back(a);
-    }
+    CLI::App app(description, bench::program_name(argc, argv));
+    bench::add_repeat(app, repeat, 100000);
+    bench::add_backend(app, backend);
+    app.add_option("--json", json_out, "write the medians as visaccess/bench-1 JSON")->type_name("FILE");
+    app.add_option("SCENE", scenes, "scene files");
+    if (!bench::parse_command_line(app, argc, argv)) return 0;
     if (scenes.empty()) throw UsageError("no SCENE given (try --help)");
     {
         auto gl = make_gl_oracle(backend);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "bench_options.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "io/scene_loader.hpp"
@@ -18,9 +19,7 @@ using namespace visaccess;
 
 namespace {
 
-const char* help = R"(usage: visaccess-bench-conservative [--repeat N] SCENE...
-
-For each scene: the analysis (environment passes and queries, not loading) in plain and in
+const char* description = R"(For each scene: the analysis (environment passes and queries, not loading) in plain and in
 conservative mode, by the GL oracle and by the ray caster; medians of N runs (default 7)
 after one warm-up, the four interleaved; and the conservative/plain ratio per oracle.
 )";
@@ -33,17 +32,10 @@ double median(std::vector<double> v) {
 int run(int argc, char** argv) {
     int repeat = 7;
     std::vector<std::string> scenes;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            std::printf("%s", help);
-            return 0;
-        } else if (a == "--repeat" && i + 1 < argc) {
-            repeat = std::atoi(argv[++i]);
-            if (repeat < 1 || repeat > 1000) throw UsageError("--repeat must be a whole number from 1 to 1000");
-        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "' (try --help)");
-        else scenes.push_back(a);
-    }
+    CLI::App app(description, bench::program_name(argc, argv));
+    bench::add_repeat(app, repeat, 1000);
+    app.add_option("SCENE", scenes, "scene files");
+    if (!bench::parse_command_line(app, argc, argv)) return 0;
     if (scenes.empty()) throw UsageError("name at least one SCENE (try --help)");
     auto gl = make_gl_oracle(default_gl_backend());
     auto raycast = make_raycast_oracle(0);

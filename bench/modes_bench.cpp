@@ -28,9 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-bench-modes [--repeat N] [--backend osmesa|egl] [--quality SCENE] [SCENE...]
-
-Times the analysis of each scene (default: every bundled fixture) in four variants, on the
+const char* description = R"(Times the analysis of each scene (default: every bundled fixture) in four variants, on the
 GL oracle and on the Embree ray caster: near and far mode (the scene's contact order), and
 in far mode the centre and top-first contact orders. Then, with quality off and on (paper
 Table I), the paper fixture, quality_fig9 and quality_collar (or the one --quality SCENE).
@@ -115,19 +113,15 @@ int main(int argc, char** argv) try {
     std::vector<std::string> quality_scenes = {bundled + "paper_cereal_box.yaml", bundled + "quality_fig9.yaml",
                                                bundled + "quality_collar.yaml"};
     std::vector<std::string> scenes;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") { std::cout << help; return 0; }
-        else if (a == "--repeat") repeat = bench::parse_repeat(value());
-        else if (a == "--backend") backend = bench::parse_backend(value());
-        else if (a == "--quality") quality_scenes = {value()};
-        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option " + a);
-        else scenes.push_back(a);
-    }
+    CLI::App app(description, bench::program_name(argc, argv));
+    bench::add_repeat(app, repeat, 100000);
+    bench::add_backend(app, backend);
+    app.add_option_function<std::string>("--quality", [&](const std::string& s) { quality_scenes = {s}; },
+                                         "time quality off and on on this scene alone (default: the paper fixture, "
+                                         "quality_fig9 and quality_collar)")
+        ->type_name("SCENE");
+    app.add_option("SCENE", scenes, "scene files (default: every bundled fixture)");
+    if (!bench::parse_command_line(app, argc, argv)) return 0;
     if (scenes.empty()) {
         for (const auto& e : fs::directory_iterator(bundled))
             if (e.path().extension() == ".yaml") scenes.push_back(e.path().string());

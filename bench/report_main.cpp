@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "bench_options.hpp"
 #include "bench_scenes.hpp"
 #include "compare/result_diff.hpp"
 #include "core/error.hpp"
@@ -42,9 +43,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-report [--quick] [--repeat N] [--out DIR] [--scenes DIR] [--fixtures DIR]
-
-Measures the paper's Table I on this machine and writes, into DIR (default out/report):
+const char* description = R"(Measures the paper's Table I on this machine and writes, into DIR (default out/report):
   table1.md, table1.csv, table1.json   the table: rows as the paper's, columns GL on OSMesa and
                                        on EGL, the ray caster, the FCL peer (continuous, discrete)
   plots/*.svg                          time against resolution, scene size, octree cells, LP_NUM_THREADS
@@ -562,37 +561,21 @@ int run_report(const Args& a) {
     return 0;
 }
 
-Args parse(int argc, char** argv) {
+// The options, or nothing when --help printed the generated help.
+std::optional<Args> parse(int argc, char** argv) {
     Args a;
-    bool repeat_given = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string s = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(s + " needs a value");
-            return argv[++i];
-        };
-        const auto whole = [&](long lo, long hi) {
-            const std::string v = value();
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (v.empty() || *end || n < lo || n > hi)
-                throw UsageError(s + " must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
-            return n;
-        };
-        if (s == "--help" || s == "-h") {
-            std::cout << help;
-            std::exit(0);
-        } else if (s == "--quick") a.quick = true;
-        else if (s == "--repeat") a.repeat = static_cast<int>(whole(1, 1000)), repeat_given = true;
-        else if (s == "--out") a.out = value();
-        else if (s == "--scenes") a.scenes = value();
-        else if (s == "--fixtures") a.fixtures = value();
-        else if (s == "--part") a.part = value();
-        else if (s == "--part-json") a.part_json = value();
-        else if (s == "--threads") a.threads = static_cast<unsigned>(whole(1, 256));
-        else throw UsageError("unknown option '" + s + "' (try --help)");
-    }
-    if (a.quick && !repeat_given) a.repeat = 5;
+    CLI::App app(description, program_name(argc, argv));
+    app.add_flag("--quick", a.quick, "fewer sweep points, and 5 runs unless --repeat");
+    const CLI::Option* repeat = add_repeat(app, a.repeat, 1000);
+    app.add_option("--out", a.out, "where the report goes (default out/report)")->type_name("DIR");
+    app.add_option("--scenes", a.scenes, "the bundled scenes (default: the source tree's scenes/)")->type_name("DIR");
+    app.add_option("--fixtures", a.fixtures, "add a table of the result JSONs there")->type_name("DIR");
+    // The report runs itself again as a child for these (run_part); not for users.
+    app.add_option("--part", a.part, "egl|threads: measure one part into --part-json")->group("");
+    app.add_option("--part-json", a.part_json, "")->group("");
+    add_whole_number(app, "--threads", a.threads, 1, 256, "the child's thread count")->group("");
+    if (!parse_command_line(app, argc, argv)) return std::nullopt;
+    if (a.quick && repeat->count() == 0) a.repeat = 5;
     if (!a.part.empty() && (a.part != "egl" && a.part != "threads")) throw UsageError("--part must be egl or threads");
     if (!a.part.empty() && a.part_json.empty()) throw UsageError("--part needs --part-json");
     return a;
@@ -601,7 +584,9 @@ Args parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-    const Args a = parse(argc, argv);
+    const std::optional<Args> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const Args& a = *parsed;
     if (a.part == "egl") return run_egl_part(a);
     if (a.part == "threads") return run_threads_part(a);
     return run_report(a);

@@ -27,9 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-bench-speed [--repeat N] [--quick] [--scene PAPER_SCENE]
-
-The paper fixture with N triangles of meshes inside its neighbours, against the same with
+const char* description = R"(The paper fixture with N triangles of meshes inside its neighbours, against the same with
 3N more triangles where no sweep passes, at N = 100k and 1M (--quick: 100k only), on the
 GL oracle and the ray caster (one thread and the default). Medians of interleaved runs
 after a warm-up (default 5); the ratio's goal is at most 1.3.
@@ -96,7 +94,7 @@ std::vector<std::uint64_t> counts(const AnalysisResult& r) {
 
 int main(int argc, char** argv) try {
     const auto options = bench::parse_paper_bench_options(
-        argc, argv, help, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
+        argc, argv, description, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
     if (!options) return 0;
     int repeat = options->repeat;
     const bool quick = options->quick;

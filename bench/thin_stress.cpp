@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
+#include "bench_options.hpp"
 #include "core/error.hpp"
 #include "core/pose.hpp"
 #include "exact/query_judge.hpp"
@@ -32,9 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-stress-thin [--quick] [--per-kind N] [--seed S] [--out DIR]
-
-Generates thin obstacles around a 6 x 6 x 8 cm block lifted off a table (access -z), from 0.05
+const char* description = R"(Generates thin obstacles around a 6 x 6 x 8 cm block lifted off a table (access -z), from 0.05
 to 2 pixels thick at random sub-pixel offsets and angles, at resolutions 0.5, 1 and 2 mm:
   rod      a long rod above the block, across its way out
   (rods, plates and needles: half along a grid axis, half turned by a random angle)
@@ -184,23 +183,12 @@ int run(int argc, char** argv) {
     int per_kind = 24;
     std::uint64_t seed = 10;
     fs::path out = fs::path(VISACCESS_BINARY_DIR) / "stress-thin";
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            std::printf("%s", help);
-            return 0;
-        } else if (a == "--quick") quick = true;
-        else if (a == "--per-kind") {
-            per_kind = std::atoi(value().c_str());
-            if (per_kind < 1 || per_kind > 10000) throw UsageError("--per-kind must be from 1 to 10000");
-        } else if (a == "--seed") seed = std::strtoull(value().c_str(), nullptr, 10);
-        else if (a == "--out") out = value();
-        else throw UsageError("unknown option '" + a + "' (try --help)");
-    }
+    CLI::App app(description, bench::program_name(argc, argv));
+    app.add_flag("--quick", quick, "1 mm only, at most 4 scenes a kind");
+    bench::add_whole_number(app, "--per-kind", per_kind, 1, 10000, "scenes per kind and resolution");
+    app.add_option("--seed", seed, "the generator's seed (default 10)")->type_name("S");
+    app.add_option("--out", out, "where thin_stress.txt and .svg go (default build/stress-thin)")->type_name("DIR");
+    if (!bench::parse_command_line(app, argc, argv)) return 0;
     if (quick) per_kind = std::min(per_kind, 4);
     const std::vector<double> resolutions = quick ? std::vector<double>{0.001} : std::vector<double>{0.0005, 0.001, 0.002};
 

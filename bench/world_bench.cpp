@@ -31,9 +31,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* help = R"(usage: visaccess-bench-world [--repeat N] [--quick] [--scene PAPER_SCENE]
-
-Measures the world model from range data with generated clouds (fixed seeds):
+const char* description = R"(Measures the world model from range data with generated clouds (fixed seeds):
   load      a 3M-point binary PLY read
   octree    300k points into the multi-resolution octree, at 4 mm and at 1 mm (paper: 60 ms)
   planes    RANSAC plane extraction on 300k points, 2 planes (paper: 19 ms)
@@ -66,7 +64,7 @@ double share_outside(const World& w) {
 
 int main(int argc, char** argv) try {
     const auto options = parse_paper_bench_options(
-        argc, argv, help, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
+        argc, argv, description, (fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "paper_cereal_box.yaml").string());
     if (!options) return 0;
     int repeat = options->repeat;
     const bool quick = options->quick;
