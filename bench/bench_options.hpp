@@ -13,8 +13,8 @@
 #include <string>
 #include <utility>
 
-#include "core/error.hpp"
-#include "oracle/gl/gl_oracle.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
 
 namespace visaccess::bench {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess::bench {
 

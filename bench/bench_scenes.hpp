@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/splitmix64.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/splitmix64.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess::bench {
 

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 #include "bench_options.hpp"
-#include "core/error.hpp"
-#include "core/stopwatch.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/stopwatch.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "exact/exact_sweep.hpp"
-#include "oracle/oracle.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/exact/exact_sweep.hpp"
+#include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess::bench {
 

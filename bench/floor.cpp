@@ -1,6 +1,6 @@
 #include "floor.hpp"
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess::bench {
 

@@ -3,8 +3,8 @@
 // direction, one environment pass and one query of the target, on the same grid and the
 // same region as the analysis; no gripper, no bookkeeping. analysis / floor says what the
 // rest of the analysis costs.
-#include "oracle/oracle.hpp"
-#include "world/world.hpp"
+#include "visaccess/oracle/oracle.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess::bench {
 

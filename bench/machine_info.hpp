@@ -2,7 +2,7 @@
 // What a timing report must say about the machine it ran on.
 #include <string>
 
-#include "report/result_json.hpp"
+#include "visaccess/report/result_json.hpp"
 
 namespace visaccess::bench {
 

@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "compare/result_diff.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/compare/result_diff.hpp"
 #include "bench_options.hpp"
-#include "core/error.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
-#include "report/result_json.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/report/result_json.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

@@ -4,8 +4,8 @@
 // both are views of it.
 #include <string>
 
-#include "core/timers.hpp"
-#include "report/result_json.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/report/result_json.hpp"
 
 namespace visaccess::bench {
 

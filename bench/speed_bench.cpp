@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
-#include "core/error.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/core/error.hpp"
 #include "bench_options.hpp"
-#include "core/timers.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

@@ -19,14 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 #include "bench_options.hpp"
-#include "core/error.hpp"
-#include "core/pose.hpp"
-#include "exact/query_judge.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/pose.hpp"
+#include "visaccess/exact/query_judge.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

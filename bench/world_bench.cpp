@@ -12,18 +12,18 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 #include "bench_scenes.hpp"
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 #include "bench_options.hpp"
-#include "core/timers.hpp"
-#include "io/point_cloud.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/cell_selection.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
-#include "world/capture.hpp"
-#include "world/octree.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/io/point_cloud.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/world/capture.hpp"
+#include "visaccess/world/octree.hpp"
 
 using namespace visaccess;
 using namespace visaccess::bench;

@@ -1,10 +1,10 @@
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 #include <algorithm>
 
-#include "analysis/contact_order.hpp"
-#include "analysis/quality.hpp"
-#include "core/timers.hpp"
+#include "visaccess/analysis/contact_order.hpp"
+#include "visaccess/analysis/quality.hpp"
+#include "visaccess/core/timers.hpp"
 
 namespace visaccess {
 namespace {

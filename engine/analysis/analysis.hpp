@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "oracle/oracle.hpp"
-#include "world/world.hpp"
+#include "visaccess/oracle/oracle.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

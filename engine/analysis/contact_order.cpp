@@ -1,4 +1,4 @@
-#include "analysis/contact_order.hpp"
+#include "visaccess/analysis/contact_order.hpp"
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-#include "world/world.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

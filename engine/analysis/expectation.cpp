@@ -1,4 +1,4 @@
-#include "analysis/expectation.hpp"
+#include "visaccess/analysis/expectation.hpp"
 
 namespace visaccess {
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/world.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

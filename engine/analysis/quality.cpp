@@ -1,4 +1,4 @@
-#include "analysis/quality.hpp"
+#include "visaccess/analysis/quality.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // bisection both use. CPU geometry only: neither oracle is asked.
 #include <functional>
 
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

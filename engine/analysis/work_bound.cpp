@@ -1,10 +1,10 @@
-#include "analysis/work_bound.hpp"
+#include "visaccess/analysis/work_bound.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess {
 namespace {

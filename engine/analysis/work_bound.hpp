@@ -4,7 +4,7 @@
 // each), and a harness run unattended must refuse that up front instead of running it.
 #include <cstdint>
 
-#include "world/world.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

@@ -17,22 +17,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "analysis/analysis.hpp"
-#include "analysis/expectation.hpp"
-#include "analysis/work_bound.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/analysis/expectation.hpp"
+#include "visaccess/analysis/work_bound.hpp"
 #include "cli/world_commands.hpp"
-#include "compare/paired_oracle.hpp"
-#include "compare/result_diff.hpp"
-#include "core/error.hpp"
-#include "core/safe_write.hpp"
-#include "core/stopwatch.hpp"
-#include "exact/query_judge.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
-#include "report/query_picture.hpp"
-#include "report/result_json.hpp"
-#include "report/summary.hpp"
+#include "visaccess/compare/paired_oracle.hpp"
+#include "visaccess/compare/result_diff.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/safe_write.hpp"
+#include "visaccess/core/stopwatch.hpp"
+#include "visaccess/exact/query_judge.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/report/query_picture.hpp"
+#include "visaccess/report/result_json.hpp"
+#include "visaccess/report/summary.hpp"
 
 namespace fs = std::filesystem;
 using namespace visaccess;

@@ -9,11 +9,11 @@
 #include <map>
 #include <optional>
 
-#include "core/error.hpp"
-#include "core/stopwatch.hpp"
-#include "io/point_cloud.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/raycast/range_sensor.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/stopwatch.hpp"
+#include "visaccess/io/point_cloud.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/raycast/range_sensor.hpp"
 
 namespace visaccess {
 

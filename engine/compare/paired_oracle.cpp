@@ -1,4 +1,4 @@
-#include "compare/paired_oracle.hpp"
+#include "visaccess/compare/paired_oracle.hpp"
 
 namespace visaccess {
 

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "compare/tolerance.hpp"
-#include "oracle/oracle.hpp"
+#include "visaccess/compare/tolerance.hpp"
+#include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess {
 

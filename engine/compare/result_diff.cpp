@@ -1,11 +1,11 @@
-#include "compare/result_diff.hpp"
+#include "visaccess/compare/result_diff.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compare/tolerance.hpp"
+#include "visaccess/compare/tolerance.hpp"
 
 namespace visaccess {
 

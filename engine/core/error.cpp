@@ -1,4 +1,4 @@
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 #include <exception>
 #include <iostream>

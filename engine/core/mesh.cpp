@@ -1,4 +1,4 @@
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/pose.hpp"
+#include "visaccess/core/pose.hpp"
 
 namespace visaccess {
 

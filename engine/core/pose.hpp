@@ -3,7 +3,7 @@
 // roll-pitch-yaw as URDF, R = Rz(yaw) * Ry(pitch) * Rx(roll).
 #include <Eigen/Geometry>
 
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

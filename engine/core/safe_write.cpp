@@ -1,4 +1,4 @@
-#include "core/safe_write.hpp"
+#include "visaccess/core/safe_write.hpp"
 
 #include <fcntl.h>
 #include <pthread.h>
@@ -11,7 +11,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 namespace fs = std::filesystem;

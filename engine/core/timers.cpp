@@ -1,4 +1,4 @@
-#include "core/timers.hpp"
+#include "visaccess/core/timers.hpp"
 
 #include <algorithm>
 #include <cmath>

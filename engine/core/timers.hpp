@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/stopwatch.hpp"
+#include "visaccess/core/stopwatch.hpp"
 
 namespace visaccess {
 

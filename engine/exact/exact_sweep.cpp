@@ -1,4 +1,4 @@
-#include "exact/exact_sweep.hpp"
+#include "visaccess/exact/exact_sweep.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/convex.h>
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "world/clip_geometry.hpp"
+#include "visaccess/world/clip_geometry.hpp"
 
 namespace visaccess {
 namespace {

@@ -24,8 +24,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/mesh.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

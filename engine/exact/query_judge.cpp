@@ -1,4 +1,4 @@
-#include "exact/query_judge.hpp"
+#include "visaccess/exact/query_judge.hpp"
 
 #include <stdexcept>
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <tuple>
 
-#include "analysis/analysis.hpp"
-#include "exact/exact_sweep.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/exact/exact_sweep.hpp"
 
 namespace visaccess {
 

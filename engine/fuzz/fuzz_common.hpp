@@ -23,7 +23,7 @@
 
 #include <unistd.h>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess::fuzz {
 

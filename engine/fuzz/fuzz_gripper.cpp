@@ -2,7 +2,7 @@
 // whose gripper is the fuzzed file (grippers/fuzz_gripper.yaml, beside the bundled grippers).
 // Seeds: scenes/grippers, engine/tests/data/grippers.
 #include "fuzz_common.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace visaccess;

@@ -5,7 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fuzz_common.hpp"
-#include "io/mesh_file.hpp"
+#include "visaccess/io/mesh_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace visaccess;

@@ -2,7 +2,7 @@
 // object file (objects/fuzz_object.yaml, beside the bundled objects and their meshes).
 // Seeds: scenes/objects, engine/tests/data/objects.
 #include "fuzz_common.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace visaccess;

@@ -2,7 +2,7 @@
 // the content: "ply" first -> .ply, a PCD header keyword or comment first -> .pcd, else .xyz.
 // Seeds: scenes/clouds (PLY, PCD, XYZ).
 #include "fuzz_common.hpp"
-#include "io/point_cloud.hpp"
+#include "visaccess/io/point_cloud.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace visaccess;

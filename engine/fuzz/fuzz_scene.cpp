@@ -1,7 +1,7 @@
 // libFuzzer target: the scene loader (load_scene) on a scene file, with every file it names
 // resolved in the fuzz workspace (fuzz_common.hpp). Seeds: scenes/*.yaml, engine/tests/data/scenes.
 #include "fuzz_common.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace visaccess;

@@ -1,4 +1,4 @@
-#include "io/mesh_file.hpp"
+#include "visaccess/io/mesh_file.hpp"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>

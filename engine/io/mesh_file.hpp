@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "core/mesh.hpp"
-#include "io/yaml_doc.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/io/yaml_doc.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "io/point_cloud.hpp"
+#include "visaccess/io/point_cloud.hpp"
 
 // Every byte of a cloud file is treated as hostile: the whole file is read into memory once,
 // every count is checked against the bytes that are actually there before anything is

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/mesh.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

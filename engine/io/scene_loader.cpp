@@ -1,14 +1,14 @@
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 #include <cmath>
 #include <set>
 
-#include "core/stopwatch.hpp"
-#include "io/mesh_file.hpp"
-#include "io/point_cloud.hpp"
-#include "io/yaml_doc.hpp"
-#include "world/contact_curve.hpp"
-#include "world/polygon.hpp"
+#include "visaccess/core/stopwatch.hpp"
+#include "visaccess/io/mesh_file.hpp"
+#include "visaccess/io/point_cloud.hpp"
+#include "visaccess/io/yaml_doc.hpp"
+#include "visaccess/world/contact_curve.hpp"
+#include "visaccess/world/polygon.hpp"
 
 namespace visaccess {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/yaml_doc.hpp"
+#include "visaccess/io/yaml_doc.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -10,7 +10,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include "core/pose.hpp"
+#include "visaccess/core/pose.hpp"
 
 namespace visaccess {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/mesh.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

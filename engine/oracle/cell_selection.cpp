@@ -1,4 +1,4 @@
-#include "oracle/cell_selection.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
 
 #include <algorithm>
 #include <cmath>

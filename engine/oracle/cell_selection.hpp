@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "oracle/view.hpp"
-#include "world/world.hpp"
+#include "visaccess/oracle/view.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

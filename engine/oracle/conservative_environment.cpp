@@ -1,6 +1,6 @@
-#include "oracle/conservative_environment.hpp"
+#include "visaccess/oracle/conservative_environment.hpp"
 
-#include "world/clip_geometry.hpp"
+#include "visaccess/world/clip_geometry.hpp"
 
 namespace visaccess {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "oracle/cell_selection.hpp"
-#include "world/world.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

@@ -22,8 +22,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/mesh.hpp"
-#include "oracle/view.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/oracle/view.hpp"
 
 namespace visaccess::conservative {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "oracle/view.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/oracle/view.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

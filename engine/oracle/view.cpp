@@ -1,4 +1,4 @@
-#include "oracle/view.hpp"
+#include "visaccess/oracle/view.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 // j = 0 at the bottom. Depth is the distance along f from the near plane, in metres.
 #include <Eigen/Core>
 
-#include "core/mesh.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "report/bitmap_font.hpp"
+#include "visaccess/report/bitmap_font.hpp"
 
 namespace visaccess {
 namespace {

@@ -1,8 +1,8 @@
-#include "report/drawing.hpp"
+#include "visaccess/report/drawing.hpp"
 
 #include <algorithm>
 
-#include "report/bitmap_font.hpp"
+#include "visaccess/report/bitmap_font.hpp"
 
 namespace visaccess {
 

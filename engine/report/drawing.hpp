@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "report/png.hpp"
+#include "visaccess/report/png.hpp"
 
 namespace visaccess {
 

@@ -1,11 +1,11 @@
-#include "report/query_picture.hpp"
+#include "visaccess/report/query_picture.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "report/drawing.hpp"
+#include "visaccess/report/drawing.hpp"
 
 namespace visaccess {
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "oracle/oracle.hpp"
-#include "report/png.hpp"
+#include "visaccess/oracle/oracle.hpp"
+#include "visaccess/report/png.hpp"
 
 namespace visaccess {
 

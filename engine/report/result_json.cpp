@@ -1,4 +1,4 @@
-#include "report/result_json.hpp"
+#include "visaccess/report/result_json.hpp"
 
 #include <cmath>
 

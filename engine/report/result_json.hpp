@@ -2,7 +2,7 @@
 // The visaccess/result-1 JSON of formats.md.
 #include <nlohmann/json.hpp>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "report/summary.hpp"
+#include "visaccess/report/summary.hpp"
 
 #include <cstdio>
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
 #include <ostream>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess {
 

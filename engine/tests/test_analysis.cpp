@@ -2,9 +2,9 @@
 // built from looser or tighter boxes than the oracles' footprints made valid scenes fail).
 #include <random>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 #include "check.hpp"
-#include "core/pose.hpp"
+#include "visaccess/core/pose.hpp"
 
 using namespace visaccess;
 

@@ -1,6 +1,6 @@
 // The captured-scene pipeline of paper III (world/capture.hpp): planes by RANSAC on a
 // synthetic table and wall with clutter, and the removal of recognised objects' points.
-#include "world/capture.hpp"
+#include "visaccess/world/capture.hpp"
 
 
 #include <Eigen/Geometry>
@@ -9,7 +9,7 @@
 
 #include "check.hpp"
 #include "timing.hpp"
-#include "world/polygon.hpp"
+#include "visaccess/world/polygon.hpp"
 
 using namespace visaccess;
 using visaccess::test::best_of;

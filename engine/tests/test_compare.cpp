@@ -1,7 +1,7 @@
 // Tolerances, result diffs (what a broken golden prints) and the lockstep oracle pair.
 #include "check.hpp"
-#include "compare/paired_oracle.hpp"
-#include "compare/result_diff.hpp"
+#include "visaccess/compare/paired_oracle.hpp"
+#include "visaccess/compare/result_diff.hpp"
 
 using namespace visaccess;
 using Json = nlohmann::ordered_json;

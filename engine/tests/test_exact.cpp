@@ -1,8 +1,8 @@
 // The exact-geometry sweep on hand-made worlds, both methods: a 10 cm cube at the origin
 // retreating along -x (access direction +x), contact tolerance 0.5 mm.
 #include "check.hpp"
-#include "world/clip_geometry.hpp"
-#include "exact/exact_sweep.hpp"
+#include "visaccess/world/clip_geometry.hpp"
+#include "visaccess/exact/exact_sweep.hpp"
 
 using namespace visaccess;
 

@@ -1,13 +1,13 @@
 // Poses, meshes, polygons, the pixel grid, the gripper frame and contact sampling/ordering.
 #include <cmath>
 
-#include "analysis/contact_order.hpp"
+#include "visaccess/analysis/contact_order.hpp"
 #include "check.hpp"
-#include "core/pose.hpp"
-#include "oracle/view.hpp"
-#include "world/contact_curve.hpp"
-#include "world/polygon.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/pose.hpp"
+#include "visaccess/oracle/view.hpp"
+#include "visaccess/world/contact_curve.hpp"
+#include "visaccess/world/polygon.hpp"
+#include "visaccess/world/world.hpp"
 
 using namespace visaccess;
 

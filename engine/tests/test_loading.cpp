@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "io/scene_loader.hpp"
+#include "visaccess/io/scene_loader.hpp"
 
 using namespace visaccess;
 using namespace std::string_literals;

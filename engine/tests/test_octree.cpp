@@ -1,5 +1,5 @@
 // The multi-resolution octree of paper III (world/octree.hpp): hand-counted cells.
-#include "world/octree.hpp"
+#include "visaccess/world/octree.hpp"
 
 #include <algorithm>
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "check.hpp"
-#include "oracle/gl/gl_oracle.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 

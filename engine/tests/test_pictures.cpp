@@ -4,9 +4,9 @@
 #include <limits>
 
 #include "check.hpp"
-#include "report/bitmap_font.hpp"
-#include "report/drawing.hpp"
-#include "report/query_picture.hpp"
+#include "visaccess/report/bitmap_font.hpp"
+#include "visaccess/report/drawing.hpp"
+#include "visaccess/report/query_picture.hpp"
 
 using namespace visaccess;
 

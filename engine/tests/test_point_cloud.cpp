@@ -17,7 +17,7 @@
 #include <string>
 
 #include "check.hpp"
-#include "io/point_cloud.hpp"
+#include "visaccess/io/point_cloud.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

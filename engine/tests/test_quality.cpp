@@ -2,8 +2,8 @@
 // bisection, and the analysis driven by a scripted oracle whose answers are known exactly.
 #include <set>
 
-#include "analysis/analysis.hpp"
-#include "analysis/quality.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/analysis/quality.hpp"
 #include "check.hpp"
 
 using namespace visaccess;

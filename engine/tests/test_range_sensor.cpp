@@ -1,5 +1,5 @@
 // The simulated range sensor: pinhole geometry, occlusion, REP-103 frames, noise, limits.
-#include "oracle/raycast/range_sensor.hpp"
+#include "visaccess/oracle/raycast/range_sensor.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "check.hpp"
-#include "core/stopwatch.hpp"
+#include "visaccess/core/stopwatch.hpp"
 
 using namespace visaccess;
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "check.hpp"
-#include "core/error.hpp"
-#include "oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
 using namespace visaccess;
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "check.hpp"
-#include "core/timers.hpp"
+#include "visaccess/core/timers.hpp"
 
 using namespace visaccess;
 

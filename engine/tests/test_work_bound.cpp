@@ -1,6 +1,6 @@
 // The work an analysis may cost, counted before any rendering (analysis/work_bound.hpp), on
 // a world whose views and footprints can be counted by hand.
-#include "analysis/work_bound.hpp"
+#include "visaccess/analysis/work_bound.hpp"
 #include "check.hpp"
 
 using namespace visaccess;

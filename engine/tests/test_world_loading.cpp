@@ -8,11 +8,11 @@
 #include <fstream>
 #include <string>
 
-#include "analysis/analysis.hpp"
+#include "visaccess/analysis/analysis.hpp"
 #include "check.hpp"
-#include "io/point_cloud.hpp"
-#include "io/scene_loader.hpp"
-#include "oracle/cell_selection.hpp"
+#include "visaccess/io/point_cloud.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "world/capture.hpp"
+#include "visaccess/world/capture.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <iterator>
 #include <utility>
 
-#include "core/splitmix64.hpp"
-#include "core/timers.hpp"
+#include "visaccess/core/splitmix64.hpp"
+#include "visaccess/core/timers.hpp"
 
 namespace visaccess {
 

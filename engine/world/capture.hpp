@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "world/clip_geometry.hpp"
+#include "visaccess/world/clip_geometry.hpp"
 
 #include <algorithm>
 #include <array>

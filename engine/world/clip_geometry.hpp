@@ -8,8 +8,8 @@
 // width outside the sphere is kept.
 #include <vector>
 
-#include "core/mesh.hpp"
-#include "world/world.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

@@ -1,4 +1,4 @@
-#include "world/contact_curve.hpp"
+#include "visaccess/world/contact_curve.hpp"
 
 #include <algorithm>
 

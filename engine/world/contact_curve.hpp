@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "world/world.hpp"
+#include "visaccess/world/world.hpp"
 
 namespace visaccess {
 

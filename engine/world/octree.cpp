@@ -1,4 +1,4 @@
-#include "world/octree.hpp"
+#include "visaccess/world/octree.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "core/timers.hpp"
+#include "visaccess/core/timers.hpp"
 
 namespace visaccess {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

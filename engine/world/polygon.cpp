@@ -1,4 +1,4 @@
-#include "world/polygon.hpp"
+#include "visaccess/world/polygon.hpp"
 
 #include <cmath>
 

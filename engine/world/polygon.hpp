@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.hpp"
+#include "visaccess/core/mesh.hpp"
 
 namespace visaccess {
 

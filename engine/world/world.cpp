@@ -1,4 +1,4 @@
-#include "world/world.hpp"
+#include "visaccess/world/world.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -6,10 +6,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/mesh.hpp"
-#include "world/capture.hpp"
-#include "world/octree.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/mesh.hpp"
+#include "visaccess/world/capture.hpp"
+#include "visaccess/world/octree.hpp"
 
 namespace visaccess {
 

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <string>
 
-#include "core/error.hpp"
-#include "oracle/gl/gl_context.hpp"
-#include "oracle/gl/gl_library.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/oracle/gl/gl_context.hpp"
+#include "visaccess/oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {

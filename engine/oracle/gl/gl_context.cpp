@@ -1,8 +1,8 @@
-#include "oracle/gl/gl_context.hpp"
+#include "visaccess/oracle/gl/gl_context.hpp"
 
 #include <glad/gl.h>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 

@@ -1,10 +1,10 @@
-#include "oracle/gl/gl_library.hpp"
+#include "visaccess/oracle/gl/gl_library.hpp"
 
 #include <dlfcn.h>
 
 #include <cstdlib>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 

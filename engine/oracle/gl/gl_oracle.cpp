@@ -1,4 +1,4 @@
-#include "oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
 
 #include <glad/gl.h>
 
@@ -11,11 +11,11 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/timers.hpp"
-#include "oracle/cell_selection.hpp"
-#include "oracle/conservative_environment.hpp"
-#include "oracle/conservative_rule.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
+#include "visaccess/oracle/conservative_environment.hpp"
+#include "visaccess/oracle/conservative_rule.hpp"
 
 namespace visaccess {
 namespace {

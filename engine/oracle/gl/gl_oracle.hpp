@@ -1,8 +1,8 @@
 #pragma once
 #include <memory>
 
-#include "oracle/gl/gl_context.hpp"
-#include "oracle/oracle.hpp"
+#include "visaccess/oracle/gl/gl_context.hpp"
+#include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess {
 

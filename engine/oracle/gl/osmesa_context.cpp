@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "oracle/gl/gl_context.hpp"
-#include "oracle/gl/gl_library.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/oracle/gl/gl_context.hpp"
+#include "visaccess/oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {

@@ -1,4 +1,4 @@
-#include "oracle/raycast/range_sensor.hpp"
+#include "visaccess/oracle/raycast/range_sensor.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "core/error.hpp"
+#include "visaccess/core/error.hpp"
 
 namespace visaccess {
 namespace {

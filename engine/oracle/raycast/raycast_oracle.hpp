@@ -3,7 +3,7 @@
 // with Embree, on the same grid as the GL oracle.
 #include <memory>
 
-#include "oracle/oracle.hpp"
+#include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess {
 

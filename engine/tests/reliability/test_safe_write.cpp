@@ -17,8 +17,8 @@
 #include <thread>
 
 #include "check.hpp"
-#include "core/error.hpp"
-#include "core/safe_write.hpp"
+#include "visaccess/core/error.hpp"
+#include "visaccess/core/safe_write.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;
