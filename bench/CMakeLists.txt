@@ -41,8 +41,7 @@ set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 add_executable(test_report test_report.cpp)
 target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
 target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
-add_test(NAME unit.test_report COMMAND test_report)
-set_tests_properties(unit.test_report PROPERTIES LABELS unit)
+visaccess_check_cases(test_report PREFIX unit.test_report LABELS unit)
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
   "-DCOMMAND=$<TARGET_FILE:visaccess-report>|--quick|--repeat|1|--out|${PROJECT_BINARY_DIR}/bench-report"
   -DRC=0 "-DSTDOUT=Accessibility test without quality measuring: GL/OSMesa [0-9]"
@@ -83,3 +82,8 @@ if(VISACCESS_WITH_OSMESA)
   target_link_libraries(visaccess-bench-minimal-osmesa PRIVATE visaccess_engine visaccess_glad PkgConfig::OSMESA visaccess_warnings)
   set_target_properties(visaccess-bench-minimal-osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+# Every bench reads its options through CLI11 (bench/bench_options.hpp), as visaccess does.
+foreach(bench visaccess-bench visaccess-bench-world visaccess-bench-modes visaccess-report visaccess-stress-thin
+        visaccess-bench-conservative visaccess-bench-speed)
+  target_link_libraries(${bench} PRIVATE CLI11::CLI11)
+endforeach()
