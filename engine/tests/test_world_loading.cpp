@@ -4,6 +4,7 @@
 // share, which may drop only cells that cannot touch the view.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,11 +30,14 @@ fs::path scratch() {
     return dir;
 }
 
-// The repository's scenes folder: objects and grippers are taken from there. Absolute: a
-// ccache build (CCACHE_BASEDIR) makes __FILE__ relative to the build folder, where ctest
-// runs this test, and the scenes written to the temporary folder would resolve it there.
+// The repository's scenes folder, absolute: objects and grippers are taken from there by
+// scenes written to a temporary folder. ctest sets VISACCESS_TEST_DATA (engine/tests/data);
+// __FILE__ is relative to the build folder under Ninja or a ccache build (CCACHE_BASEDIR),
+// which is not where ctest runs this test, so it serves only a run by hand from there.
 std::string scenes_dir() {
-    return (fs::absolute(__FILE__).parent_path().parent_path().parent_path() / "scenes").string();
+    const char* data = std::getenv("VISACCESS_TEST_DATA");
+    const fs::path tests = data ? fs::path(data).parent_path() : fs::absolute(__FILE__).parent_path();
+    return fs::absolute(tests.parent_path().parent_path() / "scenes").lexically_normal().string();
 }
 
 // A scene around the small block (|x|, |y| <= 0.03, z in [0, 0.08], accessible from the
