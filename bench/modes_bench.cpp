@@ -62,6 +62,7 @@ std::optional<Timings> time_variants(const World& loaded, const std::vector<Vari
     std::vector<World> worlds;
     for (const Variant& v : variants) {
         World w = loaded;
+        seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
         w.settings.mode = v.mode;
         if (v.order) w.settings.contact_order = *v.order;
         if (v.quality) w.settings.quality = *v.quality;

@@ -209,6 +209,7 @@ int run(int argc, char** argv) {
                 World world = base;
                 world.settings.resolution = res;
                 world.obstacles.push_back(c.obstacle);
+                seal_meshes(world);  // a copied world's meshes start unsealed (world.hpp)
                 QueryJudge judge(world, SweepMethod::continuous);
                 for (const Run& r : runs) {
                     world.settings.conservative = r.conservative;

@@ -466,6 +466,7 @@ int cmd_compare_exact(const Options& o) {
             run.oracle = oracle;
             const std::unique_ptr<Oracle> oracle_of_run = make_oracle(run);
             World w = world;
+            seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
             w.settings.conservative = conservative;
             std::size_t queries = 0, accepts = 0, rejects = 0;
             const std::string mode = conservative ? "conservative" : "plain";
