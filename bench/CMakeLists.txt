@@ -1,7 +1,21 @@
+# visaccess_bench(NAME SOURCE... [LINK target...]): a bench program in bin/, on the engine,
+# both oracles and CLI11 (every bench reads its options through bench/bench_options.hpp),
+# knowing the source folder (VISACCESS_SOURCE_DIR) for the bundled scenes.
+function(visaccess_bench name)
+  cmake_parse_arguments(B "" "" "LINK" ${ARGN})
+  add_executable(${name} ${B_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE visaccess_engine visaccess_gl visaccess_raycast CLI11::CLI11
+                        visaccess_warnings ${B_LINK})
+  target_compile_definitions(${name} PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endfunction()
+
+# What the benches share: generated scenes (world, report), the floor, plots, writers.
+add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
+target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
+
 # The timing report (paper Table I): GL and ray-cast oracles side by side, in one run.
-add_executable(visaccess-bench bench_main.cpp)
-target_link_libraries(visaccess-bench PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-set_target_properties(visaccess-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-bench bench_main.cpp)
 
 # The bench runs and its two oracles agree on every bundled scene (no timing is asserted).
 file(GLOB bench_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
@@ -9,18 +23,12 @@ add_test(NAME bench.runs_and_oracles_agree COMMAND visaccess-bench --repeat 1 ${
 set_tests_properties(bench.runs_and_oracles_agree PROPERTIES LABELS bench)
 
 # The world model from range data (clouds, octree, planes, cells in and out of the sweeps).
-add_executable(visaccess-bench-world world_bench.cpp)
-target_link_libraries(visaccess-bench-world PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-target_compile_definitions(visaccess-bench-world PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(visaccess-bench-world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-bench-world world_bench.cpp LINK visaccess_bench_common)
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
 
 # Paper VII-C (far vs near, top-first vs centre) and Table I's quality row, on both oracles.
-add_executable(visaccess-bench-modes modes_bench.cpp)
-target_link_libraries(visaccess-bench-modes PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-target_compile_definitions(visaccess-bench-modes PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(visaccess-bench-modes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-bench-modes modes_bench.cpp)
 # A quick run on a few fixtures: it runs, and its oracles agree on every variant.
 add_test(NAME bench.modes_runs COMMAND visaccess-bench-modes --repeat 1
          ${PROJECT_SOURCE_DIR}/scenes/far_mode.yaml ${PROJECT_SOURCE_DIR}/scenes/contact_order_top.yaml
@@ -28,14 +36,7 @@ add_test(NAME bench.modes_runs COMMAND visaccess-bench-modes --repeat 1
 set_tests_properties(bench.modes_runs PROPERTIES LABELS bench TIMEOUT 300)
 
 # visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
-# world_bench shares the generated scenes.
-add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
-target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
-target_link_libraries(visaccess-bench-world PRIVATE visaccess_bench_common)
-add_executable(visaccess-report report_main.cpp fcl_peer.cpp)
-target_link_libraries(visaccess-report PRIVATE visaccess_bench_common visaccess_exact visaccess_gl visaccess_raycast visaccess_warnings)
-target_compile_definitions(visaccess-report PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(visaccess-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp LINK visaccess_bench_common visaccess_exact)
 
 # The report's plots and writers (label unit), and the whole report once, quickly (label bench).
 add_executable(test_report test_report.cpp)
@@ -52,26 +53,18 @@ set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)
 # The thin-obstacle stress set (issue 10): generated scenes, both oracles and modes against
 # the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
 # the exact geometry blocks, and keep its resting contacts free.
-add_executable(visaccess-stress-thin thin_stress.cpp)
-target_link_libraries(visaccess-stress-thin PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_exact visaccess_warnings)
-target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-set_target_properties(visaccess-stress-thin PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-stress-thin thin_stress.cpp LINK visaccess_exact)
+target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME bench.thin_stress_quick COMMAND visaccess-stress-thin --quick --out ${PROJECT_BINARY_DIR}/stress-thin-quick)
 set_tests_properties(bench.thin_stress_quick PROPERTIES LABELS "bench;exact")
 
 # What the conservative mode costs against the plain one, both oracles (reported, not asserted).
-add_executable(visaccess-bench-conservative conservative_cost.cpp)
-target_link_libraries(visaccess-bench-conservative PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-set_target_properties(visaccess-bench-conservative PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-bench-conservative conservative_cost.cpp)
 add_test(NAME bench.conservative_runs COMMAND visaccess-bench-conservative --repeat 1 ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel.yaml)
 set_tests_properties(bench.conservative_runs PROPERTIES LABELS bench)
 
 # What geometry outside every sweep costs, both oracles, meshes of 100k and 1M triangles (issue 7).
-add_executable(visaccess-bench-speed speed_bench.cpp)
-target_link_libraries(visaccess-bench-speed PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-target_compile_definitions(visaccess-bench-speed PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(visaccess-bench-speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+visaccess_bench(visaccess-bench-speed speed_bench.cpp)
 add_test(NAME bench.speed_runs COMMAND visaccess-bench-speed --quick --repeat 1)
 set_tests_properties(bench.speed_runs PROPERTIES LABELS bench TIMEOUT 300)
 
@@ -82,8 +75,3 @@ if(VISACCESS_WITH_OSMESA)
   target_link_libraries(visaccess-bench-minimal-osmesa PRIVATE visaccess_engine visaccess_glad PkgConfig::OSMESA visaccess_warnings)
   set_target_properties(visaccess-bench-minimal-osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
-# Every bench reads its options through CLI11 (bench/bench_options.hpp), as visaccess does.
-foreach(bench visaccess-bench visaccess-bench-world visaccess-bench-modes visaccess-report visaccess-stress-thin
-        visaccess-bench-conservative visaccess-bench-speed)
-  target_link_libraries(${bench} PRIVATE CLI11::CLI11)
-endforeach()
