@@ -261,19 +261,19 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             // sample is tested); in far mode in windows doubling from one, since the first
             // accessible sample ends the direction (asked ahead: at most twice the work of
             // the samples reached, in a logarithmic number of waits).
-            std::vector<std::uint64_t> contact;
-            std::size_t asked = 0, window = s.mode == Mode::far ? 1 : order.size();
+            std::vector<std::uint64_t> contact;  // the counts of order[first], order[first + 1], ...
+            std::size_t first = 0, window = s.mode == Mode::far ? 1 : order.size();
             for (std::size_t i = 0; i < order.size(); ++i) {
-                if (timed.batches() && i == asked) {
+                if (timed.batches() && i == first + contact.size()) {
                     std::vector<BodyQuery> batch;
                     for (std::size_t j = i; j < std::min(order.size(), i + window); ++j)
                         batch.push_back(tester.contact_query(access->samples[order[j]]));
                     contact = timed.ask(batch);
-                    asked += batch.size();
+                    first = i;
                     window *= 2;
                 }
                 const std::size_t k = order[i];
-                const std::uint64_t* ahead = timed.batches() ? &contact[i - (asked - contact.size())] : nullptr;
+                const std::uint64_t* ahead = timed.batches() ? &contact[i - first] : nullptr;
                 d.gripper.push_back(tester.test(k, access->samples[k], ahead));
                 if (d.gripper.back().accessible) {
                     d.accessible = found = true;
