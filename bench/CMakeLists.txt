@@ -35,6 +35,14 @@ add_test(NAME bench.modes_runs COMMAND visaccess-bench-modes --repeat 1
          ${PROJECT_SOURCE_DIR}/scenes/quality_fig9.yaml --quality ${PROJECT_SOURCE_DIR}/scenes/quality_collar.yaml)
 set_tests_properties(bench.modes_runs PROPERTIES LABELS bench TIMEOUT 300)
 
+# Fast counts against full counts (analysis.counts), both oracles; a quick run checks that
+# their verdicts agree on a few fixtures (every fixture: the fast.* tests in scenes/).
+visaccess_bench(visaccess-bench-counts counts_bench.cpp)
+add_test(NAME bench.counts_runs COMMAND visaccess-bench-counts --repeat 1
+         ${PROJECT_SOURCE_DIR}/scenes/paper_cereal_box.yaml ${PROJECT_SOURCE_DIR}/scenes/quality_fig9.yaml
+         ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel_conservative.yaml)
+set_tests_properties(bench.counts_runs PROPERTIES LABELS bench TIMEOUT 300)
+
 # visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
 visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp LINK visaccess_bench_common visaccess_exact)
 

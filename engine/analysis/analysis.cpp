@@ -1,6 +1,7 @@
 #include "visaccess/analysis/analysis.hpp"
 
 #include <algorithm>
+#include <map>
 #include <span>
 
 #include "visaccess/analysis/contact_order.hpp"
@@ -14,35 +15,39 @@ namespace {
 Stage analysis_stage("analysis"), environment_stage("analysis.environment"), query_stage("analysis.queries");
 Counter passes_counter("analysis.environment_passes"), queries_counter("analysis.queries");
 
-// Runs oracle calls and keeps the split between environment passes and queries.
+// Runs oracle calls, keeps the split between environment passes and queries, and knows
+// which environment the oracle holds, so that a pass runs only when the next query needs
+// another one (fast counts move between a direction's coarse and fine grids).
 class TimedOracle {
 public:
-    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options)
-        : oracle_(oracle), timing_(timing), options_(options) {}
+    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance)
+        : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance) {}
 
-    void prepare(const View& view, const Environment& env, double tolerance) {
-        Stage::Scope t(environment_stage);
-        oracle_.prepare(view, env, tolerance);
-        timing_.environment_ms += t.stop();
-        ++timing_.environment_passes;
-        passes_counter.add();
+    // The next queries run on `view` over `env`, with `joined` drawn in when given (the
+    // target, for the gripper tests). Views are told apart by address: forget() before a
+    // view the oracle may hold goes out of scope.
+    void use(const View& view, const Environment& env, const TriangleMesh* joined = nullptr) {
+        if (view_ == &view && env_ == &env && joined_ == joined) return;
+        const bool extend = view_ == &view && env_ == &env && joined_ == nullptr;
+        forget();  // until both steps succeed: no query may run on a half-made environment
+        if (!extend) prepare(view, env);
+        if (joined) add(*joined);
+        view_ = &view, env_ = &env, joined_ = joined;
     }
-    void add(const TriangleMesh& mesh) {
-        Stage::Scope t(environment_stage);
-        oracle_.add_to_environment(mesh);
-        timing_.environment_ms += t.stop();
-    }
-    // One query asked and used at once (with pictures, every query goes this way).
-    std::uint64_t query(const View& view, const TriangleMesh& body, const Pose& pose, QueryId id) {
+    void forget() { view_ = nullptr, env_ = nullptr, joined_ = nullptr; }
+
+    // One query on the environment in use, used at once (with pictures, every query goes this way).
+    std::uint64_t query(const TriangleMesh& body, const Pose& pose, QueryId id) {
         QueryPicture picture;
         Stage::Scope t(query_stage);
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
         timing_.query_ms += t.stop();
         id.query = {&body, pose};
-        report(view, id, n, options_.pictures ? &picture : nullptr);
+        report(*view_, id, n, options_.pictures ? &picture : nullptr);
         return n;
     }
-    // Queries asked together, ahead of their use: each is reported when the analysis uses it.
+    // Queries asked together on the environment in use, ahead of their use: each is
+    // reported (with the view it was asked on) when the analysis uses it.
     std::vector<std::uint64_t> ask(std::span<const BodyQuery> queries) {
         Stage::Scope t(query_stage);
         std::vector<std::uint64_t> counts = oracle_.batch_occluded_samples(queries);
@@ -58,9 +63,26 @@ public:
     bool batches() const { return !options_.pictures; }
 
 private:
+    void prepare(const View& view, const Environment& env) {
+        Stage::Scope t(environment_stage);
+        oracle_.prepare(view, env, tolerance_);
+        timing_.environment_ms += t.stop();
+        ++timing_.environment_passes;
+        passes_counter.add();
+    }
+    void add(const TriangleMesh& mesh) {
+        Stage::Scope t(environment_stage);
+        oracle_.add_to_environment(mesh);
+        timing_.environment_ms += t.stop();
+    }
+
     Oracle& oracle_;
     Timing& timing_;
     const AnalysisOptions& options_;
+    double tolerance_;
+    const View* view_ = nullptr;  // what the oracle holds: nothing, or these
+    const Environment* env_ = nullptr;
+    const TriangleMesh* joined_ = nullptr;
 };
 
 }  // namespace
@@ -73,49 +95,85 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
     return order;
 }
 
-View access_view(const World& world, const AccessInstance& access) {
-    // The tested bodies: the target, and the gripper at every sample, by the same
-    // (local bounds, pose) boxes whose footprints the oracles query.
-    const AnalysisSettings& s = world.settings;
-    const Object& target = world.target_object();
-    const AlignedBox target_box = target.local.bounds();
-    const AlignedBox gripper_box = s.clearance ? world.gripper.grown(max_clearance).bounds() : world.gripper.mesh.bounds();
+namespace {
+
+// The tested bodies of one access, by the same (local bounds, pose) boxes whose footprints
+// the oracles query: the target, and the gripper at every sample.
+struct TestedBodies {
+    AlignedBox target_box, gripper_box;
+    Pose target_pose;
     std::vector<Pose> gripper_poses;
-    for (const auto& c : access.samples) {
-        gripper_poses.push_back(gripper_pose(c.point, access.direction, c.closing));
-        // A stand-off moves the gripper along the view: the same footprint, more depth.
-        if (s.quality) gripper_poses.push_back(gripper_pose(c.point - world.gripper.finger_length * access.direction,
-                                                            access.direction, c.closing));
+
+    TestedBodies(const World& world, const AccessInstance& access) {
+        const AnalysisSettings& s = world.settings;
+        const Object& target = world.target_object();
+        target_box = target.local.bounds();
+        target_pose = target.pose;
+        gripper_box = s.clearance ? world.gripper.grown(max_clearance).bounds() : world.gripper.mesh.bounds();
+        for (const auto& c : access.samples) {
+            gripper_poses.push_back(gripper_pose(c.point, access.direction, c.closing));
+            // A stand-off moves the gripper along the view: the same footprint, more depth.
+            if (s.quality) gripper_poses.push_back(gripper_pose(c.point - world.gripper.finger_length * access.direction,
+                                                                access.direction, c.closing));
+        }
     }
-    AlignedBox bodies;
-    for (const auto& c : target_box.corners()) bodies.extend(target.pose * c);
-    for (const Pose& p : gripper_poses)
-        for (const auto& c : gripper_box.corners()) bodies.extend(p * c);
+    // The view's region narrowed to where the bodies can be.
+    void narrow(View& view) const {
+        PixelRect region = view.footprint(target_box, target_pose);
+        for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
+        view.narrow_region(region);
+    }
+};
+
+}  // namespace
+
+View access_view(const World& world, const AccessInstance& access) {
+    const AnalysisSettings& s = world.settings;
+    const TestedBodies bodies(world, access);
+    AlignedBox all;
+    for (const auto& c : bodies.target_box.corners()) all.extend(bodies.target_pose * c);
+    for (const Pose& p : bodies.gripper_poses)
+        for (const auto& c : bodies.gripper_box.corners()) all.extend(p * c);
     // The target lies in the workspace (checked at load), so every body point is within the
     // bodies' diagonal of it: that much depth on each side holds them all.
-    const double margin = (bodies.max - bodies.min).norm() + s.contact_tolerance;
+    const double margin = (all.max - all.min).norm() + s.contact_tolerance;
     View view(access.direction, world.workspace, s.resolution, margin);
-    PixelRect region = view.footprint(target_box, target.pose);
-    for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
-    view.narrow_region(region);
+    bodies.narrow(view);
     return view;
+}
+
+View coarse_access_view(const World& world, const AccessInstance& access, const View& fine) {
+    View coarse = world.settings.conservative ? fine.coarsened_squares(coarse_factor) : fine.coarsened_centres(coarse_factor);
+    TestedBodies(world, access).narrow(coarse);
+    return coarse;
+}
+
+bool coarse_count_decides(std::uint64_t coarse_count, bool conservative) {
+    return conservative ? coarse_count == 0 : coarse_count > 0;
 }
 
 namespace {
 
-// One sample's gripper tests (papers VI, VII-A, IX) on its direction's prepared environment.
+// The gripper's count at a contact point, and whether the coarse grid gave it.
+struct ContactCount {
+    std::uint64_t samples = 0;
+    bool coarse = false;
+};
+
+// One sample's gripper tests (papers VI, VII-A, IX) on its direction's environment with the
+// target drawn in, at the analysis resolution.
 class SampleTester {
 public:
-    SampleTester(const World& world, TimedOracle& timed, const View& view, const DirectionResult& d)
-        : world_(world), s_(world.settings), timed_(timed), view_(view), d_(d) {}
+    SampleTester(const World& world, TimedOracle& timed, const View& view, const Environment& env, const DirectionResult& d)
+        : world_(world), s_(world.settings), timed_(timed), view_(view), env_(env), d_(d) {}
 
     // The gripper at the contact point, the first query of every sample.
     BodyQuery contact_query(const ContactSample& sample) const {
         return {&world_.gripper.mesh, gripper_pose(sample.point, d_.direction, sample.closing)};
     }
 
-    // `contact`: the count of contact_query(sample) when it was asked ahead (reported here).
-    GripperTrial test(std::size_t k, const ContactSample& sample, const std::uint64_t* contact) {
+    // `contact`: the count of contact_query(sample), already reported.
+    GripperTrial test(std::size_t k, const ContactSample& sample, ContactCount contact) {
         const Vec3 approach = d_.direction;
         const auto pose_at = [&](double stand_off) {
             return gripper_pose(sample.point - stand_off * approach, approach, sample.closing);
@@ -123,13 +181,8 @@ public:
         GripperTrial trial;
         trial.index = k;
         trial.point = sample.point;
-        if (contact) {
-            const BodyQuery q = contact_query(sample);
-            timed_.report(view_, {d_.name, "gripper", k, 0, 0, q}, *contact);
-            trial.occluded_samples = *contact;
-        } else {
-            trial.occluded_samples = query(k, world_.gripper.mesh, pose_at(0), 0, 0);
-        }
+        trial.occluded_samples = contact.samples;
+        trial.coarse = contact.coarse;
         bool free = trial.occluded_samples == 0;
         double stand_off = 0;
         if (s_.quality) {
@@ -165,13 +218,97 @@ public:
 
 private:
     std::uint64_t query(std::size_t k, const TriangleMesh& body, const Pose& pose, double stand_off, double grown) {
-        return timed_.query(view_, body, pose, {d_.name, "gripper", k, stand_off, grown});
+        timed_.use(view_, env_, &world_.target_object().world);
+        return timed_.query(body, pose, {d_.name, "gripper", k, stand_off, grown});
     }
     const World& world_;
     const AnalysisSettings& s_;
     TimedOracle& timed_;
     const View& view_;
+    const Environment& env_;
     const DirectionResult& d_;
+};
+
+// The contact counts of a direction's samples, in the order tried, each asked on the
+// coarse grid first where there is one (fast counts) and on the fine grid when the coarse
+// count does not decide it. Queries are asked together ahead of use: in near mode all of a
+// grid's at once (every sample is tested); in far mode in windows doubling from one, since
+// the first accessible sample ends the direction (at most twice the work of the samples
+// reached, in a logarithmic number of waits). Each count is reported when it is used.
+class ContactCounts {
+public:
+    ContactCounts(TimedOracle& timed, const SampleTester& tester, const DirectionResult& d, const AccessInstance& access,
+                  std::vector<std::size_t> order, const Environment& env, const TriangleMesh& target, const View& fine,
+                  const View* coarse, const AnalysisSettings& s)
+        : timed_(timed), tester_(tester), d_(d), access_(access), order_(std::move(order)), env_(env), target_(target),
+          conservative_(s.conservative), fine_{&fine, s.mode == Mode::far ? 1u : order_.size()} {
+        if (coarse) coarse_ = Grid{coarse, fine_.window};
+    }
+    const std::vector<std::size_t>& order() const { return order_; }
+
+    ContactCount at(std::size_t i) {
+        if (coarse_) {
+            const std::uint64_t c = count(*coarse_, i);
+            if (coarse_count_decides(c, conservative_)) return {c, true};
+        }
+        return {count(fine_, i), false};
+    }
+
+private:
+    struct Grid {
+        const View* view;
+        std::size_t window;                              // the size of the next batch
+        std::map<std::size_t, std::uint64_t> asked = {};  // by position in order_
+    };
+
+    QueryId id(std::size_t i) const {
+        const std::size_t k = order_[i];
+        return {d_.name, "gripper", k, 0, 0, tester_.contact_query(access_.samples[k])};
+    }
+    // The fine grid asks only for samples the coarse grid has left undecided.
+    bool wanted(const Grid& g, std::size_t i) const {
+        if (&g == &fine_ && coarse_) {
+            const auto c = coarse_->asked.find(i);
+            return c != coarse_->asked.end() && !coarse_count_decides(c->second, conservative_);
+        }
+        return true;
+    }
+    std::uint64_t count(Grid& g, std::size_t i) {
+        const QueryId q = id(i);
+        if (!timed_.batches()) {
+            timed_.use(*g.view, env_, &target_);
+            return timed_.query(*q.query.body, q.query.pose, q);
+        }
+        if (!g.asked.contains(i)) ask(g, i);
+        const std::uint64_t n = g.asked.at(i);
+        timed_.report(*g.view, q, n);
+        return n;
+    }
+    // A window of `g`'s queries from position i on.
+    void ask(Grid& g, std::size_t i) {
+        timed_.use(*g.view, env_, &target_);
+        std::vector<std::size_t> positions;
+        for (std::size_t j = i; j < order_.size() && positions.size() < g.window; ++j) {
+            if (&g == &fine_ && coarse_ && !coarse_->asked.contains(j)) break;  // not known to need it yet
+            if (j == i || wanted(g, j)) positions.push_back(j);
+        }
+        std::vector<BodyQuery> batch;
+        for (const std::size_t j : positions) batch.push_back(id(j).query);
+        const std::vector<std::uint64_t> counts = timed_.ask(batch);
+        for (std::size_t n = 0; n < positions.size(); ++n) g.asked[positions[n]] = counts[n];
+        g.window *= 2;
+    }
+
+    TimedOracle& timed_;
+    const SampleTester& tester_;
+    const DirectionResult& d_;
+    const AccessInstance& access_;
+    std::vector<std::size_t> order_;
+    const Environment& env_;
+    const TriangleMesh& target_;
+    bool conservative_;
+    Grid fine_;
+    std::optional<Grid> coarse_;
 };
 
 // The chosen access (formats.md): the highest-priority accessible direction, and in it the
@@ -224,11 +361,10 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.timing.planes_ms = world.build_timing.planes_ms;
     result.timing.objects_ms = world.build_timing.objects_ms;
     result.timing.octree_ms = world.build_timing.octree_ms;
-    TimedOracle timed(oracle, result.timing, options);
+    TimedOracle timed(oracle, result.timing, options, s.contact_tolerance);
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
-    const Environment gripper_env = gripper_test_environment(world);
     bool found = false;
     for (const AccessInstance* access : access_in_priority_order(target)) {
         DirectionResult d;
@@ -242,39 +378,41 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         }
         d.evaluated = true;
         const Stopwatch direction;
+        timed.forget();  // the previous direction's views are gone
         const View view = access_view(world, *access);
+        // Fast counts: a coarse grid first, where the region is large enough for the pixels it
+        // saves to outweigh its extra pass.
+        const std::optional<View> coarse = s.counts == Counts::fast && view.region().area() >= coarse_min_region_pixels
+                                               ? std::optional(coarse_access_view(world, *access, view))
+                                               : std::nullopt;
         d.grid_width = view.width();
         d.grid_height = view.height();
 
         // Object visibility (paper V): zero occluded back-face samples means retrievable.
-        timed.prepare(view, object_env, s.contact_tolerance);
-        d.object_occluded_samples = timed.query(view, target.local, target.pose, {d.name, "object", std::nullopt});
+        const QueryId object_query{d.name, "object", std::nullopt};
+        if (coarse) {
+            timed.use(*coarse, object_env);
+            d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+            d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);
+        }
+        if (!d.object_coarse) {
+            timed.use(view, object_env);
+            d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+        }
         d.retrievable = d.object_occluded_samples == 0;
 
         if (d.retrievable) {
-            // Gripper visibility (paper VI): the target joins the environment, prepared once
-            // for every sample, stand-off and clearance step of this direction.
-            timed.add(target.world);
-            SampleTester tester(world, timed, view, d);
-            const std::vector<std::size_t> order = contact_order(access->samples, s.contact_order);
-            // The samples' contact queries are asked together: in near mode all of them (every
-            // sample is tested); in far mode in windows doubling from one, since the first
-            // accessible sample ends the direction (asked ahead: at most twice the work of
-            // the samples reached, in a logarithmic number of waits).
-            std::vector<std::uint64_t> contact;  // the counts of order[first], order[first + 1], ...
-            std::size_t first = 0, window = s.mode == Mode::far ? 1 : order.size();
-            for (std::size_t i = 0; i < order.size(); ++i) {
-                if (timed.batches() && i == first + contact.size()) {
-                    std::vector<BodyQuery> batch;
-                    for (std::size_t j = i; j < std::min(order.size(), i + window); ++j)
-                        batch.push_back(tester.contact_query(access->samples[order[j]]));
-                    contact = timed.ask(batch);
-                    first = i;
-                    window *= 2;
-                }
-                const std::size_t k = order[i];
-                const std::uint64_t* ahead = timed.batches() ? &contact[i - first] : nullptr;
-                d.gripper.push_back(tester.test(k, access->samples[k], ahead));
+            // Gripper visibility (paper VI): the target joins the environment, drawn once per
+            // grid for every sample, stand-off and clearance step of this direction. The
+            // contacts try the coarse grid where it decided the object: it proves the same
+            // verdict (conservative counting: free) and is still prepared. (Plain counting's
+            // coarse grid proves blockage; a blocked object ends the direction.)
+            SampleTester tester(world, timed, view, object_env, d);
+            ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
+                                   target.world, view, d.object_coarse ? &*coarse : nullptr, s);
+            for (std::size_t i = 0; i < contacts.order().size(); ++i) {
+                const std::size_t k = contacts.order()[i];
+                d.gripper.push_back(tester.test(k, access->samples[k], contacts.at(i)));
                 if (d.gripper.back().accessible) {
                     d.accessible = found = true;
                     if (s.mode == Mode::far) break;
@@ -284,6 +422,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.analysis_ms = direction.elapsed_ms();
         result.directions.push_back(std::move(d));
     }
+    timed.forget();
     result.choice = choose(result.directions, s.quality);
     result.timing.analysis_ms = analysis.stop();
     return result;

@@ -16,6 +16,7 @@ struct GripperTrial {
     std::size_t index = 0;  // sample index along the contact curve
     Vec3 point;             // world
     std::uint64_t occluded_samples = 0;  // at the contact point (stand-off 0, not grown)
+    bool coarse = false;    // occluded_samples counted on the coarse grid (analysis.counts: fast)
     bool accessible = false;
     // With quality (paper VII-A): the smallest free stand-off (none when the gripper is
     // blocked even a finger length back) and the gripper-object overlap it leaves.
@@ -30,6 +31,7 @@ struct DirectionResult {
     Vec3 direction;  // world
     bool evaluated = false;
     std::uint64_t object_occluded_samples = 0;
+    bool object_coarse = false;  // object_occluded_samples counted on the coarse grid (analysis.counts: fast)
     bool retrievable = false;
     std::vector<GripperTrial> gripper;  // in the order tried
     bool accessible = false;
@@ -98,6 +100,23 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
 // gripper, its region narrowed to where the target and the gripper at any sample can be
 // (with quality, at any stand-off; with clearance, grown by up to max_clearance).
 View access_view(const World& world, const AccessInstance& access);
+
+// analysis.counts: fast asks each object and contact query first on a grid this many times
+// coarser than access_view's (odd: its pixel centres are centres of the fine grid).
+inline constexpr int coarse_factor = 3;
+// ... for directions whose fine region holds at least this many pixels: below it, the coarse
+// grid's extra pass costs more than the pixels it saves (bench/counts_bench.cpp measures it).
+inline constexpr long long coarse_min_region_pixels = 32 * 1024;
+
+// The coarse grid of fast counts over `fine` (access_view's), its region narrowed the same way.
+// Plain counting: coarse_factor-coarser pixel centres, each a fine one, so a coarse count
+// is a count of some of the fine samples, and one occluded sample there proves the fine
+// query blocked. Conservative counting: coarse pixel squares, each the union of fine ones,
+// so no coarse sample occluded proves the fine query free. Any other coarse count leaves
+// the query to the fine grid.
+View coarse_access_view(const World& world, const AccessInstance& access, const View& fine);
+// Whether a coarse count decides the query (see coarse_access_view).
+bool coarse_count_decides(std::uint64_t coarse_count, bool conservative);
 
 AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions& options = {});
 

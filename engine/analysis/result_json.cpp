@@ -127,6 +127,7 @@ using Names = std::initializer_list<std::pair<E, const char*>>;
 const Names<Mode> mode_names = {{Mode::near, "near"}, {Mode::far, "far"}};
 const Names<ContactOrder> order_names = {
     {ContactOrder::center, "center"}, {ContactOrder::top, "top"}, {ContactOrder::listed, "listed"}};
+const Names<Counts> counts_names = {{Counts::full, "full"}, {Counts::fast, "fast"}};
 
 template <class E>
 const char* name_of(E e, Names<E> names) {
@@ -181,11 +182,13 @@ void to_json(Json& j, const AnalysisSettings& s) {
          {"clearance", s.clearance},
          {"min_clearance", s.min_clearance},
          {"conservative", s.conservative}};
+    // Written only where it is not the default, so results of full counts read as before.
+    if (s.counts != Counts::full) j["counts"] = name_of(s.counts, counts_names);
 }
 
 void from_json(const Json& j, AnalysisSettings& s) {
     const Members m(j, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                        "min_overlap", "priorities", "clearance", "min_clearance", "conservative"});
+                        "min_overlap", "priorities", "clearance", "min_clearance", "conservative", "counts"});
     s.resolution = m("resolution", number);
     s.contact_tolerance = m("contact_tolerance", number);
     s.locality_radius = m("locality_radius", measured);
@@ -208,6 +211,7 @@ void from_json(const Json& j, AnalysisSettings& s) {
     s.clearance = m("clearance", boolean);
     s.min_clearance = m("min_clearance", number);
     s.conservative = m("conservative", boolean);
+    if (m.has("counts")) s.counts = m("counts", [](const Json& v) { return named(v, counts_names); });
 }
 
 void to_json(Json& j, const CaptureSummary& c) {
@@ -252,16 +256,24 @@ void from_json(const Json& j, OctreeSummary& o) {
 }
 
 void to_json(Json& j, const GripperTrial& t) {
-    j = {{"index", t.index}, {"point", point_json(t.point)}, {"occluded_samples", t.occluded_samples},
-         {"accessible", t.accessible}, {"stand_off", measured_json(t.stand_off)},
-         {"overlap", measured_json(t.overlap)}, {"clearance", measured_json(t.clearance)}};
+    j = {{"index", t.index}, {"point", point_json(t.point)}, {"occluded_samples", t.occluded_samples}};
+    if (t.coarse) j["coarse"] = true;
+    j.update({{"accessible", t.accessible}, {"stand_off", measured_json(t.stand_off)},
+              {"overlap", measured_json(t.overlap)}, {"clearance", measured_json(t.clearance)}});
+}
+
+// `coarse: true` marks a count of the coarse grid (analysis.counts: fast); it is never written false.
+static bool coarse_mark(const Json& v) {
+    if (!boolean(v)) throw ResultFormatError("", "is false; a count of the fine grid has no 'coarse'", false);
+    return true;
 }
 
 void from_json(const Json& j, GripperTrial& t) {
-    const Members m(j, {"index", "point", "occluded_samples", "accessible", "stand_off", "overlap", "clearance"});
+    const Members m(j, {"index", "point", "occluded_samples", "coarse", "accessible", "stand_off", "overlap", "clearance"});
     t.index = m("index", count);
     t.point = m("point", point);
     t.occluded_samples = m("occluded_samples", count);
+    if (m.has("coarse")) t.coarse = m("coarse", coarse_mark);
     t.accessible = m("accessible", boolean);
     t.stand_off = m("stand_off", measured);
     t.overlap = m("overlap", measured);
@@ -273,6 +285,7 @@ void to_json(Json& j, const DirectionResult& d) {
     if (d.evaluated) {
         j["grid"] = {d.grid_width, d.grid_height};
         j["object"] = {{"occluded_samples", d.object_occluded_samples}, {"retrievable", d.retrievable}};
+        if (d.object_coarse) j["object"]["coarse"] = true;
     }
     j["gripper"] = Json::array();
     for (const GripperTrial& t : d.gripper) j["gripper"].push_back(Json(t));
@@ -293,8 +306,9 @@ void from_json(const Json& j, DirectionResult& d) {
         d.grid_width = grid[0];
         d.grid_height = grid[1];
         m("object", [&](const Json& v) {
-            const Members object(v, {"occluded_samples", "retrievable"});
+            const Members object(v, {"occluded_samples", "coarse", "retrievable"});
             d.object_occluded_samples = object("occluded_samples", count);
+            if (object.has("coarse")) d.object_coarse = object("coarse", coarse_mark);
             d.retrievable = object("retrievable", boolean);
         });
     } else {
@@ -434,6 +448,10 @@ void from_json(const Json& j, AnalysisResult& r) {
     if (m.has("capture")) r.capture = m("capture", part<CaptureSummary>);
     if (m.has("octree")) r.octree = m("octree", part<OctreeSummary>);
     r.directions = m("directions", [](const Json& v) { return list(v, part<DirectionResult>); });
+    if (r.settings.counts == Counts::full)
+        for (const DirectionResult& d : r.directions)
+            if (d.object_coarse || std::any_of(d.gripper.begin(), d.gripper.end(), [](const GripperTrial& t) { return t.coarse; }))
+                throw ResultFormatError("directions", "hold a count of the coarse grid, but settings.counts is not \"fast\"", false);
     r.choice = m("result", [&](const Json& v) { return read_choice(v, r.directions); });
     if (m.has("timing_ms")) m("timing_ms", [&](const Json& v) { read_timing(v, r); });
 }

@@ -71,7 +71,9 @@ obstacle responsible. Exits 1 when the scene's own mode (analysis.conservative, 
 const char* diff_description = R"(Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
 0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
-finger length (exact: equal). Timings, renderer and oracle are not compared. Prints one
+finger length (exact: equal). With verdicts (a result of fast counts against one of full
+counts), counts only as zero or not, and bisected values exactly; settings.counts is not
+compared. Timings, renderer and oracle are not compared. Prints one
 line per difference; exit 1 when they differ. A file that is no complete visaccess/result-1
 result (a member missing, of the wrong kind or unknown) is bad input: exit 2, naming it.)";
 
@@ -84,7 +86,7 @@ struct Options {
     std::vector<std::string> scenes;  // analyze: every scene asked for, folders expanded
     std::string oracle = "gl";
     std::optional<GlBackend> backend;
-    std::optional<std::string> json_out, json_dir, result_in, mode, resolution, images, tolerance;
+    std::optional<std::string> json_out, json_dir, result_in, mode, counts, resolution, images, tolerance;
     std::vector<std::string> files;  // diff's two results
     std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
@@ -122,6 +124,9 @@ void add_analysis_options(CLI::App& c, Options& o, RawOptions& raw) {
                  "osmesa|egl: the GL context (default osmesa when built; egl uses a GPU device when present, "
                  "unless VISACCESS_EGL_DEVICE=software)");
     c.add_option("--mode", o.mode, "near|far: override analysis.mode");
+    c.add_option("--counts", o.counts,
+                 "full|fast: override analysis.counts (fast: the same verdicts, blocked counts from a 3x coarser "
+                 "grid where it decides; README, Fast counts)")->type_name("full|fast");
     c.add_option("--priority", o.priorities,
                  "NAME=P: replace the priority of the target's access NAME (repeatable; over analysis.priorities)")
         ->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->type_name("NAME=P");
@@ -190,7 +195,8 @@ Options parse(int argc, char** argv, int& help_exit) {
 
     diff->footer(diff_description);
     diff->add_option("RESULTS", o.files, "EXPECTED ACTUAL: two result files, a golden and a fresh one")->expected(2)->required();
-    diff->add_option("--tolerance", o.tolerance, "golden (default), agreement or exact")->type_name("golden|agreement|exact");
+    diff->add_option("--tolerance", o.tolerance, "golden (default), agreement, exact, or verdicts (fast counts against full)")
+        ->type_name("golden|agreement|exact|verdicts");
 
     for (CLI::App* c : {analyze, check, compare, diff}) c->allow_extras();
     if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
@@ -276,6 +282,11 @@ void apply_overrides(const Options& o, World& world) {
         if (*o.mode == "near") world.settings.mode = Mode::near;
         else if (*o.mode == "far") world.settings.mode = Mode::far;
         else throw UsageError("--mode must be near or far");
+    }
+    if (o.counts) {
+        if (*o.counts == "full") world.settings.counts = Counts::full;
+        else if (*o.counts == "fast") world.settings.counts = Counts::fast;
+        else throw UsageError("--counts must be full or fast");
     }
     if (o.resolution) {
         char* end = nullptr;
@@ -559,9 +570,9 @@ int cmd_diff(const Options& o) {
     }
     const std::string t = o.tolerance.value_or("golden");
     const CountTolerance* tolerance = t == "golden" ? &golden_counts : t == "agreement" ? &oracle_agreement
-                                    : t == "exact" ? &exact_counts : nullptr;
-    if (!tolerance) throw UsageError("--tolerance must be golden, agreement or exact");
-    const BisectionTolerance& lengths = tolerance == &exact_counts ? exact_bisection : one_pixel;
+                                    : t == "exact" ? &exact_counts : t == "verdicts" ? &verdicts_only : nullptr;
+    if (!tolerance) throw UsageError("--tolerance must be golden, agreement, exact or verdicts");
+    const BisectionTolerance& lengths = tolerance == &exact_counts || tolerance == &verdicts_only ? exact_bisection : one_pixel;
     const auto lines = diff_results(read_result_file(expected_path), read_result_file(o.files[1]), *tolerance, lengths);
     for (const auto& l : lines) std::cout << "  " << l << "\n";
     std::cout << expected_path << " vs " << o.files[1] << ": "

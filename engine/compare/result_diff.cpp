@@ -96,7 +96,13 @@ std::vector<std::string> diff_results(const AnalysisResult& expected, const Anal
     Differ d(tolerance, lengths, expected);
     d.exact("scene", expected.scene, actual.scene);
     d.exact("target", expected.target, actual.target);
-    d.exact("settings", expected.settings, actual.settings);
+    if (tolerance.verdicts_only) {
+        AnalysisSettings e = expected.settings, a = actual.settings;
+        e.counts = a.counts = Counts::full;
+        d.exact("settings", e, a);
+    } else {
+        d.exact("settings", expected.settings, actual.settings);
+    }
     d.exact("gripper", gripper_json(expected), gripper_json(actual));
     d.exact("capture", present_if(expected.capture), present_if(actual.capture));
     d.exact("octree", present_if(expected.octree), present_if(actual.octree));

@@ -11,10 +11,12 @@ struct CountTolerance {
     const char* name;
     std::uint64_t absolute;  // samples
     double relative;         // fraction of the larger count
+    bool verdicts_only = false;  // any two non-zero counts agree (and of any grid: settings.counts not compared)
     std::uint64_t allowed(std::uint64_t a, std::uint64_t b) const {
         return absolute + static_cast<std::uint64_t>(relative * static_cast<double>(std::max(a, b)));
     }
     bool accepts(std::uint64_t a, std::uint64_t b) const {
+        if (verdicts_only) return (a == 0) == (b == 0);
         const std::uint64_t d = a > b ? a - b : b - a;
         return d <= allowed(a, b);
     }
@@ -36,6 +38,11 @@ inline constexpr CountTolerance golden_counts{"golden-counts", 4, 0.005};
 
 // The same rasterizer through two context backends (OSMesa and EGL on llvmpipe): exact.
 inline constexpr CountTolerance exact_counts{"exact", 0, 0.0};
+
+// Fast counts against full ones (analysis.counts): a blocked query's count may come from the
+// coarse grid, so only zero against non-zero is compared; verdicts, samples tried and
+// bisected values must be the same.
+inline constexpr CountTolerance verdicts_only{"verdicts", 0, 0.0, true};
 
 // Bisected values: stand-offs and clearances are found by bisection to one pixel (the
 // resolution), overlaps are made of stand-offs. Where two runs answer one borderline query

@@ -192,7 +192,7 @@ void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation&
 
 AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities) {
     const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap", "priorities", "clearance", "min_clearance", "conservative"});
+                          "min_overlap", "priorities", "clearance", "min_clearance", "conservative", "counts"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
@@ -223,6 +223,7 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std:
         s.conservative = read_bool(*v);
         if (s.conservative) warn_conservative_blocking(s, v->where);
     }
+    if (auto v = a.optional("counts")) s.counts = read_choice(*v, {"full", "fast"}) == "full" ? Counts::full : Counts::fast;
     return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace visaccess {
 
@@ -51,6 +52,29 @@ Eigen::Matrix4d View::clip_from_world() const {
     m(1, 3) = -sy * (v_.dot(origin_) + v_min_) - 1.0;
     m(2, 3) = -sz * (f_.dot(origin_) + near_) - 1.0;
     return m;
+}
+
+View View::coarsened_centres(int factor) const {
+    if (factor < 1 || factor % 2 == 0) throw std::invalid_argument("coarsened_centres: the factor must be odd");
+    View c = *this;
+    const int half = (factor - 1) / 2;
+    // Pixels I with factor I + half <= edge - 1.
+    const auto kept = [&](int edge) { return edge > half ? (edge - 1 - half) / factor + 1 : 0; };
+    c.res_ = factor * res_;
+    c.width_ = kept(width_);
+    c.height_ = kept(height_);
+    c.region_ = c.full();
+    return c;
+}
+
+View View::coarsened_squares(int factor) const {
+    if (factor < 1) throw std::invalid_argument("coarsened_squares: the factor must be positive");
+    View c = *this;
+    c.res_ = factor * res_;
+    c.width_ = (width_ + factor - 1) / factor;
+    c.height_ = (height_ + factor - 1) / factor;
+    c.region_ = c.full();
+    return c;
 }
 
 PixelRect View::footprint(const AlignedBox& box_world) const {

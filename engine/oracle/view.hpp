@@ -57,6 +57,17 @@ public:
         return r.empty() || (r.x0 >= region_.x0 && r.y0 >= region_.y0 && r.x1 <= region_.x1 && r.y1 <= region_.y1);
     }
 
+    // Coarser grids over the same frame and depth range, `factor` pixels of this grid per
+    // pixel edge (region: the whole coarse grid). Each keeps a property that lets a count on
+    // it decide a count on this grid (analysis.counts: fast):
+    // - coarsened_centres (odd factor): pixel I's centre is this grid's pixel
+    //   factor I + (factor - 1) / 2, and only pixels whose centres lie on this grid are kept,
+    //   so its samples are some of this grid's;
+    // - coarsened_squares: pixel I's square is the union of this grid's pixels
+    //   factor I ... factor I + factor - 1, and the squares cover this grid (they may reach past it).
+    View coarsened_centres(int factor) const;
+    View coarsened_squares(int factor) const;
+
     // The largest grid edge accepted, in pixels: the world's limit (world/world.hpp).
     static constexpr int max_edge = max_grid_pixels;
 

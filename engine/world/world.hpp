@@ -15,6 +15,9 @@ namespace visaccess {
 
 enum class Mode { near, far };
 enum class ContactOrder { center, top, listed };
+// full: every count at the analysis resolution. fast: the same verdicts, each query first
+// asked on a 3x coarser grid that decides it where it can (analysis/analysis.hpp).
+enum class Counts { full, fast };
 
 struct AnalysisSettings {
     double resolution = 0.0005;           // pixel edge, metres
@@ -30,6 +33,7 @@ struct AnalysisSettings {
     bool clearance = false;
     double min_clearance = 0.0;  // metres
     bool conservative = false;  // the conservative pixel rule (oracle/conservative_rule.hpp)
+    Counts counts = Counts::full;
 };
 
 // The sideways clearance is bisected in [0, max_clearance] (formats.md).

@@ -495,7 +495,10 @@ private:
         if (width > max_size_ || height > max_size_)
             throw OracleFailure("the pixel grid " + std::to_string(width) + "x" + std::to_string(height) +
                                 " exceeds this GL's limit of " + std::to_string(max_size_) + " pixels per edge");
-        if (width == width_ && height == height_) return;
+        // Kept at the largest grid yet: views of other sizes (fast counts' coarse grids) use a
+        // corner of it, where reallocating would cost more than their passes.
+        if (width <= width_ && height <= height_) return;
+        width = std::max(width, width_), height = std::max(height, height_);
         if (!fbo_) {
             glGenFramebuffers(1, &fbo_);
             glGenRenderbuffers(1, &depth_);
