@@ -21,6 +21,7 @@
 
 #include "visaccess/analysis/analysis.hpp"
 #include "bench_options.hpp"
+#include "visaccess/compare/result_diff.hpp"
 #include "visaccess/core/error.hpp"
 #include "visaccess/core/pose.hpp"
 #include "visaccess/exact/query_judge.hpp"
@@ -201,6 +202,7 @@ int run(int argc, char** argv) {
     std::map<std::tuple<double, bool, std::string, Kind>, Tally> tallies;
     MissCurves misses;
     std::size_t conservative_accepts = 0, conservative_mat_rejects = 0;
+    std::size_t fast_runs = 0, fast_coarse = 0, fast_differences = 0;
     Rng rng{std::mt19937_64(seed)};
     for (const double res : resolutions) {
         for (const Kind kind : kinds) {
@@ -236,7 +238,27 @@ int run(int argc, char** argv) {
                             bin.second += occluded == 0;
                         }
                     };
-                    analyse(world, r.oracle == "gl" ? *gl : *raycast, options);
+                    Oracle& oracle = r.oracle == "gl" ? *gl : *raycast;
+                    analyse(world, oracle, options);
+                    // Fast counts (analysis.counts) must give the verdicts of full counts. At a
+                    // third of the resolution, where the regions are large enough for the coarse
+                    // grid, whose centres then fall on the obstacles' scale of the original grid.
+                    World finer = world;
+                    finer.settings.resolution = res / coarse_factor;
+                    seal_meshes(finer);
+                    const AnalysisResult full = analyse(finer, oracle);
+                    finer.settings.counts = Counts::fast;
+                    const AnalysisResult fast = analyse(finer, oracle);
+                    ++fast_runs;
+                    for (const DirectionResult& d : fast.directions) {
+                        fast_coarse += d.object_coarse;
+                        for (const GripperTrial& g : d.gripper) fast_coarse += g.coarse;
+                    }
+                    for (const std::string& l : diff_results(full, fast, verdicts_only)) {
+                        ++fast_differences;
+                        std::fprintf(stderr, "fast counts differ: %s %g mm, %.2f px, %s %s: %s\n", kind_name(kind), res * 1e3,
+                                     c.thickness_px, r.oracle.c_str(), r.conservative ? "conservative" : "plain", l.c_str());
+                    }
                 }
             }
         }
@@ -289,12 +311,17 @@ int run(int argc, char** argv) {
     std::snprintf(line, sizeof line, "\nconservative: %zu false accepts, %zu rejected resting contacts (mat)\n",
                   conservative_accepts, conservative_mat_rejects);
     table << line;
+    std::snprintf(line, sizeof line,
+                  "fast counts (at a third of each resolution): %zu analyses, full and fast, %zu counts decided on "
+                  "the coarse grid, %zu verdict differences\n",
+                  fast_runs, fast_coarse, fast_differences);
+    table << line;
     std::printf("%s", table.str().c_str());
     fs::create_directories(out);
     std::ofstream(out / "thin_stress.txt") << table.str();
     std::ofstream(out / "thin_stress.svg") << svg_plot(misses);
     std::printf("wrote %s and %s\n", (out / "thin_stress.txt").c_str(), (out / "thin_stress.svg").c_str());
-    return conservative_accepts || conservative_mat_rejects ? 1 : 0;
+    return conservative_accepts || conservative_mat_rejects || fast_differences ? 1 : 0;
 }
 
 }  // namespace
