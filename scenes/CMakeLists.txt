@@ -4,6 +4,10 @@
 #   backends.F   OSMesa and EGL give identical counts             (label agreement)
 #   threads.F    LP_NUM_THREADS=1 gives identical counts           (label agreement)
 #   agreement.F  GL and the Embree ray caster agree query by query (label agreement)
+# and with fast counts (analysis.counts: fast), every fixture analysed in one process per oracle:
+#   fast.F            the same verdicts as the full counts of analyze.F.osmesa (label fast)
+#   golden_fast.F     the result matches golden/fast/F.json                (label golden)
+#   agreement_fast.F  GL and the ray caster agree, fast counts on both      (label agreement)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 set(results ${PROJECT_BINARY_DIR}/results)
 set(golden ${PROJECT_SOURCE_DIR}/golden)
@@ -15,6 +19,15 @@ function(visaccess_analysis fixture scene variant)
   set_tests_properties(analyze.${fixture}.${variant} PROPERTIES
     FIXTURES_SETUP ${fixture}.${variant} LABELS analysis)
 endfunction()
+
+set(fast ${results}/fast)
+add_test(NAME analyze.fast.gl COMMAND visaccess analyze ${CMAKE_CURRENT_SOURCE_DIR} --counts fast --backend osmesa
+                                       --strip --json-dir ${fast}/gl)
+add_test(NAME analyze.fast.raycast COMMAND visaccess analyze ${CMAKE_CURRENT_SOURCE_DIR} --counts fast --oracle raycast
+                                            --strip --json-dir ${fast}/raycast)
+foreach(oracle gl raycast)
+  set_tests_properties(analyze.fast.${oracle} PROPERTIES FIXTURES_SETUP fast.${oracle} LABELS analysis)
+endforeach()
 
 foreach(scene ${visaccess_fixtures})
   get_filename_component(fixture ${scene} NAME_WE)
@@ -46,6 +59,16 @@ foreach(scene ${visaccess_fixtures})
   add_test(NAME agreement.${fixture}
            COMMAND visaccess compare ${scene} --images ${results}/compare/${fixture})
   set_tests_properties(agreement.${fixture} PROPERTIES LABELS agreement)
+
+  add_test(NAME fast.${fixture} COMMAND visaccess diff ${main_result} ${fast}/gl/${fixture}.json --tolerance verdicts)
+  set_tests_properties(fast.${fixture} PROPERTIES FIXTURES_REQUIRED "${fixture}.osmesa;fast.gl" LABELS fast)
+
+  add_test(NAME golden_fast.${fixture} COMMAND visaccess diff ${golden}/fast/${fixture}.json ${fast}/gl/${fixture}.json)
+  set_tests_properties(golden_fast.${fixture} PROPERTIES FIXTURES_REQUIRED fast.gl LABELS golden)
+
+  add_test(NAME agreement_fast.${fixture}
+           COMMAND visaccess diff ${fast}/gl/${fixture}.json ${fast}/raycast/${fixture}.json --tolerance agreement)
+  set_tests_properties(agreement_fast.${fixture} PROPERTIES FIXTURES_REQUIRED "fast.gl;fast.raycast" LABELS agreement)
 endforeach()
 
 # compare --exact (label exact): every query of both oracles, plain and conservative, against

@@ -284,8 +284,9 @@ void to_json(Json& j, const DirectionResult& d) {
     j = {{"name", d.name}, {"priority", d.priority}, {"direction", point_json(d.direction)}, {"evaluated", d.evaluated}};
     if (d.evaluated) {
         j["grid"] = {d.grid_width, d.grid_height};
-        j["object"] = {{"occluded_samples", d.object_occluded_samples}, {"retrievable", d.retrievable}};
-        if (d.object_coarse) j["object"]["coarse"] = true;
+        Json& object = j["object"] = {{"occluded_samples", d.object_occluded_samples}};
+        if (d.object_coarse) object["coarse"] = true;
+        object["retrievable"] = d.retrievable;
     }
     j["gripper"] = Json::array();
     for (const GripperTrial& t : d.gripper) j["gripper"].push_back(Json(t));

@@ -40,6 +40,12 @@ cli_test(missing_gl_context_skips_the_oracle_cases RC 77
   ENV "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   STDOUT "\\[skip\\] gl_egl_matches_hand_counts: no egl context: ")
 
+# Fast counts (analysis.counts: fast): coarse grids, and full against fast on both oracles.
+add_executable(test_fast_counts test_fast_counts.cpp)
+target_link_libraries(test_fast_counts PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+visaccess_check_cases(test_fast_counts PREFIX unit.test_fast_counts LABELS unit SKIP_RETURN_CODE 77)
+target_compile_definitions(test_fast_counts PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+
 # Batches against the same queries one by one: the ray caster and OSMesa (skipped without it).
 add_executable(test_batch_queries test_batch_queries.cpp)
 target_link_libraries(test_batch_queries PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)

@@ -219,6 +219,8 @@ std::vector<ErrorCase> error_cases() {
          .column = 3, .message = "true or false"},
         {.name = "number_where_a_choice_is_expected", .scene = {.analysis = "analysis:\n  mode: nearest\n"}, .line = 4,
          .column = 3, .message = "expected one of near, far, got 'nearest'"},
+        {.name = "counts_full_or_fast", .scene = {.analysis = "analysis:\n  counts: quick\n"}, .line = 4,
+         .column = 3, .message = "expected one of full, fast, got 'quick'"},
 
         // Non-finite numbers (`nan` and 1e999 are what strtod reads as non-finite)
         {.name = "non_finite_inf", .scene = {.analysis = "analysis:\n  contact_tolerance: .inf\n"}, .line = 4, .column = 3,
@@ -768,6 +770,14 @@ TEST_CASE(own_type_tags_are_read) {
         "own_tags", {.analysis = "analysis: {resolution: !!float 0.001, contact_tolerance: !!int 0, mode: far, quality: !!bool false}\n"}));
     CHECK_EQ(w.settings.resolution, 0.001);
     CHECK_EQ(w.settings.contact_tolerance, 0.0);
+}
+
+TEST_CASE(counts_are_full_unless_fast_is_asked) {
+    CHECK_EQ(load_scene(write_scene("counts_default", {})).settings.counts, Counts::full);
+    for (const auto& [text, value] : {std::pair{"full", Counts::full}, {"fast", Counts::fast}}) {
+        const World w = load_scene(write_scene(std::string("counts_") + text, {.analysis = std::string("analysis:\n  counts: ") + text + "\n"}));
+        CHECK_EQ(w.settings.counts, value);
+    }
 }
 
 TEST_CASE(yaml_1_2_capitalised_booleans_are_booleans) {

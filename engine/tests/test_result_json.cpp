@@ -47,7 +47,7 @@ AnalysisResult analysed(const std::string& scene) {
 
 TEST_CASE(every_golden_reads_and_writes_back_byte_for_byte) {
     std::size_t goldens = 0;
-    for (const auto& entry : fs::directory_iterator(source_dir() / "golden")) {
+    for (const auto& entry : fs::recursive_directory_iterator(source_dir() / "golden")) {
         if (entry.path().extension() != ".json") continue;
         ++goldens;
         const std::string text = file_text(entry.path());
@@ -55,7 +55,7 @@ TEST_CASE(every_golden_reads_and_writes_back_byte_for_byte) {
         if (again != text) std::printf("  %s differs when written again\n", entry.path().filename().c_str());
         CHECK(again == text);
     }
-    CHECK(goldens >= 38);  // the fixtures of scenes/ each have one
+    CHECK(goldens >= 2 * 38);  // the fixtures of scenes/ each have one, and one of fast counts
 }
 
 TEST_CASE(a_full_result_reads_and_writes_back_byte_for_byte) {
@@ -75,6 +75,22 @@ TEST_CASE(a_full_result_reads_and_writes_back_byte_for_byte) {
         CHECK_EQ(back.choice.has_value(), r.choice.has_value());
         if (r.choice && back.choice) CHECK(back.choice->trial == r.choice->trial && back.choice->direction == r.choice->direction);
     }
+}
+
+TEST_CASE(a_result_of_fast_counts_reads_and_writes_back_with_its_coarse_marks) {
+    World world = load_scene(source_dir() / "scenes" / "paper_cereal_box.yaml");
+    world.settings.counts = Counts::fast;
+    const auto oracle = make_raycast_oracle(1);
+    const AnalysisResult r = analyse(world, *oracle);
+    const std::string text = written(r);
+    CHECK(text.find("\"counts\": \"fast\"") != std::string::npos);
+    const AnalysisResult back = Json::parse(text).get<AnalysisResult>();
+    CHECK(written(back) == text);
+    CHECK_EQ(back.settings.counts, Counts::fast);
+    REQUIRE(back.directions.size() == 4);
+    // -x, +x and +y are blocked on the coarse grid, -y free on the fine one.
+    for (const std::size_t i : {0u, 1u, 3u}) CHECK(back.directions[i].object_coarse);
+    CHECK(!back.directions[2].object_coarse);
 }
 
 TEST_CASE(the_analysis_fills_the_whole_result) {
@@ -134,6 +150,12 @@ TEST_CASE(a_document_that_is_no_result_is_refused_where_it_is_wrong) {
              "per_direction": {"-x": 0.1, "+x": 0.1, "-y": 1, "+y": 0.1}})"); },
          "its 'timing_ms.planes' is there, but the result has no 'capture'", false},
         {"a document that is a list", [](Json& j) { j = Json::array({1, 2}); }, "it is an array, expected an object", false},
+        {"an unknown counts setting", [](Json& j) { j["settings"]["counts"] = "half"; },
+         "its 'settings.counts' is \"half\", expected one of full, fast", false},
+        {"a coarse mark of false", [](Json& j) { j["directions"][0]["object"]["coarse"] = false; },
+         "its 'directions[0].object.coarse' is false; a count of the fine grid has no 'coarse'", false},
+        {"a coarse count in a result of full counts", [](Json& j) { j["directions"][2]["gripper"][0]["coarse"] = true; },
+         "its 'directions' hold a count of the coarse grid, but settings.counts is not \"fast\"", false},
     };
     for (const Bad& bad : table) {
         Json j = paper_golden();

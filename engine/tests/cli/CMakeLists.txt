@@ -38,6 +38,21 @@ cli_test(unknown_option RC 2
 cli_test(bad_resolution_override RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 0.00001
   STDERR "limit is 8192")
+cli_test(bad_counts_override RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --counts quick
+  STDERR "visaccess: error: --counts must be full or fast")
+# Fast counts: the paper's blocked directions counted on the coarse grid, the same verdicts.
+cli_test(fast_counts_mark_their_coarse_counts RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --counts fast --json -
+  STDOUT "occluded_samples.: [0-9]+,[ \n]*.coarse.: true,[ \n]*.retrievable.: false")
+cli_test(fast_and_full_goldens_differ_in_counts_only RC 0
+  COMMAND $<TARGET_FILE:visaccess> diff ${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
+          ${PROJECT_SOURCE_DIR}/golden/fast/paper_cereal_box.json --tolerance verdicts
+  STDOUT "same \\(tolerance verdicts\\)")
+cli_test(fast_counts_are_not_full_counts RC 1
+  COMMAND $<TARGET_FILE:visaccess> diff ${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
+          ${PROJECT_SOURCE_DIR}/golden/fast/paper_cereal_box.json
+  STDOUT "directions\\[\"-x\"\\]\\.object\\.occluded_samples: expected 84000, got [0-9]+ \\(differs by")
 cli_test(help RC 0 COMMAND $<TARGET_FILE:visaccess> analyze --help STDOUT "Usage: visaccess analyze \\[OPTIONS\\] SCENE\\.\\.\\.")
 cli_test(no_gl_context_exits_3 RC 3
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --backend egl

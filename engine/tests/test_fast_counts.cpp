@@ -1,0 +1,145 @@
+// Fast counts (analysis.counts: fast): the coarse grids' geometry, and whole analyses of the
+// paper fixture with full and fast counts giving the same verdicts on both oracles, plain and
+// conservative, each coarse count where the coarse grid may decide and only there.
+#include <memory>
+#include <string>
+
+#include "check.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/compare/result_diff.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+
+using namespace visaccess;
+
+namespace {
+
+AlignedBox box(const Vec3& lo, const Vec3& hi) {
+    AlignedBox b;
+    b.min = lo;
+    b.max = hi;
+    return b;
+}
+
+// 1 mm pixels over a workspace `cells` mm wide (and 90 mm high), looking down -z.
+View view_mm(int cells) { return View(-Vec3::UnitZ(), box(Vec3::Zero(), Vec3(0.001 * cells, 0.09, 0.05)), 0.001, 0.01); }
+
+std::unique_ptr<Oracle> osmesa_or_skip() {
+    try {
+        return make_gl_oracle(GlBackend::osmesa);
+    } catch (const ContextUnavailable& e) {
+        SKIP(std::string("no osmesa context: ") + e.what());
+    }
+}
+
+World paper_fixture(bool conservative, Counts counts) {
+    World w = load_scene(std::string(VISACCESS_SCENES) + "/paper_cereal_box.yaml");
+    w.settings.conservative = conservative;
+    w.settings.counts = counts;
+    return w;
+}
+
+// Full and fast counts of the paper fixture on `oracle`: the same verdicts, and each count
+// marked coarse exactly where the coarse grid decides (plain: a block, proven by an
+// occluded coarse sample, which is one of the fine grid's, so at most the full count;
+// conservative: freedom, a zero).
+void full_and_fast_agree(Oracle& oracle, bool conservative) {
+    const AnalysisResult full = analyse(paper_fixture(conservative, Counts::full), oracle);
+    const AnalysisResult fast = analyse(paper_fixture(conservative, Counts::fast), oracle);
+    for (const std::string& line : diff_results(full, fast, verdicts_only)) std::printf("  %s\n", line.c_str());
+    CHECK(diff_results(full, fast, verdicts_only).empty());
+    CHECK_EQ(fast.settings.counts, Counts::fast);
+    std::size_t coarse = 0;
+    for (std::size_t i = 0; i < fast.directions.size(); ++i) {
+        const DirectionResult& f = fast.directions[i];
+        const DirectionResult& e = full.directions[i];
+        CHECK_EQ(f.object_coarse, coarse_count_decides(f.object_occluded_samples, conservative));
+        if (f.object_coarse) {
+            ++coarse;
+            CHECK(conservative ? f.object_occluded_samples == 0 : f.object_occluded_samples <= e.object_occluded_samples);
+        } else {
+            CHECK_EQ(f.object_occluded_samples, e.object_occluded_samples);
+        }
+        for (std::size_t k = 0; k < f.gripper.size(); ++k) {
+            coarse += f.gripper[k].coarse;
+            // Plain counting never asks contacts on the coarse grid (a block found there ends the direction).
+            if (!conservative) CHECK(!f.gripper[k].coarse);
+            if (!f.gripper[k].coarse) CHECK_EQ(f.gripper[k].occluded_samples, e.gripper[k].occluded_samples);
+        }
+    }
+    // The fixture's three blocked directions (plain), or its free one's object and 9 contacts
+    // (conservative), are decided on the coarse grid.
+    CHECK_EQ(coarse, conservative ? 10u : 3u);
+    // The blocks are found on a ninth of the pixels: fewer samples counted.
+    if (!conservative)
+        for (std::size_t i = 0; i < fast.directions.size(); ++i)
+            if (fast.directions[i].object_coarse)
+                CHECK(9 * fast.directions[i].object_occluded_samples < 10 * full.directions[i].object_occluded_samples);
+}
+
+}  // namespace
+
+TEST_CASE(coarse_centres_are_fine_centres) {
+    for (const int cells : {60, 61, 62, 63}) {
+        const View fine = view_mm(cells);
+        const View coarse = fine.coarsened_centres(3);
+        CHECK_EQ(fine.width(), cells);
+        // Only coarse pixels whose centre is a fine pixel's: 3 I + 1 <= width - 1.
+        CHECK_EQ(coarse.width(), (cells - 2) / 3 + 1);
+        CHECK_EQ(coarse.height(), (fine.height() - 2) / 3 + 1);
+        CHECK_NEAR(coarse.resolution(), 0.003, 1e-15);
+        CHECK_NEAR(coarse.depth_range(), fine.depth_range(), 0.0);
+        for (int j = 0; j < coarse.height(); ++j)
+            for (int i = 0; i < coarse.width(); ++i) {
+                CHECK(3 * i + 1 < fine.width() && 3 * j + 1 < fine.height());
+                CHECK((coarse.pixel_ray_origin(i, j) - fine.pixel_ray_origin(3 * i + 1, 3 * j + 1)).norm() < 1e-12);
+            }
+        CHECK(coarse.region().area() == coarse.full().area());
+    }
+    CHECK_THROWS(std::invalid_argument, view_mm(60).coarsened_centres(2));
+}
+
+TEST_CASE(coarse_squares_cover_the_fine_grid) {
+    for (const int cells : {60, 61, 62}) {
+        const View fine = view_mm(cells);
+        const View coarse = fine.coarsened_squares(3);
+        CHECK_EQ(coarse.width(), (cells + 2) / 3);
+        CHECK(3 * coarse.width() >= fine.width() && 3 * (coarse.width() - 1) < fine.width());
+        // Coarse square I spans fine pixels 3 I .. 3 I + 2: its centre is fine pixel 3 I + 1's.
+        CHECK((coarse.pixel_ray_origin(0, 0) - fine.pixel_ray_origin(1, 1)).norm() < 1e-12);
+        const Eigen::Vector3d g = coarse.to_grid(fine.pixel_ray_origin(fine.width() - 1, 0));
+        CHECK(g.x() < coarse.width());
+    }
+}
+
+TEST_CASE(a_coarse_count_decides_one_verdict_only) {
+    CHECK(coarse_count_decides(1, false));   // plain: an occluded coarse sample is a fine one
+    CHECK(!coarse_count_decides(0, false));  // ... but none may miss what lies between them
+    CHECK(coarse_count_decides(0, true));    // conservative: a coarse square covers its fine ones
+    CHECK(!coarse_count_decides(5, true));
+}
+
+TEST_CASE(the_coarse_view_holds_every_tested_body) {
+    const World w = paper_fixture(false, Counts::fast);
+    for (const AccessInstance& a : w.target_object().access) {
+        const View fine = access_view(w, a);
+        const View coarse = coarse_access_view(w, a, fine);
+        CHECK(coarse.in_region(coarse.footprint(w.target_object().local.bounds(), w.target_object().pose)));
+        CHECK(!coarse.region().empty() && coarse.region().area() * 9 < fine.region().area() * 2);
+    }
+}
+
+TEST_CASE(fast_counts_give_full_verdicts_on_the_ray_caster) {
+    auto rc = make_raycast_oracle(2);
+    full_and_fast_agree(*rc, false);
+    full_and_fast_agree(*rc, true);
+}
+
+TEST_CASE(fast_counts_give_full_verdicts_on_gl) {
+    auto gl = osmesa_or_skip();
+    full_and_fast_agree(*gl, false);
+    full_and_fast_agree(*gl, true);
+}
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
