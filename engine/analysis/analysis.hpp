@@ -101,8 +101,9 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
 // (with quality, at any stand-off; with clearance, grown by up to max_clearance).
 View access_view(const World& world, const AccessInstance& access);
 
-// analysis.counts: fast asks each object and contact query first on a grid this many times
-// coarser than access_view's (odd: its pixel centres are centres of the fine grid).
+// analysis.counts: fast asks each direction's object query (and, where the coarse grid
+// decided it free, its contact queries) first on a grid this many times coarser than
+// access_view's (odd: its pixel centres are centres of the fine grid).
 inline constexpr int coarse_factor = 3;
 // ... for directions whose fine region holds at least this many pixels: below it, the coarse
 // grid's extra pass costs more than the pixels it saves (bench/counts_bench.cpp measures it).

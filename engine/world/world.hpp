@@ -15,8 +15,9 @@ namespace visaccess {
 
 enum class Mode { near, far };
 enum class ContactOrder { center, top, listed };
-// full: every count at the analysis resolution. fast: the same verdicts, each query first
-// asked on a 3x coarser grid that decides it where it can (analysis/analysis.hpp).
+// full: every count at the analysis resolution. fast: the same verdicts, the object and
+// contact queries first asked on a 3x coarser grid that decides them where it can
+// (analysis/analysis.hpp, coarse_access_view).
 enum class Counts { full, fast };
 
 struct AnalysisSettings {
