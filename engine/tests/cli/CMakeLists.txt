@@ -71,13 +71,13 @@ cli_test(pictures_of_every_query RC 0
   STDOUT "wrote 13 query pictures")
 add_test(NAME cli.broken_golden_fails_with_a_readable_diff
   COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DGOLDEN=${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
-          -DRESULT=${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json -DOUT=${out}/broken_golden.json
+          -DRESULT=${PROJECT_BINARY_DIR}/results/osmesa/paper_cereal_box.json -DOUT=${out}/broken_golden.json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/broken_golden.cmake)
 set_tests_properties(cli.broken_golden_fails_with_a_readable_diff PROPERTIES
-  LABELS cli FIXTURES_REQUIRED paper_cereal_box.osmesa)
+  LABELS cli FIXTURES_REQUIRED results.osmesa)
 cli_test(missing_golden_says_how_to_bless RC 1
-  COMMAND $<TARGET_FILE:visaccess> diff ${data}/no_such_golden.json ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
-  REQUIRES paper_cereal_box.osmesa
+  COMMAND $<TARGET_FILE:visaccess> diff ${data}/no_such_golden.json ${PROJECT_BINARY_DIR}/results/osmesa/paper_cereal_box.json
+  REQUIRES results.osmesa
   STDERR "scripts/bless no_such_golden")
 # A result is read by its type (analysis/result_json.hpp): thin_obstacle's golden with one key
 # misspelt ("occluded_sample") is bad input naming the member, not a difference to report.
@@ -97,8 +97,8 @@ cli_test(tiny_resolution_is_refused RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --resolution 1e-12
   STDERR "visaccess: error: --resolution 1e-12: resolution 1e-12 m over this workspace needs up to [0-9.e+]+ pixels per edge; the limit is 8192")
 cli_test(check_refuses_another_scenes_result RC 2
-  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/rotated_paper_cereal_box.yaml --result ${PROJECT_BINARY_DIR}/results/paper_cereal_box.osmesa.json
-  REQUIRES paper_cereal_box.osmesa
+  COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/rotated_paper_cereal_box.yaml --result ${PROJECT_BINARY_DIR}/results/osmesa/paper_cereal_box.json
+  REQUIRES results.osmesa
   STDERR "is not a result of [^ ]*rotated_paper_cereal_box.yaml with these settings \\(its 'scene' is \"paper_cereal_box\"")
 cli_test(bench_reports_a_disagreement_without_timings RC 1
   COMMAND $<TARGET_FILE:visaccess-bench> --repeat 1 ${data}/scenes/edges_on_pixel_centres.yaml
@@ -161,9 +161,3 @@ cli_test(analyze_json_takes_one_scene RC 2
   STDERR "visaccess: error: --json names one file, for one scene; with 2 scenes use --json-dir DIR")
 cli_test(help_of_a_command RC 0 COMMAND $<TARGET_FILE:visaccess> help diff
   STDOUT "Usage: visaccess diff \\[OPTIONS\\] RESULTS")
-# Every fixture in one process: each result as its golden (the shared oracle changes nothing).
-add_test(NAME cli.batch_of_every_fixture_matches_the_goldens
-  COMMAND ${CMAKE_COMMAND} -DVISACCESS=$<TARGET_FILE:visaccess> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
-          -DGOLDEN=${PROJECT_SOURCE_DIR}/golden -DOUT=${out}/batch_fixtures
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_matches_goldens.cmake)
-set_tests_properties(cli.batch_of_every_fixture_matches_the_goldens PROPERTIES LABELS cli TIMEOUT 600)
