@@ -98,7 +98,7 @@ Contender fcl_contender(SweepMethod m) {
 // The worlds every part measures, at the paper's setting.
 struct Worlds {
     fs::path paper_path, cloud_path;
-    World paper, paper_quality, clutter, cloud;
+    World paper, paper_quality, paper_fast, clutter, cloud;
 };
 
 Worlds load_worlds(const Args& a) {
@@ -109,6 +109,8 @@ Worlds load_worlds(const Args& a) {
     // Set in code: the loader refused quality: true before the quality analysis existed.
     w.paper_quality = w.paper;
     w.paper_quality.settings.quality = true;
+    w.paper_fast = w.paper;
+    w.paper_fast.settings.counts = Counts::fast;
     w.clutter = with_boxes(w.paper, 1000, Placement::in_sweeps, 11);
     w.clutter.name = "paper_cereal_box + 1000 boxes";
     w.cloud = load_scene(w.cloud_path);
@@ -139,15 +141,24 @@ Json measure_oracle_rows(const std::vector<Contender>& contenders, const Worlds&
     }
     std::vector<std::unique_ptr<Oracle>> oracles;
     for (const Contender& c : contenders) oracles.push_back(c.make());
-    const auto interleaved = [&](const std::string& row, const std::string& what, const std::function<void(Oracle&)>& work) {
+    // `pixel_oracles_only`: a row the FCL peer has no part in (fast counts are a pixel grid's).
+    const auto interleaved = [&](const std::string& row, const std::string& what, const std::function<void(Oracle&)>& work,
+                                 bool pixel_oracles_only = false) {
         progress(what);
+        std::vector<std::size_t> measured;
         std::vector<std::function<void()>> runs;
-        for (auto& o : oracles) runs.push_back([&work, &o] { work(*o); });
+        for (std::size_t k = 0; k < contenders.size(); ++k)
+            if (!pixel_oracles_only || contenders[k].key.rfind("fcl", 0) != 0) {
+                measured.push_back(k);
+                runs.push_back([&work, o = oracles[k].get()] { work(*o); });
+            }
         const auto m = measure_interleaved(plan, runs);
-        for (std::size_t k = 0; k < contenders.size(); ++k) rows[row][contenders[k].key] = timing_cell(m[k].summary(), m[k].last_run);
+        for (std::size_t n = 0; n < measured.size(); ++n)
+            rows[row][contenders[measured[n]].key] = timing_cell(m[n].summary(), m[n].last_run);
     };
     interleaved("analysis", "accessibility test (paper fixture)", [&](Oracle& o) { analyse(w.paper, o); });
     interleaved("quality", "accessibility test with quality: true", [&](Oracle& o) { analyse(w.paper_quality, o); });
+    interleaved("fast", "accessibility test with fast counts", [&](Oracle& o) { analyse(w.paper_fast, o); }, true);
     interleaved("floor", "the floor (paper fixture)", [&](Oracle& o) { run_floor(w.paper, o); });
     interleaved("clutter", "1000 boxes: analysis", [&](Oracle& o) { analyse(w.clutter, o); });
     interleaved("clutter_floor", "1000 boxes: floor", [&](Oracle& o) { run_floor(w.clutter, o); });
@@ -413,6 +424,30 @@ int run_report(const Args& a) {
         for (const std::string& c : oracle_columns) r["cells"][c] = text_cell("not built yet");
         r["note"] = "not built yet: with quality: true the analysis measures no gripper-object overlap (issue 8 adds it); "
                     "measured as the paper fixture with settings.quality = true, this row fills itself once it does";
+        table.push_back(r);
+    }
+    {
+        // Fast counts: the pixel oracles only (the FCL peer answers each sweep exactly, on no grid).
+        Json r = row("fast", "Accessibility test with fast counts (analysis.counts: fast)", 13);
+        r["cells"]["cpu"] = text_cell("-");
+        std::string ratios;
+        for (const std::string& c : oracle_columns) {
+            if (!all["fast"].contains(c)) {
+                r["cells"][c] = text_cell("-");
+                continue;
+            }
+            r["cells"][c] = all["fast"][c];
+            ratios += (ratios.empty() ? "" : "; ") + ratio_text(c + " fast/full", median_of(all, "fast", c) / median_of(all, "analysis", c));
+        }
+        r["ratios"] = ratios;
+        const auto work = [&](const char* row_key) {
+            const Json& counters = all[row_key]["gl_osmesa"]["counters"];
+            return std::to_string(counters.value("analysis.environment_passes", std::uint64_t{0})) + " passes and " +
+                   std::to_string(counters.value("analysis.queries", std::uint64_t{0})) + " queries";
+        };
+        r["note"] = "the same verdicts as full counts; each direction's object query asked first on a 3x coarser grid "
+                    "(README, Speed: fast counts): " + work("fast") + " against " + work("analysis") +
+                    " (a blocked direction is decided on a ninth of its pixels); the FCL peer has no pixel grid";
         table.push_back(r);
     }
     table.push_back(cpu_row("load", "Scene load (paper fixture)", std::nullopt, load_ms));

@@ -180,7 +180,7 @@ std::string report_headlines(const Json& r) {
       << r["settings"]["resolution_cm"].get<double>() << " cm):\n";
     for (const Json& row : r["rows"]) {
         const std::string key = row["key"].get<std::string>();
-        if (key != "analysis" && key != "quality" && key != "planes" && key != "octree" && key != "floor") continue;
+        if (key != "analysis" && key != "quality" && key != "fast" && key != "planes" && key != "octree" && key != "floor") continue;
         o << "  " << row["label"].get<std::string>() << ":";
         if (key == "planes" || key == "octree") o << " " << cell(row, "cpu");
         else
