@@ -261,9 +261,9 @@ private:
         std::map<std::size_t, std::uint64_t> asked = {};  // by position in order_
     };
 
-    QueryId id(std::size_t i) const {
+    QueryId id(const Grid& g, std::size_t i) const {
         const std::size_t k = order_[i];
-        return {d_.name, "gripper", k, 0, 0, tester_.contact_query(access_.samples[k])};
+        return {d_.name, "gripper", k, 0, 0, tester_.contact_query(access_.samples[k]), &g != &fine_};
     }
     // The fine grid asks only for samples the coarse grid has left undecided.
     bool wanted(const Grid& g, std::size_t i) const {
@@ -274,7 +274,7 @@ private:
         return true;
     }
     std::uint64_t count(Grid& g, std::size_t i) {
-        const QueryId q = id(i);
+        const QueryId q = id(g, i);
         if (!timed_.batches()) {
             timed_.use(*g.view, env_, &target_);
             return timed_.query(*q.query.body, q.query.pose, q);
@@ -293,7 +293,7 @@ private:
             if (j == i || wanted(g, j)) positions.push_back(j);
         }
         std::vector<BodyQuery> batch;
-        for (const std::size_t j : positions) batch.push_back(id(j).query);
+        for (const std::size_t j : positions) batch.push_back(id(g, j).query);
         const std::vector<std::uint64_t> counts = timed_.ask(batch);
         for (std::size_t n = 0; n < positions.size(); ++n) g.asked[positions[n]] = counts[n];
         g.window *= 2;
@@ -392,7 +392,9 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         const QueryId object_query{d.name, "object", std::nullopt};
         if (coarse) {
             timed.use(*coarse, object_env);
-            d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+            QueryId coarse_query = object_query;
+            coarse_query.coarse = true;
+            d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
             d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);
         }
         if (!d.object_coarse) {

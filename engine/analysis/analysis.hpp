@@ -80,6 +80,7 @@ struct QueryId {
     double stand_off = 0;       // gripper: metres back from the contact point along the approach
     double grown = 0;           // gripper: metres grown sideways (a clearance step)
     BodyQuery query{};          // the body asked about and its pose (valid while the observer runs)
+    bool coarse = false;        // asked on the coarse grid of fast counts (analysis.counts: fast)
 };
 
 // Called after every query the analysis uses, in the order it uses them, with its count,

@@ -355,6 +355,7 @@ std::string sample_suffix(const QueryId& id) {
     const auto um = [](double m) { return std::to_string(std::llround(m * 1e6)) + "um"; };
     if (id.stand_off > 0) suffix += "_back" + um(id.stand_off);
     if (id.grown > 0) suffix += "_grown" + um(id.grown);
+    if (id.coarse) suffix += "_coarse";
     return suffix;
 }
 
