@@ -54,7 +54,7 @@ visaccess_layer(io io
   PUBLIC visaccess_world yaml-cpp
   PRIVATE assimp::assimp)
 visaccess_layer(oracle oracle
-  SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp
+  SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/expectation.cpp

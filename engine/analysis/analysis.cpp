@@ -98,6 +98,7 @@ View access_view(const World& world, const AccessInstance& access) {
     PixelRect region = view.footprint(target_box, target.pose);
     for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
     view.narrow_region(region);
+    view.narrow_depth(view.depth_span(bodies).second);
     return view;
 }
 

@@ -18,31 +18,34 @@ bool may_cover_region(const View& view, const Vec3& centre, const Vec3& half) {
            g.y() + hv >= r.y0 + 0.5 - slack && g.y() - hv <= r.y1 - 0.5 + slack;
 }
 
-// Does a box reach into the clip region (workspace box and locality sphere)?
-bool reaches_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
-    const double s = Clip::slack;
-    if ((hi.array() < clip.workspace.min.array() - s).any() || (lo.array() > clip.workspace.max.array() + s).any())
-        return false;
-    if (!clip.sphere_centre) return true;
-    const Vec3 nearest = clip.sphere_centre->cwiseMax(lo).cwiseMin(hi);
-    return (nearest - *clip.sphere_centre).norm() <= clip.sphere_radius + s;
-}
-
-// Is a box wholly inside the clip region? Both regions are convex: its corners decide.
-bool inside_clip(const Clip& clip, const Vec3& lo, const Vec3& hi) {
+// A box from its two corners.
+AlignedBox box_of(const Vec3& lo, const Vec3& hi) {
     AlignedBox b;
     b.min = lo;
     b.max = hi;
-    for (const Vec3& c : b.corners())
-        if (!clip.contains(c)) return false;
-    return true;
+    return b;
 }
 
 }  // namespace
 
+bool reaches_clip(const Clip& clip, const AlignedBox& box) {
+    const double s = Clip::slack;
+    if ((box.max.array() < clip.workspace.min.array() - s).any() || (box.min.array() > clip.workspace.max.array() + s).any())
+        return false;
+    if (!clip.sphere_centre) return true;
+    const Vec3 nearest = clip.sphere_centre->cwiseMax(box.min).cwiseMin(box.max);
+    return (nearest - *clip.sphere_centre).norm() <= clip.sphere_radius + s;
+}
+
+bool inside_clip(const Clip& clip, const AlignedBox& box) {
+    for (const Vec3& c : box.corners())
+        if (!clip.contains(c)) return false;
+    return true;
+}
+
 bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box) {
     if (box.empty()) return false;
-    return may_cover_region(view, box.centre(), 0.5 * (box.max - box.min)) && reaches_clip(clip, box.min, box.max);
+    return may_cover_region(view, box.centre(), 0.5 * (box.max - box.min)) && reaches_clip(clip, box);
 }
 
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip) {
@@ -50,7 +53,7 @@ std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip
     for (std::size_t i = 0; i < cells.cells.size(); ++i) {
         const Cell& c = cells.cells[i];
         const Vec3 half = Vec3::Constant(0.5 * c.edge);
-        if (reaches_clip(clip, c.centre - half, c.centre + half)) out.push_back(static_cast<std::uint32_t>(i));
+        if (reaches_clip(clip, box_of(c.centre - half, c.centre + half))) out.push_back(static_cast<std::uint32_t>(i));
     }
     return out;
 }
@@ -74,18 +77,18 @@ CellSelection CellSelector::select(const View& view, const Clip& clip) const {
     for (std::size_t k = 0; k < chunks_.size(); ++k) {
         const AlignedBox& chunk = chunks_[k];
         if (!may_cover_region(view, chunk.centre(), 0.5 * (chunk.max - chunk.min)) ||
-            !reaches_clip(clip, chunk.min, chunk.max))
+            !reaches_clip(clip, chunk))
             continue;
-        const bool chunk_inside = inside_clip(clip, chunk.min, chunk.max);
+        const bool chunk_inside = inside_clip(clip, chunk);
         const std::size_t end = std::min((k + 1) * chunk_size, cells.size());
         for (std::size_t i = k * chunk_size; i < end; ++i) {
             const Cell& c = cells[i];
             const Vec3 half = Vec3::Constant(0.5 * c.edge);
             if (!may_cover_region(view, c.centre, half)) continue;
-            const Vec3 lo = c.centre - half, hi = c.centre + half;
+            const AlignedBox cube = box_of(c.centre - half, c.centre + half);
             const auto index = static_cast<std::uint32_t>(i);
-            if (chunk_inside || inside_clip(clip, lo, hi)) s.inside_clip.push_back(index);
-            else if (reaches_clip(clip, lo, hi)) s.straddling.push_back(index);
+            if (chunk_inside || inside_clip(clip, cube)) s.inside_clip.push_back(index);
+            else if (reaches_clip(clip, cube)) s.straddling.push_back(index);
         }
     }
     return s;

@@ -23,6 +23,11 @@ struct CellSelection {
 // region: both oracles then leave the mesh out of the view's environment pass.
 bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box);
 
+// Does a box reach into the clip region (workspace box and locality sphere, with Clip::slack)?
+bool reaches_clip(const Clip& clip, const AlignedBox& box);
+// Does a box lie wholly inside it (its corners do: both regions are convex)?
+bool inside_clip(const Clip& clip, const AlignedBox& box);
+
 // Every cell that reaches the clip region, whatever the view: what a structure built once
 // for all views (the ray caster's BVH) holds.
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "visaccess/core/error.hpp"
+
 namespace visaccess {
 
 // Grid sizes and pixel coordinates are validated against View::max_edge at the boundary;
@@ -73,6 +75,24 @@ PixelRect View::footprint(const AlignedBox& box_local, const Pose& pose) const {
     AlignedBox b;
     for (const auto& c : box_local.corners()) b.extend(pose * c);
     return footprint(b);
+}
+
+std::pair<double, double> View::depth_span(const AlignedBox& box_local, const Pose& pose) const {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& c : box_local.corners()) {
+        const double d = f_.dot(pose * c - origin_) - near_;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+    return {lo, hi};
+}
+
+PixelRect View::query_footprint(const AlignedBox& box_local, const Pose& pose) const {
+    const PixelRect rect = footprint(box_local, pose);
+    if (!in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
+    if (depth_span(box_local, pose).second > depth_limit_)
+        throw OracleFailure("a query's body reaches beyond the view's depth limit");
+    return rect;
 }
 
 PixelRect View::picture_rect(const PixelRect& f) const {

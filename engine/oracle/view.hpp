@@ -9,6 +9,9 @@
 // j = 0 at the bottom. Depth is the distance along f from the near plane, in metres.
 #include <Eigen/Core>
 
+#include <limits>
+#include <utility>
+
 #include "visaccess/core/mesh.hpp"
 #include "visaccess/world/world.hpp"
 
@@ -51,6 +54,16 @@ public:
     // draw the environment only there. A query whose footprint leaves it is a logic error.
     const PixelRect& region() const { return region_; }
     void narrow_region(const PixelRect& region) { region_ = region; }
+    // The depth no back face of this view's queries lies beyond (+inf unless narrowed):
+    // environment wholly farther cannot block a sample, so oracles may leave it out. A query
+    // whose body reaches past it is a logic error, as one leaving the region.
+    double depth_limit() const { return depth_limit_; }
+    void narrow_depth(double depth) { depth_limit_ = depth; }
+    // The depth range of a box's corners (the box in its own frame, placed at `pose`).
+    std::pair<double, double> depth_span(const AlignedBox& box_local, const Pose& pose = Pose::Identity()) const;
+    // The footprint of a query's body (its bounds, placed at `pose`); throws OracleFailure
+    // when the body leaves the region or reaches beyond the depth limit.
+    PixelRect query_footprint(const AlignedBox& box_local, const Pose& pose) const;
     // A query's footprint with some surroundings, inside the region: what pictures show.
     PixelRect picture_rect(const PixelRect& footprint) const;
     bool in_region(const PixelRect& r) const {
@@ -66,6 +79,7 @@ private:
     double u_min_, v_min_, near_, far_;
     int width_, height_;
     PixelRect region_;
+    double depth_limit_ = std::numeric_limits<double>::infinity();
 };
 
 // The smallest rect holding both.

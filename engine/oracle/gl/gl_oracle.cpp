@@ -2,10 +2,12 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -18,6 +20,7 @@
 #include "visaccess/oracle/cell_selection.hpp"
 #include "visaccess/oracle/conservative_environment.hpp"
 #include "visaccess/oracle/conservative_rule.hpp"
+#include "visaccess/oracle/environment_chunks.hpp"
 
 namespace visaccess {
 namespace {
@@ -45,19 +48,6 @@ uniform vec4 sphere;  // centre, radius; radius < 0: no sphere
 void main() {
     if (any(lessThan(world, clip_min)) || any(greaterThan(world, clip_max))) discard;
     if (sphere.w >= 0.0 && distance(world, sphere.xyz) > sphere.w) discard;
-})";
-
-// Octree cells: one unit cube drawn once per cell (instanced), placed by the cell's centre
-// and edge. corner is in {-0.5, 0.5}^3, so centre + edge * corner is exact in float, and the
-// ray caster builds the same float boxes.
-const char* cell_vertex_shader = R"(#version 330 core
-layout(location = 0) in vec3 corner;
-layout(location = 1) in vec4 cell;
-uniform mat4 clip_from_model;
-out vec3 world;
-void main() {
-    world = cell.xyz + cell.w * corner;
-    gl_Position = clip_from_model * vec4(world, 1.0);
 })";
 
 // The same without clipping, for meshes wholly inside the clip region: without a discard
@@ -285,10 +275,10 @@ struct GpuMesh {
     GLsizei index_count = 0;
 };
 
-// The unit cube of the octree cells and the per-cell instance buffer of the latest pass.
-struct GpuCells {
-    GLuint vao = 0, vbo = 0, ebo = 0, instances = 0;
-    GLsizei instance_capacity = 0;
+// An environment's chunks (environment_chunks.hpp) and their buffers.
+struct GpuChunks {
+    ChunkedEnvironment chunks;
+    GpuMesh gpu;
 };
 
 void set_matrix(GLint location, const Eigen::Matrix4d& m) {
@@ -309,10 +299,7 @@ public:
     }
     ~GlOracle() override {
         for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
-        glDeleteVertexArrays(1, &cells_.vao);
-        glDeleteBuffers(1, &cells_.vbo);
-        glDeleteBuffers(1, &cells_.ebo);
-        glDeleteBuffers(1, &cells_.instances);
+        for (auto& e : environments_) delete_buffers(e->gpu);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
@@ -351,11 +338,9 @@ public:
                     if (in_view(*m)) draw_conservative_environment(cut(*m));
                 if (env.cells) draw_conservative_cells(*env.cells);
             } else {
-                for (const TriangleMesh* m : env.meshes)
-                    if (in_view(*m)) draw_environment(*m);
-                if (env.cells) draw_cells(*env.cells);
+                draw_chunks(env);
             }
-            finish();
+            // No wait here: the first query result read waits for the environment too.
         } catch (...) {
             view_.reset();  // no query may run on a half-drawn environment
             throw;
@@ -367,7 +352,6 @@ public:
         if (!in_view(mesh)) return;
         if (conservative_) draw_conservative_environment(cut(mesh));
         else draw_environment(mesh);
-        finish();
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
@@ -414,9 +398,7 @@ public:
 private:
     // The pixels a query may count (the body's footprint), which must lie in the view's region.
     PixelRect footprint(const TriangleMesh& body, const Pose& pose) const {
-        const PixelRect rect = view_->footprint(body.bounds(), pose);
-        if (!view_->in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
-        return rect;
+        return view_->query_footprint(body.bounds(), pose);
     }
 
     // Enough occlusion query objects for a batch of `count`, kept for the next batches.
@@ -484,13 +466,6 @@ private:
         if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
     }
 
-    // Waits for the environment to be drawn, so that timers charge it to the environment
-    // pass and not to the first query (which would wait for it anyway).
-    static void finish() {
-        glFinish();
-        check_gl("environment pass");
-    }
-
     void ensure_framebuffer(int width, int height) {
         if (width > max_size_ || height > max_size_)
             throw OracleFailure("the pixel grid " + std::to_string(width) + "x" + std::to_string(height) +
@@ -555,17 +530,9 @@ private:
 
     bool in_view(const TriangleMesh& mesh) const { return may_reach_view(*view_, clip_, mesh.bounds()); }
 
-    // A box lies wholly inside the clip region when all its corners do (both regions are convex).
-    bool inside_clip(const TriangleMesh& mesh) const {
-        const AlignedBox b = mesh.bounds();
-        for (const Vec3& c : b.corners())
-            if (!clip_.contains(c)) return false;
-        return true;
-    }
-
     void draw_environment(const TriangleMesh& mesh) {
         const GpuMesh& gpu = upload(mesh);
-        const bool clipped = !inside_clip(mesh);
+        const bool clipped = !inside_clip(clip_, mesh.bounds());
         const Program& program = clipped ? env_.get() : env_unclipped_.get();
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
@@ -573,13 +540,18 @@ private:
         draw_into_depth(gpu, "environment pass");
     }
 
-    // Draws an environment mesh with the bound program into the depth buffer, nearest kept.
-    static void draw_into_depth(const GpuMesh& gpu, const char* step) {
+    // The state of every environment draw: depth written, nearest kept.
+    static void begin_environment_draw() {
         glDisable(GL_CULL_FACE);  // the environment counts from both sides (open meshes, planes)
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         glDrawBuffer(GL_NONE);
+    }
+
+    // Draws an environment mesh with the bound program into the depth buffer.
+    static void draw_into_depth(const GpuMesh& gpu, const char* step) {
+        begin_environment_draw();
         glBindVertexArray(gpu.vao);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
@@ -638,77 +610,78 @@ private:
         glUniform4f(program.sphere, float(c.x()), float(c.y()), float(c.z()), float(r));
     }
 
-    // The cells this view can see, in two instanced draws: those wholly inside the clip
-    // region without the discarding shader, the others clipped per fragment.
-    void draw_cells(const CellSet& cells) {
-        if (!selector_ || selector_->fingerprint() != cells.fingerprint) selector_.emplace(cells);
-        const CellSelection selection = selector_->select(*view_, clip_);
-        if (selection.size() == 0) return;
-        ensure_cell_buffers(static_cast<GLsizei>(selection.size()));
-        std::vector<float> instances;
-        instances.reserve(4 * selection.size());
-        for (const auto* list : {&selection.inside_clip, &selection.straddling})
-            for (const std::uint32_t i : *list) {
-                const Cell& c = cells.cells[i];
-                instances.insert(instances.end(), {float(c.centre.x()), float(c.centre.y()), float(c.centre.z()), float(c.edge)});
-            }
-        glBindVertexArray(cells_.vao);
-        glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(instances.size() * sizeof(float)), instances.data());
-        glDisable(GL_CULL_FACE);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glDrawBuffer(GL_NONE);
-        GLsizei first = 0;
+    // The environment's chunks (built once per environment and clip) that this view can
+    // reach, in one multi-draw per program: those wholly inside the clip region without the
+    // discarding shader, the others clipped per fragment.
+    void draw_chunks(const Environment& env) {
+        const GpuChunks& e = chunks_for(env);
+        const ChunkSelection selection = e.chunks.select(*view_);
+        begin_environment_draw();
+        glBindVertexArray(e.gpu.vao);
+        std::vector<GLsizei> counts;
+        std::vector<const void*> offsets;
         for (const bool clipped : {false, true}) {
-            const auto count = static_cast<GLsizei>(clipped ? selection.straddling.size() : selection.inside_clip.size());
-            if (count > 0) {
-                const Program& program = clipped ? cells_clipped_.get() : cells_unclipped_.get();
-                glUseProgram(program.id);
-                set_matrix(program.clip_from_model, view_->clip_from_world());
-                if (clipped) set_clip_uniforms(program);
-                // GL 3.3 has no base instance: the attribute starts at this draw's first cell instead.
-                glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
-                                      reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4 * sizeof(float)));
-                glDrawElementsInstanced(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr, count);
-                triangles_drawn.add(12 * static_cast<std::uint64_t>(count));
+            const auto& list = clipped ? selection.straddling : selection.inside_clip;
+            if (list.empty()) continue;
+            counts.clear();
+            offsets.clear();
+            for (const std::uint32_t k : list) {
+                const EnvironmentChunk& c = e.chunks.chunks[k];
+                counts.push_back(static_cast<GLsizei>(c.count));
+                offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t{c.first} * sizeof(std::uint32_t)));
             }
-            first += count;
+            const Program& program = clipped ? env_.get() : env_unclipped_.get();
+            glUseProgram(program.id);
+            set_matrix(program.clip_from_model, view_->clip_from_world());
+            if (clipped) set_clip_uniforms(program);
+            glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                static_cast<GLsizei>(counts.size()));
         }
-        check_gl("octree cells");
+        triangles_drawn.add(selection.triangles);
+        check_gl("environment pass");
     }
 
-    void ensure_cell_buffers(GLsizei count) {
-        if (!cells_.vao) {
-            const float corners[] = {-0.5f, -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, -0.5f, -0.5f, 0.5f, -0.5f,
-                                     -0.5f, -0.5f, 0.5f,  0.5f, -0.5f, 0.5f,  0.5f, 0.5f, 0.5f,  -0.5f, 0.5f, 0.5f};
-            const GLuint faces[] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
-                                    1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
-            glGenVertexArrays(1, &cells_.vao);
-            glBindVertexArray(cells_.vao);
-            glGenBuffers(1, &cells_.vbo);
-            glBindBuffer(GL_ARRAY_BUFFER, cells_.vbo);
-            glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-            glEnableVertexAttribArray(0);
-            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-            glGenBuffers(1, &cells_.ebo);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cells_.ebo);
-            glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof faces, faces, GL_STATIC_DRAW);
-            glGenBuffers(1, &cells_.instances);
-            glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
-            glEnableVertexAttribArray(1);
-            glVertexAttribDivisor(1, 1);
-            check_gl("octree cell buffers");
+    // The chunks of an environment, from the cache (the latest few environments) or built now.
+    const GpuChunks& chunks_for(const Environment& env) {
+        const std::uint64_t key = ChunkedEnvironment::key(env.meshes, env.cells, env.clip);
+        const auto hit = std::find_if(environments_.begin(), environments_.end(), [&](const auto& e) { return e->chunks.key() == key; });
+        if (hit != environments_.end()) {
+            std::rotate(environments_.begin(), hit, hit + 1);  // the latest first
+            return *environments_.front();
         }
-        if (count > cells_.instance_capacity) {
-            glBindVertexArray(cells_.vao);
-            glBindBuffer(GL_ARRAY_BUFFER, cells_.instances);
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count) * 4 * static_cast<GLsizeiptr>(sizeof(float)), nullptr,
-                         GL_DYNAMIC_DRAW);
-            check_gl("octree cell buffers");
-            cells_.instance_capacity = count;
+        auto e = std::make_unique<GpuChunks>(GpuChunks{ChunkedEnvironment(env.meshes, env.cells, env.clip), {}});
+        try {
+            upload_chunks(e->chunks, e->gpu);
+        } catch (...) {
+            delete_buffers(e->gpu);
+            throw;
         }
+        if (environments_.size() == max_cached_environments) {
+            delete_buffers(environments_.back()->gpu);
+            environments_.pop_back();
+        }
+        environments_.insert(environments_.begin(), std::move(e));
+        return *environments_.front();
+    }
+
+    // The chunks' buffers; the CPU copies go once uploaded (the chunk table stays).
+    static void upload_chunks(ChunkedEnvironment& chunks, GpuMesh& gpu) {
+        glGenVertexArrays(1, &gpu.vao);
+        glBindVertexArray(gpu.vao);
+        glGenBuffers(1, &gpu.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(chunks.positions.size() * sizeof(float)),
+                     chunks.positions.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &gpu.ebo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(chunks.indices.size() * sizeof(std::uint32_t)),
+                     chunks.indices.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        gpu.index_count = static_cast<GLsizei>(chunks.indices.size());
+        check_gl("environment chunks upload");
+        std::vector<float>().swap(chunks.positions);
+        std::vector<std::uint32_t>().swap(chunks.indices);
     }
 
     QueryPicture empty_picture(const PixelRect& rect) const {
@@ -733,8 +706,12 @@ private:
         glReadBuffer(GL_COLOR_ATTACHMENT0);
         read(GL_DEPTH_COMPONENT);
         picture.env_depth.resize(n);
+        // Beyond the depth limit the plain passes do not draw the environment whole (chunks
+        // behind it are left out): none is shown there, as the ray caster casts no farther.
+        const double limit = conservative_ ? std::numeric_limits<double>::infinity() : view_->depth_limit();
         for (std::size_t i = 0; i < n; ++i)
-            picture.env_depth[i] = buffer[i] >= 1.0f ? std::numeric_limits<float>::infinity() : buffer[i] * range;
+            picture.env_depth[i] = buffer[i] >= 1.0f || buffer[i] * range > limit ? std::numeric_limits<float>::infinity()
+                                                                                 : buffer[i] * range;
 
         glDrawBuffer(GL_COLOR_ATTACHMENT0);
         glEnable(GL_BLEND);
@@ -772,14 +749,13 @@ private:
     // After the context: deleted before it goes.
     LazyProgram env_{env_vertex_shader, env_fragment_shader};
     LazyProgram env_unclipped_{env_vertex_shader, env_unclipped_fragment_shader};
-    LazyProgram cells_clipped_{cell_vertex_shader, env_fragment_shader};
-    LazyProgram cells_unclipped_{cell_vertex_shader, env_unclipped_fragment_shader};
     LazyProgram body_{body_vertex_shader, body_fragment_shader};
     LazyProgram conservative_env_{env_vertex_shader, conservative_fragment(conservative_env_main), conservative_geometry()};
     LazyProgram conservative_body_{env_vertex_shader, conservative_fragment(conservative_body_main), conservative_geometry()};
     bool conservative_next_ = false, conservative_ = false;  // set for the next prepare, and in force
     CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
-    GpuCells cells_;
+    static constexpr std::size_t max_cached_environments = 4;  // a world's two, and room for the next world's
+    std::vector<std::unique_ptr<GpuChunks>> environments_;      // the latest first
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
     std::vector<GLuint> queries_;  // occlusion queries, one per query of the largest batch yet
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;

@@ -491,9 +491,7 @@ private:
     }
 
     PixelRect checked_footprint(const Body& b, const Pose& pose) const {
-        const PixelRect footprint = view_->footprint(b.bounds, pose);
-        if (!view_->in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
-        return footprint;
+        return view_->query_footprint(b.bounds, pose);
     }
 
     // The conservative environment: per pixel of the view's region, the least near bound of
@@ -527,8 +525,7 @@ private:
     std::uint64_t conservative_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) {
         const View& view = *view_;
         ConservativeDepth& env = *conservative_env_;
-        const PixelRect footprint = view.footprint(body.bounds(), pose);
-        if (!view.in_region(footprint)) throw OracleFailure("a query's footprint leaves the view's region");
+        const PixelRect footprint = view.query_footprint(body.bounds(), pose);
         if (picture) {
             picture->rect = view.picture_rect(footprint);
             const auto n = static_cast<std::size_t>(picture->rect.area());
@@ -721,10 +718,11 @@ private:
     }
 
     // The nearest environment hit inside the clip along one pixel's ray (+inf where none).
+    // Rays stop at the view's depth limit: no tested back face lies beyond it.
     float cast_environment(const Vec3& origin) const {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
-        RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(view_->depth_range()));
+        RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(std::min(view_->depth_range(), view_->depth_limit())));
         rtcIntersect1(env_->scene.get(), &context, &rh);
         return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
     }

@@ -1,0 +1,144 @@
+#include "visaccess/oracle/environment_chunks.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+
+#include "visaccess/oracle/cell_selection.hpp"
+
+namespace visaccess {
+namespace {
+
+// FNV-1a over 64-bit words, as the meshes' own fingerprints.
+struct Digest {
+    std::uint64_t value = 14695981039346656037ull;
+    void add(std::uint64_t word) {
+        for (int k = 0; k < 8; ++k) {
+            value ^= (word >> (8 * k)) & 0xffu;
+            value *= 1099511628211ull;
+        }
+    }
+    void add(double d) { add(std::bit_cast<std::uint64_t>(d)); }
+    void add(const Vec3& v) {
+        for (int k = 0; k < 3; ++k) add(v[k]);
+    }
+};
+
+// The 21 low bits of x spread to every third bit.
+std::uint64_t spread_bits(std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+}
+
+// A triangle on its way into a chunk: its corners (vertex numbers) and where it lies.
+struct Triangle {
+    std::array<std::uint32_t, 3> corners;
+    Vec3 centroid;
+    bool inside_clip;
+    std::uint64_t morton = 0;
+};
+
+// The unit cube's corners and faces, as the GL oracle draws an octree cell.
+constexpr float cube_corners[8][3] = {{-0.5f, -0.5f, -0.5f}, {0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, -0.5f}, {-0.5f, 0.5f, -0.5f},
+                                      {-0.5f, -0.5f, 0.5f},  {0.5f, -0.5f, 0.5f},  {0.5f, 0.5f, 0.5f},  {-0.5f, 0.5f, 0.5f}};
+constexpr std::uint32_t cube_faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                                             {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+
+Vec3 vertex(const std::vector<float>& positions, std::uint32_t i) {
+    return {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
+}
+
+// Keeps a triangle that can reach the clip region, noting whether it lies wholly inside
+// (judged on the float vertices that are drawn).
+void collect(std::vector<Triangle>& out, const std::vector<float>& positions, const std::array<std::uint32_t, 3>& corners,
+             const Clip& clip) {
+    AlignedBox b;
+    bool inside = true;
+    for (const std::uint32_t i : corners) {
+        const Vec3 p = vertex(positions, i);
+        b.extend(p);
+        inside = inside && clip.contains(p);
+    }
+    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), inside});
+}
+
+}  // namespace
+
+std::uint64_t ChunkedEnvironment::key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip) {
+    Digest d;
+    d.add(std::uint64_t{meshes.size()});
+    for (const TriangleMesh* m : meshes) d.add(fingerprint(*m));
+    d.add(cells ? cells->fingerprint : 0);
+    d.add(clip.workspace.min);
+    d.add(clip.workspace.max);
+    d.add(clip.sphere_centre.value_or(Vec3::Constant(-1)));
+    d.add(clip.sphere_centre ? clip.sphere_radius : -1.0);
+    return d.value;
+}
+
+ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip)
+    : key_(key(meshes, cells, clip)), clip_(clip) {
+    std::vector<Triangle> triangles;
+    for (const TriangleMesh* m : meshes) {
+        const auto base = static_cast<std::uint32_t>(positions.size() / 3);
+        for (const Vec3& v : m->vertices)
+            for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(v[a]));
+        for (const auto& t : m->triangles) collect(triangles, positions, {base + t[0], base + t[1], base + t[2]}, clip);
+    }
+    if (cells)
+        for (const Cell& c : cells->cells) {
+            // The shader's arithmetic: a float centre plus a float edge times +-0.5 (exact).
+            const auto base = static_cast<std::uint32_t>(positions.size() / 3);
+            const float centre[3] = {float(c.centre.x()), float(c.centre.y()), float(c.centre.z())}, edge = float(c.edge);
+            for (const auto& corner : cube_corners)
+                for (int a = 0; a < 3; ++a) positions.push_back(centre[a] + edge * corner[a]);
+            for (const auto& f : cube_faces) collect(triangles, positions, {base + f[0], base + f[1], base + f[2]}, clip);
+        }
+    if (triangles.empty()) return;
+
+    AlignedBox all;
+    for (const Triangle& t : triangles) all.extend(t.centroid);
+    const Vec3 scale = ((1 << 21) - 1) / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array();
+    for (Triangle& t : triangles) {
+        const Vec3 q = ((t.centroid - all.min).array() * scale.array()).round();
+        t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
+                   spread_bits(std::uint64_t(q.z())) << 2;
+    }
+    // Inside the clip first, then crossing it; stable, so equal codes keep the input's order.
+    std::stable_sort(triangles.begin(), triangles.end(), [](const Triangle& a, const Triangle& b) {
+        return a.inside_clip != b.inside_clip ? a.inside_clip : a.morton < b.morton;
+    });
+
+    indices.reserve(triangles.size() * 3);
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        const Triangle& t = triangles[i];
+        if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().count == 3 * triangles_per_chunk)
+            chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip});
+        EnvironmentChunk& chunk = chunks.back();
+        for (const std::uint32_t v : t.corners) {
+            indices.push_back(v);
+            chunk.bounds.extend(vertex(positions, v));
+        }
+        chunk.count += 3;
+    }
+}
+
+ChunkSelection ChunkedEnvironment::select(const View& view) const {
+    ChunkSelection s;
+    // A pixel of depth as slack: float depths of the bodies and of the chunk may round apart.
+    const double limit = view.depth_limit() + view.resolution();
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        const EnvironmentChunk& c = chunks[k];
+        if (!may_reach_view(view, clip_, c.bounds) || view.depth_span(c.bounds).first > limit) continue;
+        (c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
+        s.triangles += c.count / 3;
+    }
+    return s;
+}
+
+}  // namespace visaccess

@@ -1,0 +1,60 @@
+#pragma once
+// An environment (its meshes and octree cells, already in world coordinates) as one vertex
+// and index buffer cut into spatial chunks, so that a pass draws what the view can reach in
+// a few calls instead of one per mesh. Built once per environment and clip region:
+// - triangles that cannot reach the clip region are left out;
+// - triangles wholly inside it are kept apart from those crossing it, so that a chunk is
+//   either drawn without per-fragment clipping (the rasterizer may then test depth early)
+//   or clipped as a whole;
+// - within each group, triangles follow the Morton code of their centroid, a chunk holds
+//   `triangles_per_chunk` consecutive ones, and large meshes split like any other.
+// The depth buffer keeps the nearest fragment whatever the order of the triangles, and
+// every triangle keeps its float vertices, so the passes' depths are those of drawing the
+// meshes one by one.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "visaccess/oracle/view.hpp"
+#include "visaccess/world/world.hpp"
+
+namespace visaccess {
+
+struct EnvironmentChunk {
+    AlignedBox bounds;         // of its triangles' vertices
+    std::uint32_t first = 0;   // its first index in ChunkedEnvironment::indices
+    std::uint32_t count = 0;   // its indices, 3 per triangle
+    bool inside_clip = false;  // every triangle wholly inside the clip region
+};
+
+// The chunks one view draws: their index ranges, for one multi-draw per program.
+struct ChunkSelection {
+    std::vector<std::uint32_t> inside_clip, straddling;  // chunk numbers
+    std::uint64_t triangles = 0;
+};
+
+class ChunkedEnvironment {
+public:
+    static constexpr std::size_t triangles_per_chunk = 512;
+
+    ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
+
+    // What the chunks were built from: the meshes', the cells' and the clip's fingerprints.
+    static std::uint64_t key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
+    std::uint64_t key() const { return key_; }
+
+    // Chunks whose box may cover a pixel centre of the view's region, reaches the clip
+    // region, and does not lie wholly beyond the view's depth limit (View::depth_limit):
+    // environment behind every tested back face cannot make a sample pass.
+    ChunkSelection select(const View& view) const;
+
+    std::vector<float> positions;        // x, y, z per vertex, world coordinates
+    std::vector<std::uint32_t> indices;  // 3 per triangle, chunk after chunk
+    std::vector<EnvironmentChunk> chunks;
+
+private:
+    std::uint64_t key_;
+    Clip clip_;
+};
+
+}  // namespace visaccess
