@@ -40,7 +40,9 @@ struct Triangle {
     std::array<std::uint32_t, 3> corners;
     Vec3 centroid;
     bool inside_clip;
+    bool closed;  // of an octree cell's cube, inside the clip region
     std::uint64_t morton = 0;
+    int group() const { return closed ? 0 : inside_clip ? 1 : 2; }
 };
 
 // The unit cube's corners and faces, as the GL oracle draws an octree cell.
@@ -56,7 +58,7 @@ Vec3 vertex(const std::vector<float>& positions, std::uint32_t i) {
 // Keeps a triangle that can reach the clip region, noting whether it lies wholly inside
 // (judged on the float vertices that are drawn).
 void collect(std::vector<Triangle>& out, const std::vector<float>& positions, const std::array<std::uint32_t, 3>& corners,
-             const Clip& clip) {
+             const Clip& clip, bool cube) {
     AlignedBox b;
     bool inside = true;
     for (const std::uint32_t i : corners) {
@@ -64,7 +66,7 @@ void collect(std::vector<Triangle>& out, const std::vector<float>& positions, co
         b.extend(p);
         inside = inside && clip.contains(p);
     }
-    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), inside});
+    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), inside, cube && inside});
 }
 
 }  // namespace
@@ -88,7 +90,7 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
         const auto base = static_cast<std::uint32_t>(positions.size() / 3);
         for (const Vec3& v : m->vertices)
             for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(v[a]));
-        for (const auto& t : m->triangles) collect(triangles, positions, {base + t[0], base + t[1], base + t[2]}, clip);
+        for (const auto& t : m->triangles) collect(triangles, positions, {base + t[0], base + t[1], base + t[2]}, clip, false);
     }
     if (cells)
         for (const Cell& c : cells->cells) {
@@ -97,7 +99,12 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
             const float centre[3] = {float(c.centre.x()), float(c.centre.y()), float(c.centre.z())}, edge = float(c.edge);
             for (const auto& corner : cube_corners)
                 for (int a = 0; a < 3; ++a) positions.push_back(centre[a] + edge * corner[a]);
-            for (const auto& f : cube_faces) collect(triangles, positions, {base + f[0], base + f[1], base + f[2]}, clip);
+            // A cube wholly inside the clip region is closed there: all its faces or none.
+            AlignedBox cube;
+            for (int k = 0; k < 8; ++k) cube.extend(vertex(positions, base + k));
+            const bool closed = inside_clip(clip, cube);
+            for (const auto& f : cube_faces)
+                collect(triangles, positions, {base + f[0], base + f[1], base + f[2]}, clip, closed);
         }
     if (triangles.empty()) return;
 
@@ -109,16 +116,17 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
         t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
                    spread_bits(std::uint64_t(q.z())) << 2;
     }
-    // Inside the clip first, then crossing it; stable, so equal codes keep the input's order.
+    // Group by group, then by code; stable, so equal codes keep the input's order.
     std::stable_sort(triangles.begin(), triangles.end(), [](const Triangle& a, const Triangle& b) {
-        return a.inside_clip != b.inside_clip ? a.inside_clip : a.morton < b.morton;
+        return a.group() != b.group() ? a.group() < b.group() : a.morton < b.morton;
     });
 
     indices.reserve(triangles.size() * 3);
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = triangles[i];
-        if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().count == 3 * triangles_per_chunk)
-            chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip});
+        if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().closed != t.closed ||
+            chunks.back().count == 3 * triangles_per_chunk)
+            chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip, t.closed});
         EnvironmentChunk& chunk = chunks.back();
         for (const std::uint32_t v : t.corners) {
             indices.push_back(v);
@@ -135,7 +143,7 @@ ChunkSelection ChunkedEnvironment::select(const View& view) const {
     for (std::size_t k = 0; k < chunks.size(); ++k) {
         const EnvironmentChunk& c = chunks[k];
         if (!may_reach_view(view, clip_, c.bounds) || view.depth_span(c.bounds).first > limit) continue;
-        (c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
+        (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
         s.triangles += c.count / 3;
     }
     return s;

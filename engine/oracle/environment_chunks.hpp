@@ -6,6 +6,12 @@
 // - triangles wholly inside it are kept apart from those crossing it, so that a chunk is
 //   either drawn without per-fragment clipping (the rasterizer may then test depth early)
 //   or clipped as a whole;
+// - inside the clip region, the octree cells' cubes are kept apart from the meshes: their
+//   back faces may be culled. A closed convex cube's front faces cover the same pixel
+//   centres as its back faces (they share the silhouette edges and lie on the same side of
+//   them, and the rasterizer's fill rule does not depend on the winding) and lie nearer, so
+//   the nearest depth is the same without them. Meshes may be open (planes): both sides
+//   count. A clipped cube may lose its front faces to the clip, so it keeps all;
 // - within each group, triangles follow the Morton code of their centroid, a chunk holds
 //   `triangles_per_chunk` consecutive ones, and large meshes split like any other.
 // The depth buffer keeps the nearest fragment whatever the order of the triangles, and
@@ -25,17 +31,20 @@ struct EnvironmentChunk {
     std::uint32_t first = 0;   // its first index in ChunkedEnvironment::indices
     std::uint32_t count = 0;   // its indices, 3 per triangle
     bool inside_clip = false;  // every triangle wholly inside the clip region
+    bool closed = false;       // octree cells' cubes only (inside the clip): back faces may be culled
 };
 
 // The chunks one view draws: their index ranges, for one multi-draw per program.
 struct ChunkSelection {
-    std::vector<std::uint32_t> inside_clip, straddling;  // chunk numbers
+    std::vector<std::uint32_t> closed;       // cells' cubes inside the clip region (chunk numbers)
+    std::vector<std::uint32_t> inside_clip;  // meshes' triangles inside it
+    std::vector<std::uint32_t> straddling;   // triangles crossing its boundary
     std::uint64_t triangles = 0;
 };
 
 class ChunkedEnvironment {
 public:
-    static constexpr std::size_t triangles_per_chunk = 512;
+    static constexpr std::size_t triangles_per_chunk = 256;
 
     ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
 

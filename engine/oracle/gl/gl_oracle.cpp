@@ -611,8 +611,8 @@ private:
     }
 
     // The environment's chunks (built once per environment and clip) that this view can
-    // reach, in one multi-draw per program: those wholly inside the clip region without the
-    // discarding shader, the others clipped per fragment.
+    // reach, in one multi-draw per kind: inside the clip region without the discarding
+    // shader (the cells' cubes there without their back faces), the others clipped per fragment.
     void draw_chunks(const Environment& env) {
         const GpuChunks& e = chunks_for(env);
         const ChunkSelection selection = e.chunks.select(*view_);
@@ -620,12 +620,18 @@ private:
         glBindVertexArray(e.gpu.vao);
         std::vector<GLsizei> counts;
         std::vector<const void*> offsets;
-        for (const bool clipped : {false, true}) {
-            const auto& list = clipped ? selection.straddling : selection.inside_clip;
-            if (list.empty()) continue;
+        for (const auto* list : {&selection.closed, &selection.inside_clip, &selection.straddling}) {
+            if (list->empty()) continue;
+            const bool clipped = list == &selection.straddling;
+            if (list == &selection.closed) {
+                glEnable(GL_CULL_FACE);
+                glCullFace(GL_BACK);
+            } else {
+                glDisable(GL_CULL_FACE);
+            }
             counts.clear();
             offsets.clear();
-            for (const std::uint32_t k : list) {
+            for (const std::uint32_t k : *list) {
                 const EnvironmentChunk& c = e.chunks.chunks[k];
                 counts.push_back(static_cast<GLsizei>(c.count));
                 offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t{c.first} * sizeof(std::uint32_t)));
@@ -637,6 +643,7 @@ private:
             glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
                                 static_cast<GLsizei>(counts.size()));
         }
+        glDisable(GL_CULL_FACE);
         triangles_drawn.add(selection.triangles);
         check_gl("environment pass");
     }
