@@ -24,6 +24,9 @@ struct Digest {
     }
 };
 
+constexpr int morton_bits = 21;                 // per axis
+constexpr int cell_shift = 3 * (morton_bits - 4);  // the codes' top 4 bits per axis: a 16^3 grid
+
 // The 21 low bits of x spread to every third bit.
 std::uint64_t spread_bits(std::uint64_t x) {
     x &= 0x1fffff;
@@ -110,7 +113,7 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
 
     AlignedBox all;
     for (const Triangle& t : triangles) all.extend(t.centroid);
-    const Vec3 scale = ((1 << 21) - 1) / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array();
+    const Vec3 scale = ((1 << morton_bits) - 1) / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array();
     for (Triangle& t : triangles) {
         const Vec3 q = ((t.centroid - all.min).array() * scale.array()).round();
         t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
@@ -124,8 +127,11 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
     indices.reserve(triangles.size() * 3);
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = triangles[i];
+        // A chunk also ends where the codes leave a cell of a 16^3 grid over the environment,
+        // so that one chunk never spans far-apart meshes (a plate and a floor below it).
+        const bool new_cell = i == 0 || (t.morton >> cell_shift) != (triangles[i - 1].morton >> cell_shift);
         if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().closed != t.closed ||
-            chunks.back().count == 3 * triangles_per_chunk)
+            new_cell || chunks.back().count == 3 * triangles_per_chunk)
             chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip, t.closed});
         EnvironmentChunk& chunk = chunks.back();
         for (const std::uint32_t v : t.corners) {

@@ -13,7 +13,8 @@
 //   the nearest depth is the same without them. Meshes may be open (planes): both sides
 //   count. A clipped cube may lose its front faces to the clip, so it keeps all;
 // - within each group, triangles follow the Morton code of their centroid, a chunk holds
-//   `triangles_per_chunk` consecutive ones, and large meshes split like any other.
+//   at most `triangles_per_chunk` consecutive ones within one cell of a 16^3 grid over the
+//   environment, and large meshes split like any other.
 // The depth buffer keeps the nearest fragment whatever the order of the triangles, and
 // every triangle keeps its float vertices, so the passes' depths are those of drawing the
 // meshes one by one.

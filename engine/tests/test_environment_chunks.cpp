@@ -1,0 +1,164 @@
+// The environment as chunks (environment_chunks.hpp) and the view's depth limit. The scene,
+// in millimetres, in a 100 mm workspace, looking down -z at 1 mm:
+// - a cylinder of 600 segments (2400 triangles) wholly inside the workspace: split into
+//   chunks of at most triangles_per_chunk;
+// - a plate (x 80-110) crossing the workspace's x = 100 face: its face at x = 80 inside, the
+//   one at x = 110 in no chunk (it cannot reach the clip region), the 8 others crossing;
+// - a box wholly outside (x 120-130): in no chunk;
+// - octree cells: 4 cubes of 10 mm inside (closed) and one (x -3 to 7) crossing the x = 0
+//   face: its face at x = -3 in no chunk, the one at x = 7 inside (not closed), 8 crossing.
+// Then the depth limit: a 10 mm cube at z 20-30 under a plate at z 80-82 (x < 50) counts
+// 100 samples; a floor at z 0-2 lies beyond the cube's far side (depth 80 mm from the near
+// plane at z 110 with the view's 10 mm margin, the cube's far side at 90 mm), so with the
+// limit it is left out of the pass, and the count is the same.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <string>
+
+#include "check.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/environment_chunks.hpp"
+#include "visaccess/oracle/gl/gl_oracle.hpp"
+#include "visaccess/oracle/raycast/raycast_oracle.hpp"
+
+using namespace visaccess;
+
+namespace {
+
+constexpr double mm = 0.001;
+
+TriangleMesh box_mm(const Vec3& lo, const Vec3& hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
+
+Pose at_mm(double x, double y, double z) {
+    Pose p = Pose::Identity();
+    p.translation() = Vec3(x, y, z) * mm;
+    return p;
+}
+
+AlignedBox workspace() {
+    AlignedBox b;
+    b.min = Vec3::Zero();
+    b.max = Vec3(0.1, 0.1, 0.1);
+    return b;
+}
+
+Clip clip_of(const AlignedBox& box) {
+    Clip c;
+    c.workspace = box;
+    return c;
+}
+
+Cell cell_mm(double x, double y, double z) { return {Vec3(x, y, z) * mm, 10 * mm, 0}; }
+
+struct ChunkScene {
+    TriangleMesh cylinder = make_cylinder(0.02, 0.03, 600);
+    TriangleMesh crossing = box_mm({80, 10, 10}, {110, 20, 12});
+    TriangleMesh outside = box_mm({120, 10, 10}, {130, 20, 20});
+    CellSet cells;
+    ChunkScene() {
+        cylinder = cylinder.transformed(at_mm(50, 50, 50));
+        for (const double x : {20.0, 30.0, 40.0, 50.0}) cells.cells.push_back(cell_mm(x, 80, 80));
+        cells.cells.push_back(cell_mm(2, 80, 80));  // reaches x = -3 mm
+        cells.fingerprint = 1;
+    }
+    std::vector<const TriangleMesh*> meshes() const { return {&cylinder, &crossing, &outside}; }
+};
+
+}  // namespace
+
+TEST_CASE(every_triangle_that_reaches_the_clip_lies_in_one_chunk_of_its_kind) {
+    const ChunkScene s;
+    const auto meshes = s.meshes();
+    const ChunkedEnvironment e(meshes, &s.cells, clip_of(workspace()));
+    std::size_t closed = 0, inside = 0, straddling = 0;
+    std::uint32_t next = 0;
+    for (const EnvironmentChunk& c : e.chunks) {
+        CHECK_EQ(c.first, next);  // chunk after chunk, no index left out
+        next += c.count;
+        CHECK(c.count > 0 && c.count <= 3 * ChunkedEnvironment::triangles_per_chunk);
+        CHECK(!c.closed || c.inside_clip);
+        (c.closed ? closed : c.inside_clip ? inside : straddling) += c.count / 3;
+        for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {
+            const std::uint32_t v = e.indices[i];
+            const Vec3 p(e.positions[3 * v], e.positions[3 * v + 1], e.positions[3 * v + 2]);
+            CHECK(((p.array() >= c.bounds.min.array()) && (p.array() <= c.bounds.max.array())).all());
+        }
+    }
+    CHECK_EQ(std::size_t{next}, e.indices.size());
+    CHECK_EQ(closed, 4u * 12);                           // the 4 cubes inside
+    CHECK_EQ(inside, s.cylinder.triangles.size() + 2 + 2);  // the plate's face at x = 80 mm, the cube's at x = 7 mm
+    CHECK_EQ(straddling, 8u + 8);  // the plate's and the crossing cube's faces across the boundary
+    CHECK(e.chunks.size() >= s.cylinder.triangles.size() / ChunkedEnvironment::triangles_per_chunk);
+    // Every kept triangle once: the triangles, as sets of corner positions, are distinct.
+    std::set<std::vector<float>> seen;
+    for (std::size_t t = 0; t < e.indices.size(); t += 3) {
+        std::vector<float> corners;
+        for (int k = 0; k < 3; ++k)
+            for (int a = 0; a < 3; ++a) corners.push_back(e.positions[3 * e.indices[t + k] + a]);
+        CHECK(seen.insert(corners).second);
+    }
+}
+
+TEST_CASE(the_same_environment_and_clip_give_the_same_key) {
+    const ChunkScene s;
+    const auto meshes = s.meshes();
+    const Clip clip = clip_of(workspace());
+    CHECK_EQ(ChunkedEnvironment::key(meshes, &s.cells, clip), ChunkedEnvironment(meshes, &s.cells, clip).key());
+    Clip sphere = clip;
+    sphere.sphere_centre = Vec3(0.05, 0.05, 0.05);
+    sphere.sphere_radius = 0.04;
+    CHECK(ChunkedEnvironment::key(meshes, &s.cells, clip) != ChunkedEnvironment::key(meshes, &s.cells, sphere));
+    CHECK(ChunkedEnvironment::key(meshes, &s.cells, clip) != ChunkedEnvironment::key(meshes, nullptr, clip));
+}
+
+TEST_CASE(a_view_selects_no_chunk_beyond_its_depth_limit) {
+    const TriangleMesh plate = box_mm({0, 0, 80}, {50, 100, 82}), floor = box_mm({0, 0, 0}, {100, 100, 2});
+    const std::vector<const TriangleMesh*> meshes{&plate, &floor};
+    const ChunkedEnvironment e(meshes, nullptr, clip_of(workspace()));
+    View view(-Vec3::UnitZ(), workspace(), mm, 0.01);
+    CHECK_EQ(e.select(view).triangles, 24u);
+    const TriangleMesh cube = box_mm({0, 0, 0}, {10, 10, 10});
+    view.narrow_depth(view.depth_span(cube.bounds(), at_mm(20, 40, 20)).second);
+    CHECK_NEAR(view.depth_limit(), 0.09, 1e-12);  // z 20 mm, from the near plane at z 110 mm
+    CHECK_EQ(e.select(view).triangles, 12u);      // the plate alone
+    // A query reaching past the limit is a logic error, never a silent count.
+    CHECK_THROWS(OracleFailure, view.query_footprint(cube.bounds(), at_mm(20, 40, 10)));
+    CHECK_EQ(view.query_footprint(cube.bounds(), at_mm(20, 40, 20)).area(), view.footprint(cube.bounds(), at_mm(20, 40, 20)).area());
+}
+
+// Both oracles count the same with the limit as without it; GL draws fewer triangles.
+TEST_CASE(the_depth_limit_changes_no_count) {
+    const TriangleMesh plate = box_mm({0, 0, 80}, {50, 100, 82}), floor = box_mm({0, 0, 0}, {100, 100, 2});
+    const TriangleMesh cube = box_mm({0, 0, 0}, {10, 10, 10});
+    Environment env;
+    env.clip = clip_of(workspace());
+    env.meshes = {&plate, &floor};
+    const View full(-Vec3::UnitZ(), workspace(), mm, 0.01);
+    View limited = full;
+    limited.narrow_depth(full.depth_span(cube.bounds(), at_mm(45, 40, 20)).second);
+    std::vector<std::unique_ptr<Oracle>> oracles;
+    oracles.push_back(make_raycast_oracle(2));
+    try {
+        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
+    } catch (const ContextUnavailable& e) {
+        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
+    }
+    for (const auto& oracle : oracles) {
+        std::uint64_t counts[2], drawn[2];
+        for (int k = 0; k < 2; ++k) {
+            const StatsSnapshot before = StatsSnapshot::now();
+            oracle->prepare(k == 0 ? full : limited, env, 0.5 * mm);
+            counts[k] = oracle->occluded_samples(cube, at_mm(20, 40, 20));
+            const std::uint64_t half = oracle->occluded_samples(cube, at_mm(45, 40, 20));
+            CHECK_EQ(half, 50u);
+            drawn[k] = StatsSnapshot::now().since(before).counter("gl.triangles_drawn");
+        }
+        CHECK_EQ(counts[0], 100u);
+        CHECK_EQ(counts[1], counts[0]);
+        if (oracle->name() == "gl") CHECK_EQ(drawn[0] - drawn[1], 12u);  // the floor's
+    }
+}
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
