@@ -15,6 +15,10 @@ namespace visaccess {
 
 enum class Mode { near, far };
 enum class ContactOrder { center, top, listed };
+// full: every count at the analysis resolution. fast: the same verdicts, the object and
+// contact queries first asked on a 3x coarser grid that decides them where it can
+// (analysis/analysis.hpp, coarse_access_view).
+enum class Counts { full, fast };
 
 struct AnalysisSettings {
     double resolution = 0.0005;           // pixel edge, metres
@@ -30,6 +34,7 @@ struct AnalysisSettings {
     bool clearance = false;
     double min_clearance = 0.0;  // metres
     bool conservative = false;  // the conservative pixel rule (oracle/conservative_rule.hpp)
+    Counts counts = Counts::full;
 };
 
 // The sideways clearance is bisected in [0, max_clearance] (formats.md).
