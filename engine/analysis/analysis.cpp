@@ -117,11 +117,16 @@ struct TestedBodies {
                                                                 access.direction, c.closing));
         }
     }
-    // The view's region narrowed to where the bodies can be.
+    // The view's region and depth narrowed to where the bodies can be.
     void narrow(View& view) const {
         PixelRect region = view.footprint(target_box, target_pose);
-        for (const Pose& p : gripper_poses) region = bounding_rect(region, view.footprint(gripper_box, p));
+        double deepest = view.depth_span(target_box, target_pose).second;
+        for (const Pose& p : gripper_poses) {
+            region = bounding_rect(region, view.footprint(gripper_box, p));
+            deepest = std::max(deepest, view.depth_span(gripper_box, p).second);
+        }
         view.narrow_region(region);
+        view.narrow_depth(deepest);
     }
 };
 
