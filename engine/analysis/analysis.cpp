@@ -54,6 +54,19 @@ public:
         timing_.query_ms += t.stop();
         return counts;
     }
+    // Queries asked on the environment in use, counted later (collect), after other views:
+    // GL draws those views' environments before it waits.
+    void submit(std::span<const BodyQuery> queries) {
+        Stage::Scope t(query_stage);
+        oracle_.submit(queries);
+        timing_.query_ms += t.stop();
+    }
+    std::vector<std::uint64_t> collect() {
+        Stage::Scope t(query_stage);
+        std::vector<std::uint64_t> counts = oracle_.collect();
+        timing_.query_ms += t.stop();
+        return counts;
+    }
     // A query the analysis used: counted and observed.
     void report(const View& view, const QueryId& id, std::uint64_t n, const QueryPicture* picture = nullptr) {
         ++timing_.queries;
@@ -251,6 +264,18 @@ public:
     }
     const std::vector<std::size_t>& order() const { return order_; }
 
+    // Every fine contact query submitted now (on the environment in use, the target drawn
+    // in), its counts given to collected_fine_ahead() once collected: the direction's object
+    // query and its contacts wait together. Only without a coarse grid for the contacts.
+    void submit_fine_ahead() {
+        std::vector<BodyQuery> batch;
+        for (std::size_t j = 0; j < order_.size(); ++j) batch.push_back(id(fine_, j).query);
+        timed_.submit(batch);
+    }
+    void collected_fine_ahead(const std::vector<std::uint64_t>& counts) {
+        for (std::size_t j = 0; j < counts.size(); ++j) fine_.asked[j] = counts[j];
+    }
+
     ContactCount at(std::size_t i) {
         if (coarse_) {
             const std::uint64_t c = count(*coarse_, i);
@@ -370,8 +395,45 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
+    // Every direction's grids, made before any is used: the oracle tells views apart by address.
+    struct Grids {
+        View fine;
+        std::optional<View> coarse;  // fast counts, where the region is large enough for the
+                                     // pixels it saves to outweigh its extra pass
+        std::optional<std::uint64_t> coarse_object;  // the object's coarse count, asked ahead
+    };
+    const std::vector<const AccessInstance*> order = access_in_priority_order(target);
+    std::vector<Grids> grids;
+    grids.reserve(order.size());
+    for (const AccessInstance* access : order) {
+        Grids g{access_view(world, *access), std::nullopt, std::nullopt};
+        if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels)
+            g.coarse = coarse_access_view(world, *access, g.fine);
+        grids.push_back(std::move(g));
+    }
+    // In near mode every direction is evaluated: the coarse object queries of all are asked
+    // before the first is read, so the rasterizer is waited on once for all of them.
+    double ahead_ms = 0;  // shared among the directions asked ahead, in their analysis_ms
+    std::size_t asked_ahead = 0;
+    if (s.mode == Mode::near && timed.batches()) {
+        const Stopwatch ahead;
+        const BodyQuery object{&target.local, target.pose};
+        for (Grids& g : grids)
+            if (g.coarse) {
+                timed.use(*g.coarse, object_env);
+                timed.submit({&object, 1});
+            }
+        const std::vector<std::uint64_t> counts = timed.collect();
+        std::size_t n = 0;
+        for (Grids& g : grids)
+            if (g.coarse) g.coarse_object = counts[n++];
+        asked_ahead = n;
+        ahead_ms = ahead.elapsed_ms();
+    }
+
     bool found = false;
-    for (const AccessInstance* access : access_in_priority_order(target)) {
+    for (std::size_t a = 0; a < order.size(); ++a) {
+        const AccessInstance* access = order[a];
         DirectionResult d;
         d.name = access->name;
         d.priority = access->priority;
@@ -383,40 +445,57 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         }
         d.evaluated = true;
         const Stopwatch direction;
-        timed.forget();  // the previous direction's views are gone
-        const View view = access_view(world, *access);
-        // Fast counts: a coarse grid first, where the region is large enough for the pixels it
-        // saves to outweigh its extra pass.
-        const std::optional<View> coarse = s.counts == Counts::fast && view.region().area() >= coarse_min_region_pixels
-                                               ? std::optional(coarse_access_view(world, *access, view))
-                                               : std::nullopt;
+        const View& view = grids[a].fine;
+        const std::optional<View>& coarse = grids[a].coarse;
         d.grid_width = view.width();
         d.grid_height = view.height();
 
         // Object visibility (paper V): zero occluded back-face samples means retrievable.
         const QueryId object_query{d.name, "object", std::nullopt};
         if (coarse) {
-            timed.use(*coarse, object_env);
             QueryId coarse_query = object_query;
             coarse_query.coarse = true;
-            d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
+            if (grids[a].coarse_object) {
+                d.object_occluded_samples = *grids[a].coarse_object;
+                coarse_query.query = {&target.local, target.pose};
+                timed.report(*coarse, coarse_query, d.object_occluded_samples);
+            } else {
+                timed.use(*coarse, object_env);
+                d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
+            }
             d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);
         }
+        // Gripper visibility (paper VI): the target joins the environment, drawn once per
+        // grid for every sample, stand-off and clearance step of this direction. The
+        // contacts try the coarse grid where it decided the object: it proves the same
+        // verdict (conservative counting: free) and is still prepared. (Plain counting's
+        // coarse grid proves blockage; a blocked object ends the direction.)
+        SampleTester tester(world, timed, view, object_env, d);
+        ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
+                               target.world, view, d.object_coarse ? &*coarse : nullptr, s);
         if (!d.object_coarse) {
             timed.use(view, object_env);
-            d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+            // An object the coarse grid did not find blocked (plain counting) is most likely
+            // free: in near mode its contact queries are asked with it, the target drawn in
+            // between, so the direction waits once; they are reported only if it is free.
+            if (coarse && !s.conservative && s.mode == Mode::near && timed.batches()) {
+                const BodyQuery object{&target.local, target.pose};
+                timed.submit({&object, 1});
+                timed.use(view, object_env, &target.world);
+                contacts.submit_fine_ahead();
+                const std::vector<std::uint64_t> counts = timed.collect();
+                d.object_occluded_samples = counts[0];
+                QueryId id = object_query;
+                id.query = object;
+                timed.report(view, id, counts[0]);
+                contacts.collected_fine_ahead({counts.begin() + 1, counts.end()});
+            } else {
+                d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+            }
         }
         d.retrievable = d.object_occluded_samples == 0;
 
-        if (d.retrievable) {
-            // Gripper visibility (paper VI): the target joins the environment, drawn once per
-            // grid for every sample, stand-off and clearance step of this direction. The
-            // contacts try the coarse grid where it decided the object: it proves the same
-            // verdict (conservative counting: free) and is still prepared. (Plain counting's
-            // coarse grid proves blockage; a blocked object ends the direction.)
-            SampleTester tester(world, timed, view, object_env, d);
-            ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
-                                   target.world, view, d.object_coarse ? &*coarse : nullptr, s);
+        if (d.retrievable)
             for (std::size_t i = 0; i < contacts.order().size(); ++i) {
                 const std::size_t k = contacts.order()[i];
                 d.gripper.push_back(tester.test(k, access->samples[k], contacts.at(i)));
@@ -425,8 +504,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                     if (s.mode == Mode::far) break;
                 }
             }
-        }
-        d.analysis_ms = direction.elapsed_ms();
+        d.analysis_ms = direction.elapsed_ms() + (grids[a].coarse_object ? ahead_ms / double(asked_ahead) : 0.0);
         result.directions.push_back(std::move(d));
     }
     timed.forget();

@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "visaccess/core/error.hpp"
@@ -65,6 +66,20 @@ public:
         for (const BodyQuery& q : queries) counts.push_back(occluded_samples(*q.body, q.pose));
         return counts;
     }
+    // Queries asked now, on the prepared environment, whose counts are read later: collect()
+    // gives the counts of every query submitted since the last collect(), in order, however
+    // many prepare()s came between. GL issues them and waits once, in collect(), so the
+    // environments of several views are drawn before the first read-back. Without an
+    // override, each submission is counted at once. Throws OracleFailure rather than report
+    // a failed query (and then forgets what was submitted).
+    virtual void submit(std::span<const BodyQuery> queries) {
+        const std::vector<std::uint64_t> counts = batch_occluded_samples(queries);
+        submitted_.insert(submitted_.end(), counts.begin(), counts.end());
+    }
+    virtual std::vector<std::uint64_t> collect() { return std::exchange(submitted_, {}); }
+
+private:
+    std::vector<std::uint64_t> submitted_;  // the default submit()'s counts, until collect()
 };
 
 }  // namespace visaccess

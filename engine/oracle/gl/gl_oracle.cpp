@@ -301,6 +301,8 @@ public:
         for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
         for (auto& e : environments_) delete_buffers(e->gpu);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
+        if (!submitted_queries_.empty())
+            glDeleteQueries(static_cast<GLsizei>(submitted_queries_.size()), submitted_queries_.data());
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
@@ -395,7 +397,54 @@ public:
         return counts;
     }
 
+    // Issued now, read in collect(): views prepared in between draw into the same depth
+    // buffer after these queries in GL's command order, so each query counts against the
+    // environment it was issued on.
+    void submit(std::span<const BodyQuery> queries) override {
+        require_prepared();
+        std::vector<PixelRect> rects;
+        rects.reserve(queries.size());
+        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));  // may throw: nothing issued yet
+        try {
+            begin_queries();
+            for (std::size_t i = 0; i < queries.size(); ++i) {
+                GLuint query = 0;  // 0 is never a query object: an empty footprint counts 0
+                if (!rects[i].empty()) {
+                    if (submitted_used_ == submitted_queries_.size()) {
+                        submitted_queries_.push_back(0);
+                        glGenQueries(1, &submitted_queries_.back());
+                        check_gl("occlusion query objects");
+                    }
+                    query = submitted_queries_[submitted_used_++];
+                    issue(*queries[i].body, queries[i].pose, rects[i], query);
+                }
+                pending_.push_back(query);
+            }
+            end_queries();
+        } catch (...) {
+            forget_submitted();
+            throw;
+        }
+    }
+    std::vector<std::uint64_t> collect() override {
+        std::vector<std::uint64_t> counts;
+        counts.reserve(pending_.size());
+        try {
+            for (const GLuint query : pending_) counts.push_back(query ? read_query(query) : 0);
+        } catch (...) {
+            forget_submitted();
+            throw;
+        }
+        forget_submitted();
+        return counts;
+    }
+
 private:
+    void forget_submitted() {
+        pending_.clear();
+        submitted_used_ = 0;
+    }
+
     // The pixels a query may count (the body's footprint), which must lie in the view's region.
     PixelRect footprint(const TriangleMesh& body, const Pose& pose) const {
         return view_->query_footprint(body.bounds(), pose);
@@ -768,6 +817,9 @@ private:
     std::vector<std::unique_ptr<GpuChunks>> environments_;      // the latest first
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
     std::vector<GLuint> queries_;  // occlusion queries, one per query of the largest batch yet
+    std::vector<GLuint> submitted_queries_;  // submit()'s own, kept for the next submissions
+    std::size_t submitted_used_ = 0;         // of them, issued since the last collect()
+    std::vector<GLuint> pending_;          // per query submitted since then: its object, or 0 (no pixels)
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
