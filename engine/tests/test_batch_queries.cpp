@@ -123,7 +123,40 @@ std::unique_ptr<Oracle> osmesa_or_skip() {
     }
 }
 
+// Queries submitted on one view and collected after another view (another grid, another
+// environment) was prepared and asked: each counts against the environment it was asked
+// on, as batches on each alone do; and an empty collect() after it.
+void run_submitted_across_views(const Factory& make) {
+    const Scene s;
+    std::unique_ptr<Oracle> reference = make(), deferred = make();
+    s.prepare(*reference);
+    const std::vector<std::uint64_t> plate = reference->batch_occluded_samples(s.queries);
+    // The second view: 2 mm pixels, no plate (every cube free).
+    const View coarse = View(-Vec3::UnitZ(), s.workspace, 2 * mm, 0.05);
+    Environment empty;
+    empty.clip.workspace = s.workspace;
+    reference->prepare(coarse, empty, 0.5 * mm);
+    const std::vector<std::uint64_t> none = reference->batch_occluded_samples(s.queries);
+
+    s.prepare(*deferred);
+    deferred->submit(s.queries);
+    deferred->prepare(coarse, empty, 0.5 * mm);
+    deferred->submit(s.queries);
+    const std::vector<std::uint64_t> counts = deferred->collect();
+    REQUIRE(counts.size() == 2 * s.queries.size());
+    CHECK(std::vector<std::uint64_t>(counts.begin(), counts.begin() + s.queries.size()) == plate);
+    CHECK(std::vector<std::uint64_t>(counts.begin() + s.queries.size(), counts.end()) == none);
+    CHECK_EQ(plate[0], 100u);
+    CHECK_EQ(none[0], 0u);
+    CHECK(deferred->collect().empty());
+}
+
 }  // namespace
+
+TEST_CASE(queries_submitted_on_one_view_count_there_after_another_is_prepared) {
+    run_submitted_across_views([] { return make_raycast_oracle(2); });
+    run_submitted_across_views(osmesa_or_skip);
+}
 
 TEST_CASE(raycast_batches_match_queries_one_by_one_on_any_thread_count) {
     for (const unsigned threads : {1u, 2u}) {
