@@ -4,6 +4,7 @@
 // results of each oracle must give the same verdicts (compare/tolerance.hpp, verdicts), or
 // the bench exits 1. Timings are reported, never asserted.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -74,7 +75,9 @@ int main(int argc, char** argv) try {
         for (int run = -1; run < repeat; ++run)
             for (int o = 0; o < 2; ++o) {
                 AnalysisResult r[2];
-                for (int c = 0; c < 2; ++c) {
+                // Which goes first alternates run by run: the first analysis after the other
+                // oracle's runs slower (caches), which must not count against either.
+                for (const int c : run % 2 ? std::array{1, 0} : std::array{0, 1}) {
                     r[c] = analyse(worlds[c], *oracles[o]);
                     if (run >= 0) samples[o][c].push_back(r[c].timing.analysis_ms);
                     m.work[o][c][0] = r[c].timing.environment_passes;
