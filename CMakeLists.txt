@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VISACCESS_WITH_OSMESA "Build the OSMesa GL backend" ON)
 option(VISACCESS_WITH_EGL "Build the EGL GL backend" ON)
+option(VISACCESS_BENCHES "Build the bench programs (bench/) and their tests" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -14,6 +14,18 @@ endfunction()
 add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
 target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
 
+# The report's plots and writers (label unit): built in every preset, the bench programs below not.
+add_executable(test_report test_report.cpp)
+target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
+target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
+visaccess_check_cases(test_report PREFIX unit.test_report LABELS unit)
+
+# The bench programs and their bench.* tests (VISACCESS_BENCHES, off in the sanitize preset,
+# whose stages run no bench).
+if(NOT VISACCESS_BENCHES)
+  return()
+endif()
+
 # The timing report (paper Table I): GL and ray-cast oracles side by side, in one run.
 visaccess_bench(visaccess-bench bench_main.cpp)
 
@@ -46,11 +58,7 @@ set_tests_properties(bench.counts_runs PROPERTIES LABELS bench TIMEOUT 300)
 # visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
 visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp LINK visaccess_bench_common visaccess_exact)
 
-# The report's plots and writers (label unit), and the whole report once, quickly (label bench).
-add_executable(test_report test_report.cpp)
-target_link_libraries(test_report PRIVATE visaccess_bench_common visaccess_warnings)
-target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
-visaccess_check_cases(test_report PREFIX unit.test_report LABELS unit)
+# The whole report once, quickly (label bench).
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
   "-DCOMMAND=$<TARGET_FILE:visaccess-report>|--quick|--repeat|1|--out|${PROJECT_BINARY_DIR}/bench-report"
   -DRC=0 "-DSTDOUT=Accessibility test without quality measuring: GL/OSMesa [0-9]"

@@ -100,9 +100,11 @@ cli_test(check_refuses_another_scenes_result RC 2
   COMMAND $<TARGET_FILE:visaccess> check ${PROJECT_SOURCE_DIR}/scenes/rotated_paper_cereal_box.yaml --result ${PROJECT_BINARY_DIR}/results/osmesa/paper_cereal_box.json
   REQUIRES results.osmesa
   STDERR "is not a result of [^ ]*rotated_paper_cereal_box.yaml with these settings \\(its 'scene' is \"paper_cereal_box\"")
-cli_test(bench_reports_a_disagreement_without_timings RC 1
-  COMMAND $<TARGET_FILE:visaccess-bench> --repeat 1 ${data}/scenes/edges_on_pixel_centres.yaml
-  STDOUT "GL and ray-cast answers differ \\(run -1\\), no timings reported")
+if(VISACCESS_BENCHES)
+  cli_test(bench_reports_a_disagreement_without_timings RC 1
+    COMMAND $<TARGET_FILE:visaccess-bench> --repeat 1 ${data}/scenes/edges_on_pixel_centres.yaml
+    STDOUT "GL and ray-cast answers differ \\(run -1\\), no timings reported")
+endif()
 
 # Priorities on the fly (paper IV): --priority overrides the stored ones and the scene's, and
 # changes the chosen access ("+x" in the scene as stored, "-x" lifted above it here).
