@@ -395,6 +395,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
+    const BodyQuery object{&target.local, target.pose};
     // Every direction's grids, made before any is used: the oracle tells views apart by address.
     struct Grids {
         View fine;
@@ -417,7 +418,6 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     std::size_t asked_ahead = 0;
     if (s.mode == Mode::near && timed.batches()) {
         const Stopwatch ahead;
-        const BodyQuery object{&target.local, target.pose};
         for (Grids& g : grids)
             if (g.coarse) {
                 timed.use(*g.coarse, object_env);
@@ -451,13 +451,12 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.grid_height = view.height();
 
         // Object visibility (paper V): zero occluded back-face samples means retrievable.
-        const QueryId object_query{d.name, "object", std::nullopt};
+        const QueryId object_query{d.name, "object", std::nullopt, 0, 0, object};
         if (coarse) {
             QueryId coarse_query = object_query;
             coarse_query.coarse = true;
             if (grids[a].coarse_object) {
                 d.object_occluded_samples = *grids[a].coarse_object;
-                coarse_query.query = {&target.local, target.pose};
                 timed.report(*coarse, coarse_query, d.object_occluded_samples);
             } else {
                 timed.use(*coarse, object_env);
@@ -479,15 +478,12 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
             // free: in near mode its contact queries are asked with it, the target drawn in
             // between, so the direction waits once; they are reported only if it is free.
             if (coarse && !s.conservative && s.mode == Mode::near && timed.batches()) {
-                const BodyQuery object{&target.local, target.pose};
                 timed.submit({&object, 1});
                 timed.use(view, object_env, &target.world);
                 contacts.submit_fine_ahead();
                 const std::vector<std::uint64_t> counts = timed.collect();
                 d.object_occluded_samples = counts[0];
-                QueryId id = object_query;
-                id.query = object;
-                timed.report(view, id, counts[0]);
+                timed.report(view, object_query, counts[0]);
                 contacts.collected_fine_ahead({counts.begin() + 1, counts.end()});
             } else {
                 d.object_occluded_samples = timed.query(target.local, target.pose, object_query);

@@ -301,8 +301,6 @@ public:
         for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
         for (auto& e : environments_) delete_buffers(e->gpu);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
-        if (!submitted_queries_.empty())
-            glDeleteQueries(static_cast<GLsizei>(submitted_queries_.size()), submitted_queries_.data());
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
@@ -367,96 +365,100 @@ public:
             *picture = empty_picture(rect);
             return 0;
         }
-        ensure_queries(1);
-        begin_queries();
-        const Program& program = issue(body, pose, rect, queries_[0]);
-        const GLuint64 samples = read_query(queries_[0]);
-        fill_picture(upload(body), program, view_->picture_rect(rect), samples, *picture);
-        end_queries();
-        return samples;
+        const std::size_t in_use = used_;
+        try {
+            const GLuint query = take_query();
+            begin_queries();
+            const Program& program = issue(body, pose, rect, query);
+            const GLuint64 samples = read_query(query);
+            fill_picture(upload(body), program, view_->picture_rect(rect), samples, *picture);
+            end_queries();
+            used_ = in_use;
+            return samples;
+        } catch (...) {
+            used_ = in_use;
+            throw;
+        }
     }
 
     // Every query is issued before the first result is read: the rasterizer works through
     // them all and the oracle waits on it once, not once per query.
     std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override {
-        require_prepared();
-        std::vector<std::uint64_t> counts(queries.size(), 0);
-        std::vector<PixelRect> rects;
-        rects.reserve(queries.size());
-        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));
-        ensure_queries(queries.size());
-        begin_queries();
-        std::vector<std::size_t> issued;  // queries with pixels to draw: the rest count 0
-        for (std::size_t i = 0; i < queries.size(); ++i)
-            if (!rects[i].empty()) {
-                issue(*queries[i].body, queries[i].pose, rects[i], queries_[issued.size()]);
-                issued.push_back(i);
-            }
-        for (std::size_t n = 0; n < issued.size(); ++n) counts[issued[n]] = read_query(queries_[n]);
-        end_queries();
-        return counts;
+        const std::size_t in_use = used_;  // query objects of submissions still to collect stay theirs
+        try {
+            const std::vector<std::uint64_t> counts = read_all(issue_all(queries));
+            used_ = in_use;
+            return counts;
+        } catch (...) {
+            used_ = in_use;
+            throw;
+        }
     }
 
     // Issued now, read in collect(): views prepared in between draw into the same depth
     // buffer after these queries in GL's command order, so each query counts against the
     // environment it was issued on.
     void submit(std::span<const BodyQuery> queries) override {
-        require_prepared();
-        std::vector<PixelRect> rects;
-        rects.reserve(queries.size());
-        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));  // may throw: nothing issued yet
         try {
-            begin_queries();
-            for (std::size_t i = 0; i < queries.size(); ++i) {
-                GLuint query = 0;  // 0 is never a query object: an empty footprint counts 0
-                if (!rects[i].empty()) {
-                    if (submitted_used_ == submitted_queries_.size()) {
-                        submitted_queries_.push_back(0);
-                        glGenQueries(1, &submitted_queries_.back());
-                        check_gl("occlusion query objects");
-                    }
-                    query = submitted_queries_[submitted_used_++];
-                    issue(*queries[i].body, queries[i].pose, rects[i], query);
-                }
-                pending_.push_back(query);
-            }
-            end_queries();
+            const std::vector<GLuint> issued = issue_all(queries);
+            pending_.insert(pending_.end(), issued.begin(), issued.end());
         } catch (...) {
             forget_submitted();
             throw;
         }
     }
     std::vector<std::uint64_t> collect() override {
-        std::vector<std::uint64_t> counts;
-        counts.reserve(pending_.size());
         try {
-            for (const GLuint query : pending_) counts.push_back(query ? read_query(query) : 0);
+            const std::vector<std::uint64_t> counts = read_all(pending_);
+            forget_submitted();
+            return counts;
         } catch (...) {
             forget_submitted();
             throw;
         }
-        forget_submitted();
-        return counts;
     }
 
 private:
     void forget_submitted() {
         pending_.clear();
-        submitted_used_ = 0;
+        used_ = 0;
+    }
+
+    // Issues every query on the prepared environment, each on a query object after those in
+    // use: per query its object, or 0 (never a query object) where its footprint is empty and
+    // it counts 0. Every footprint is checked before anything is issued.
+    std::vector<GLuint> issue_all(std::span<const BodyQuery> queries) {
+        require_prepared();
+        std::vector<PixelRect> rects;
+        rects.reserve(queries.size());
+        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));
+        std::vector<GLuint> issued(queries.size(), 0);
+        begin_queries();
+        for (std::size_t i = 0; i < queries.size(); ++i)
+            if (!rects[i].empty()) issue(*queries[i].body, queries[i].pose, rects[i], issued[i] = take_query());
+        end_queries();
+        return issued;
+    }
+    std::vector<std::uint64_t> read_all(const std::vector<GLuint>& issued) {
+        std::vector<std::uint64_t> counts;
+        counts.reserve(issued.size());
+        for (const GLuint query : issued) counts.push_back(query ? read_query(query) : 0);
+        return counts;
+    }
+
+    // The next free occlusion query object; made when every one is in use, and kept.
+    GLuint take_query() {
+        if (used_ == queries_.size()) {
+            queries_.push_back(0);
+            glGenQueries(1, &queries_.back());
+            check_gl("occlusion query objects");
+        }
+        return queries_[used_++];
     }
 
     // The pixels a query may count (the body's footprint), which must lie in the view's region.
     PixelRect footprint(const TriangleMesh& body, const Pose& pose) const {
         return view_->query_footprint(body.bounds(), pose);
-    }
-
-    // Enough occlusion query objects for a batch of `count`, kept for the next batches.
-    void ensure_queries(std::size_t count) {
-        if (queries_.size() >= count) return;
-        const std::size_t old = queries_.size();
-        queries_.resize(count);
-        glGenQueries(static_cast<GLsizei>(count - old), queries_.data() + old);
-        check_gl("occlusion query objects");
     }
 
     // The state every query of a batch shares: the environment's depth tested, not written.
@@ -816,10 +818,9 @@ private:
     static constexpr std::size_t max_cached_environments = 4;  // a world's two, and room for the next world's
     std::vector<std::unique_ptr<GpuChunks>> environments_;      // the latest first
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
-    std::vector<GLuint> queries_;  // occlusion queries, one per query of the largest batch yet
-    std::vector<GLuint> submitted_queries_;  // submit()'s own, kept for the next submissions
-    std::size_t submitted_used_ = 0;         // of them, issued since the last collect()
-    std::vector<GLuint> pending_;          // per query submitted since then: its object, or 0 (no pixels)
+    std::vector<GLuint> queries_;  // occlusion query objects, as many as were ever in use at once
+    std::size_t used_ = 0;         // of them, in use: the submitted ones, then a batch's while it runs
+    std::vector<GLuint> pending_;  // per query submitted since the last collect(): its object, or 0 (no pixels)
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
