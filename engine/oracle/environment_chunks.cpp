@@ -142,16 +142,17 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
     }
 }
 
-ChunkSelection ChunkedEnvironment::select(const View& view) const {
+ChunkSelection ChunkedEnvironment::select(const View& view, double contact_tolerance) const {
     ChunkSelection s;
-    // A pixel of depth as slack: float depths of the bodies and of the chunk may round apart.
-    const double limit = view.depth_limit() + view.resolution();
+    const double cutoff = view.environment_cutoff(contact_tolerance);
     for (std::size_t k = 0; k < chunks.size(); ++k) {
         const EnvironmentChunk& c = chunks[k];
-        if (!may_reach_view(view, clip_, c.bounds) || view.depth_span(c.bounds).first > limit) continue;
+        if (!may_reach_view(view, clip_, c.bounds) || view.depth_span(c.bounds).first > cutoff) continue;
         (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
         s.triangles += c.count / 3;
+        s.covered = bounding_rect(s.covered, view.footprint(c.bounds));
     }
+    s.covered = intersection(s.covered, view.region());
     return s;
 }
 

@@ -41,6 +41,7 @@ struct ChunkSelection {
     std::vector<std::uint32_t> inside_clip;  // meshes' triangles inside it
     std::vector<std::uint32_t> straddling;   // triangles crossing its boundary
     std::uint64_t triangles = 0;
+    PixelRect covered;  // inside the view's region, every pixel they may draw (empty: none)
 };
 
 class ChunkedEnvironment {
@@ -54,9 +55,9 @@ public:
     std::uint64_t key() const { return key_; }
 
     // Chunks whose box may cover a pixel centre of the view's region, reaches the clip
-    // region, and does not lie wholly beyond the view's depth limit (View::depth_limit):
-    // environment behind every tested back face cannot make a sample pass.
-    ChunkSelection select(const View& view) const;
+    // region, and does not lie wholly beyond the view's environment cut-off
+    // (View::environment_cutoff): there it cannot make a sample pass.
+    ChunkSelection select(const View& view, double contact_tolerance) const;
 
     std::vector<float> positions;        // x, y, z per vertex, world coordinates
     std::vector<std::uint32_t> indices;  // 3 per triangle, chunk after chunk

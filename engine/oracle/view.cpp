@@ -132,4 +132,9 @@ PixelRect bounding_rect(const PixelRect& a, const PixelRect& b) {
     return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
+PixelRect intersection(const PixelRect& a, const PixelRect& b) {
+    const PixelRect r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+    return r.empty() ? PixelRect{} : r;
+}
+
 }  // namespace visaccess

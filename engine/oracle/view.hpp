@@ -59,6 +59,14 @@ public:
     // whose body reaches past it is a logic error, as one leaving the region.
     double depth_limit() const { return depth_limit_; }
     void narrow_depth(double depth) { depth_limit_ = depth; }
+    // The depth beyond which the environment cannot make a sample pass, and oracles may
+    // leave it out: a back face at depth d <= depth_limit() counts only where the
+    // environment lies nearer than d - contact_tolerance (so a table under the target,
+    // behind its bottom face, is never drawn), with a quarter pixel of slack for the float
+    // depths of the rasterizer (thousands of times their rounding at any grid accepted).
+    double environment_cutoff(double contact_tolerance) const {
+        return depth_limit_ - contact_tolerance + 0.25 * res_;
+    }
     // The depth range of a box's corners (the box in its own frame, placed at `pose`).
     std::pair<double, double> depth_span(const AlignedBox& box_local, const Pose& pose = Pose::Identity()) const;
     // The footprint of a query's body (its bounds, placed at `pose`); throws OracleFailure
@@ -95,5 +103,7 @@ private:
 
 // The smallest rect holding both.
 PixelRect bounding_rect(const PixelRect& a, const PixelRect& b);
+// The pixels in both (empty when they do not meet).
+PixelRect intersection(const PixelRect& a, const PixelRect& b);
 
 }  // namespace visaccess

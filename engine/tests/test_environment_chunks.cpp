@@ -118,11 +118,11 @@ TEST_CASE(a_view_selects_no_chunk_beyond_its_depth_limit) {
     const std::vector<const TriangleMesh*> meshes{&plate, &floor};
     const ChunkedEnvironment e(meshes, nullptr, clip_of(workspace()));
     View view(-Vec3::UnitZ(), workspace(), mm, 0.01);
-    CHECK_EQ(e.select(view).triangles, 24u);
+    CHECK_EQ(e.select(view, 0.0).triangles, 24u);
     const TriangleMesh cube = box_mm({0, 0, 0}, {10, 10, 10});
     view.narrow_depth(view.depth_span(cube.bounds(), at_mm(20, 40, 20)).second);
     CHECK_NEAR(view.depth_limit(), 0.09, 1e-12);  // z 20 mm, from the near plane at z 110 mm
-    CHECK_EQ(e.select(view).triangles, 12u);      // the plate alone
+    CHECK_EQ(e.select(view, 0.0).triangles, 12u);      // the plate alone
     // A query reaching past the limit is a logic error, never a silent count.
     CHECK_THROWS(OracleFailure, view.query_footprint(cube.bounds(), at_mm(20, 40, 10)));
     CHECK_EQ(view.query_footprint(cube.bounds(), at_mm(20, 40, 20)).area(), view.footprint(cube.bounds(), at_mm(20, 40, 20)).area());
@@ -158,6 +158,99 @@ TEST_CASE(the_depth_limit_changes_no_count) {
         CHECK_EQ(counts[0], 100u);
         CHECK_EQ(counts[1], counts[0]);
         if (oracle->name() == "gl") CHECK_EQ(drawn[0] - drawn[1], 12u);  // the floor's
+    }
+}
+
+// GL then the ray caster (alone where no OSMesa context is available).
+std::vector<std::unique_ptr<Oracle>> both_oracles() {
+    std::vector<std::unique_ptr<Oracle>> oracles;
+    try {
+        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
+    } catch (const ContextUnavailable& e) {
+        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
+    }
+    oracles.push_back(make_raycast_oracle(2));
+    return oracles;
+}
+
+// Environment lying less than the contact tolerance nearer than the bodies' far side
+// (View::environment_cutoff) cannot make a sample pass: a support under the target, as a
+// table under a box seen from above, is left out of the pass, and a pass left with nothing
+// to draw clears nothing and issues no query. A 10 mm cube rests on a floor (z 0-2) with
+// its bottom at z 2, depth 108 mm; tolerance 0.5 mm, so the cut-off lies at 107.75 mm.
+TEST_CASE(a_support_behind_the_bodies_is_left_out_and_changes_no_count) {
+    const TriangleMesh cube = box_mm({0, 0, 0}, {10, 10, 10});
+    const Pose resting = at_mm(20, 40, 2);  // x 20-30, y 40-50, z 2-12 (the box's corner at its origin)
+    const TriangleMesh floor = box_mm({0, 0, 0}, {100, 100, 2});
+    const TriangleMesh sunk_within = box_mm({0, 0, 0}, {100, 100, 2.3});   // 0.3 mm into the cube: within the tolerance
+    const TriangleMesh sunk_beyond = box_mm({0, 0, 0}, {100, 100, 2.8});   // 0.8 mm: beyond it
+    const View full(-Vec3::UnitZ(), workspace(), mm, 0.01);
+    View limited = full;
+    limited.narrow_region(full.footprint(cube.bounds(), resting));
+    limited.narrow_depth(full.depth_span(cube.bounds(), resting).second);
+    CHECK_NEAR(limited.environment_cutoff(0.5 * mm), 0.10775, 1e-12);
+    const struct {
+        const TriangleMesh* support;
+        std::uint64_t count;
+        std::uint64_t limited_triangles;  // GL's in the limited view: the support's top face (its only
+                                          // chunk in the region and before the cut-off), the cube's 12
+    } cases[] = {{&floor, 0, 0}, {&sunk_within, 0, 2 + 12}, {&sunk_beyond, 100, 2 + 12}};
+    for (const auto& oracle : both_oracles())
+        for (const auto& c : cases) {
+            Environment env;
+            env.clip = clip_of(workspace());
+            env.meshes = {c.support};
+            const View* views[] = {&full, &limited};
+            for (const View* view : views) {
+                const StatsSnapshot before = StatsSnapshot::now();
+                oracle->prepare(*view, env, 0.5 * mm);
+                CHECK_EQ(oracle->occluded_samples(cube, resting), c.count);
+                const StatsSnapshot work = StatsSnapshot::now().since(before);
+                if (oracle->name() != "gl" || view != &limited) continue;
+                CHECK_EQ(work.counter("gl.triangles_drawn"), c.limited_triangles);
+                if (c.support == &floor) {  // nothing to draw: nothing cleared, no query run
+                    CHECK_EQ(work.counter("gl.depth_pixels_cleared"), 0u);
+                    CHECK_EQ(work.counter("gl.queries_issued"), 0u);
+                }
+            }
+        }
+}
+
+// GL clears and queries only over what it drew since prepare(): elsewhere the depth stays at
+// the far plane, where no sample can pass. A 20 mm plate at z 60-62 over x, y 10-30; a cube
+// half under it (50 samples) and one far from it (0, without a query), then a block added
+// to the environment over the second: the same counts as the ray caster's.
+TEST_CASE(queries_count_only_over_what_was_drawn) {
+    const TriangleMesh plate = box_mm({10, 10, 60}, {30, 30, 62}), block = box_mm({60, 60, 40}, {80, 80, 45});
+    const TriangleMesh cube = box_mm({0, 0, 0}, {10, 10, 10});
+    const BodyQuery queries[] = {{&cube, at_mm(25, 15, 20)}, {&cube, at_mm(65, 65, 20)}};  // x 25-35; 65-75
+    Environment env;
+    env.clip = clip_of(workspace());
+    env.meshes = {&plate};
+    const View view(-Vec3::UnitZ(), workspace(), mm, 0.01);
+    for (const auto& oracle : both_oracles()) {
+        const bool gl = oracle->name() == "gl";
+        StatsSnapshot before = StatsSnapshot::now();
+        oracle->prepare(view, env, 0.5 * mm);
+        const auto counts = oracle->batch_occluded_samples(queries);
+        StatsSnapshot work = StatsSnapshot::now().since(before);
+        CHECK_EQ(counts[0], 50u);
+        CHECK_EQ(counts[1], 0u);
+        const auto plate_pixels = static_cast<std::uint64_t>(view.footprint(plate.bounds()).area());
+        if (gl) {
+            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), plate_pixels);  // 24 x 24 of the region's 100 x 100
+            CHECK_EQ(work.counter("gl.queries_issued"), 1u);
+        }
+        before = StatsSnapshot::now();
+        oracle->add_to_environment(block);
+        CHECK_EQ(oracle->occluded_samples(*queries[1].body, queries[1].pose), 100u);
+        CHECK_EQ(oracle->occluded_samples(*queries[0].body, queries[0].pose), 50u);
+        work = StatsSnapshot::now().since(before);
+        if (gl) {  // the rect around both, less the plate's already cleared
+            const PixelRect both = bounding_rect(view.footprint(plate.bounds()), view.footprint(block.bounds()));
+            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), static_cast<std::uint64_t>(both.area()) - plate_pixels);
+            CHECK_EQ(work.counter("gl.queries_issued"), 2u);
+        }
     }
 }
 

@@ -27,6 +27,8 @@ namespace {
 
 // Triangles sent to the rasterizer by environment passes and queries (pictures not counted).
 Counter triangles_drawn("gl.triangles_drawn");
+Counter queries_issued("gl.queries_issued");           // occlusion queries run (not those that count 0 undrawn)
+Counter pixels_cleared("gl.depth_pixels_cleared");     // by environment passes, before their draws
 
 
 // The environment: world positions in, fragments outside the workspace or the locality
@@ -322,18 +324,11 @@ public:
         tolerance_ = contact_tolerance;
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glViewport(0, 0, view.width(), view.height());
-        // Queries read depth only inside the view's region: the environment is drawn there alone.
-        const PixelRect& region = view.region();
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(region.x0, region.y0, region.width(), region.height());
-        glDrawBuffer(GL_NONE);
-        glDepthMask(GL_TRUE);
-        glClearDepth(1.0);
+        drawn_ = {};
         try {
-            glClear(GL_DEPTH_BUFFER_BIT);
-            check_gl("environment clear");
             // A mesh this view's queries cannot see never reaches the rasterizer.
             if (conservative_) {
+                extend_drawn(view.region());  // the conservative rule dilates what it draws
                 for (const TriangleMesh* m : env.meshes)
                     if (in_view(*m)) draw_conservative_environment(cut(*m));
                 if (env.cells) draw_conservative_cells(*env.cells);
@@ -350,8 +345,12 @@ public:
     void add_to_environment(const TriangleMesh& mesh) override {
         require_prepared();
         if (!in_view(mesh)) return;
-        if (conservative_) draw_conservative_environment(cut(mesh));
-        else draw_environment(mesh);
+        if (conservative_) {
+            draw_conservative_environment(cut(mesh));
+        } else {
+            extend_drawn(intersection(view_->footprint(mesh.bounds()), view_->region()));
+            draw_environment(mesh);
+        }
     }
 
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override {
@@ -367,6 +366,7 @@ public:
         }
         const std::size_t in_use = used_;
         try {
+            extend_drawn(view_->region());  // pictures read depth around the footprint, drawn or not
             const GLuint query = take_query();
             begin_queries();
             const Program& program = issue(body, pose, rect, query);
@@ -425,13 +425,16 @@ private:
     }
 
     // Issues every query on the prepared environment, each on a query object after those in
-    // use: per query its object, or 0 (never a query object) where its footprint is empty and
-    // it counts 0. Every footprint is checked before anything is issued.
+    // use: per query its object, or 0 (never a query object) where it counts 0 undrawn: its
+    // footprint misses every pixel drawn into the depth buffer since prepare(). Elsewhere the
+    // depth is cleared to the far plane, which no fragment lies beyond, so the query draws
+    // only over what was drawn: the same count. Every footprint is checked before anything
+    // is issued.
     std::vector<GLuint> issue_all(std::span<const BodyQuery> queries) {
         require_prepared();
         std::vector<PixelRect> rects;
         rects.reserve(queries.size());
-        for (const BodyQuery& q : queries) rects.push_back(footprint(*q.body, q.pose));
+        for (const BodyQuery& q : queries) rects.push_back(intersection(footprint(*q.body, q.pose), drawn_));
         std::vector<GLuint> issued(queries.size(), 0);
         begin_queries();
         for (std::size_t i = 0; i < queries.size(); ++i)
@@ -498,6 +501,7 @@ private:
         glScissor(rect.x0, rect.y0, rect.width(), rect.height());
         glBindVertexArray(gpu.vao);
         glBeginQuery(GL_SAMPLES_PASSED, query);
+        queries_issued.add();
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
         triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
         glEndQuery(GL_SAMPLES_PASSED);
@@ -511,6 +515,35 @@ private:
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
         check_gl("occlusion query result");
         return samples;
+    }
+
+    // Grows the drawn rect to hold `rect` (inside the region), first clearing the depth of
+    // the pixels it gains back to the far plane: pixels no query reads (outside every draw)
+    // are never cleared, and a pass that draws nothing costs nothing.
+    void extend_drawn(const PixelRect& rect) {
+        const PixelRect grown = bounding_rect(drawn_, rect);
+        const auto clear = [](int x0, int y0, int x1, int y1) {
+            if (x1 <= x0 || y1 <= y0) return;
+            glScissor(x0, y0, x1 - x0, y1 - y0);
+            glClear(GL_DEPTH_BUFFER_BIT);
+            pixels_cleared.add(static_cast<std::uint64_t>(x1 - x0) * static_cast<std::uint64_t>(y1 - y0));
+        };
+        glEnable(GL_SCISSOR_TEST);
+        glDrawBuffer(GL_NONE);
+        glDepthMask(GL_TRUE);
+        glClearDepth(1.0);
+        if (drawn_.empty()) {
+            clear(grown.x0, grown.y0, grown.x1, grown.y1);
+        } else {  // the bands of `grown` around the old rect
+            clear(grown.x0, grown.y0, grown.x1, drawn_.y0);
+            clear(grown.x0, drawn_.y1, grown.x1, grown.y1);
+            clear(grown.x0, drawn_.y0, drawn_.x0, drawn_.y1);
+            clear(drawn_.x1, drawn_.y0, grown.x1, drawn_.y1);
+        }
+        const PixelRect& region = view_->region();
+        glScissor(region.x0, region.y0, region.width(), region.height());
+        check_gl("environment clear");
+        drawn_ = grown;
     }
 
     void require_prepared() const {
@@ -669,7 +702,9 @@ private:
     // shader (the cells' cubes there without their back faces), the others clipped per fragment.
     void draw_chunks(const Environment& env) {
         const GpuChunks& e = chunks_for(env);
-        const ChunkSelection selection = e.chunks.select(*view_);
+        const ChunkSelection selection = e.chunks.select(*view_, tolerance_);
+        if (selection.covered.empty()) return;
+        extend_drawn(selection.covered);
         begin_environment_draw();
         glBindVertexArray(e.gpu.vao);
         std::vector<GLsizei> counts;
@@ -767,9 +802,9 @@ private:
         glReadBuffer(GL_COLOR_ATTACHMENT0);
         read(GL_DEPTH_COMPONENT);
         picture.env_depth.resize(n);
-        // Beyond the depth limit the plain passes do not draw the environment whole (chunks
-        // behind it are left out): none is shown there, as the ray caster casts no farther.
-        const double limit = conservative_ ? std::numeric_limits<double>::infinity() : view_->depth_limit();
+        // Beyond the environment cut-off the plain passes do not draw the environment whole
+        // (chunks behind it are left out): none is shown there, as the ray caster casts no farther.
+        const double limit = conservative_ ? std::numeric_limits<double>::infinity() : view_->environment_cutoff(tolerance_);
         for (std::size_t i = 0; i < n; ++i)
             picture.env_depth[i] = buffer[i] >= 1.0f || buffer[i] * range > limit ? std::numeric_limits<float>::infinity()
                                                                                  : buffer[i] * range;
@@ -825,6 +860,7 @@ private:
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
     std::optional<View> view_;  // of the latest prepare()
+    PixelRect drawn_;           // inside its region, every pixel drawn into since, cleared before (empty: none)
     Clip clip_;
     double tolerance_ = 0.0;
     std::unordered_map<std::uint64_t, GpuMesh> meshes_;  // by fingerprint()

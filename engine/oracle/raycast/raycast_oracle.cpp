@@ -718,11 +718,12 @@ private:
     }
 
     // The nearest environment hit inside the clip along one pixel's ray (+inf where none).
-    // Rays stop at the view's depth limit: no tested back face lies beyond it.
+    // Rays stop at the view's environment cut-off: farther, no hit can make a sample pass.
     float cast_environment(const Vec3& origin) const {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
-        RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(std::min(view_->depth_range(), view_->depth_limit())));
+        const double cutoff = view_->environment_cutoff(tolerance_);
+        RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(std::min(view_->depth_range(), cutoff)));
         rtcIntersect1(env_->scene.get(), &context, &rh);
         return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
     }
