@@ -98,8 +98,16 @@ Contender fcl_contender(SweepMethod m) {
 // The worlds every part measures, at the paper's setting.
 struct Worlds {
     fs::path paper_path, cloud_path;
-    World paper, paper_quality, paper_fast, clutter, cloud;
+    World paper, paper_quality, paper_fast, clutter, clutter_fast, cloud, cloud_fast;
 };
+
+// A copy of `w` with fast counts (the same verdicts, README: Speed: fast counts).
+World with_fast_counts(const World& w) {
+    World fast = w;
+    fast.settings.counts = Counts::fast;
+    seal_meshes(fast);  // a copied world's meshes start unsealed
+    return fast;
+}
 
 Worlds load_worlds(const Args& a) {
     Worlds w;
@@ -109,12 +117,13 @@ Worlds load_worlds(const Args& a) {
     // Set in code: the loader refused quality: true before the quality analysis existed.
     w.paper_quality = w.paper;
     w.paper_quality.settings.quality = true;
-    w.paper_fast = w.paper;
-    w.paper_fast.settings.counts = Counts::fast;
+    w.paper_fast = with_fast_counts(w.paper);
     w.clutter = with_boxes(w.paper, 1000, Placement::in_sweeps, 11);
     w.clutter.name = "paper_cereal_box + 1000 boxes";
+    w.clutter_fast = with_fast_counts(w.clutter);
     w.cloud = load_scene(w.cloud_path);
     w.cloud.settings.resolution = w.paper.settings.resolution;  // the paper's 0.05 cm
+    w.cloud_fast = with_fast_counts(w.cloud);
     return w;
 }
 
@@ -161,8 +170,10 @@ Json measure_oracle_rows(const std::vector<Contender>& contenders, const Worlds&
     interleaved("fast", "accessibility test with fast counts", [&](Oracle& o) { analyse(w.paper_fast, o); }, true);
     interleaved("floor", "the floor (paper fixture)", [&](Oracle& o) { run_floor(w.paper, o); });
     interleaved("clutter", "1000 boxes: analysis", [&](Oracle& o) { analyse(w.clutter, o); });
+    interleaved("clutter_fast", "1000 boxes: fast counts", [&](Oracle& o) { analyse(w.clutter_fast, o); }, true);
     interleaved("clutter_floor", "1000 boxes: floor", [&](Oracle& o) { run_floor(w.clutter, o); });
     interleaved("cloud", "point-cloud scene: analysis", [&](Oracle& o) { analyse(w.cloud, o); });
+    interleaved("cloud_fast", "point-cloud scene: fast counts", [&](Oracle& o) { analyse(w.cloud_fast, o); }, true);
     interleaved("cloud_floor", "point-cloud scene: floor", [&](Oracle& o) { run_floor(w.cloud, o); });
     return rows;
 }
@@ -193,14 +204,17 @@ std::vector<Series> sweep(const std::vector<Contender>& contenders, std::vector<
                           Progress& progress, const std::string& what) {
     std::vector<Series> series;
     for (const Contender& c : contenders) series.push_back({c.title, {}});
+    series.push_back({contenders[0].title + ", fast counts", {}});  // oracles[0] is GL
     for (const auto& [x, world] : points) {
         char label[64];
         std::snprintf(label, sizeof label, "%g", x);
         progress(what + " " + label);
+        const World fast = with_fast_counts(world);
         std::vector<std::function<void()>> runs;
         for (auto& o : oracles) runs.push_back([&o, &world] { analyse(world, *o); });
+        runs.push_back([&oracles, &fast] { analyse(fast, *oracles[0]); });
         const auto m = measure_interleaved(plan, runs);
-        for (std::size_t k = 0; k < contenders.size(); ++k) series[k].points.push_back({x, m[k].summary().median});
+        for (std::size_t k = 0; k < series.size(); ++k) series[k].points.push_back({x, m[k].summary().median});
     }
     return series;
 }
@@ -483,8 +497,10 @@ int run_report(const Args& a) {
     // Figures to reach: the same ratios on three scenes.
     progress("figures and FCL verdicts");
     Json figures = Json::array(), verdicts = Json::array();
-    const struct { const World* world; std::string analysis, floor; } scenes[] = {
-        {&w.paper, "analysis", "floor"}, {&w.clutter, "clutter", "clutter_floor"}, {&w.cloud, "cloud", "cloud_floor"}};
+    const struct { const World* world; std::string analysis, fast, floor; } scenes[] = {
+        {&w.paper, "analysis", "fast", "floor"},
+        {&w.clutter, "clutter", "clutter_fast", "clutter_floor"},
+        {&w.cloud, "cloud", "cloud_fast", "cloud_floor"}};
     for (const auto& s : scenes) {
         const View v = access_view(*s.world, s.world->target_object().access.front());
         const double g = median_of(all, s.analysis, "gl_osmesa");
@@ -495,6 +511,9 @@ int run_report(const Args& a) {
                   {"raycast_over_gl", median_of(all, s.analysis, "raycast") / g},
                   {"fcl_continuous_over_gl", median_of(all, s.analysis, "fcl_continuous") / g},
                   {"fcl_discrete_over_gl", median_of(all, s.analysis, "fcl_discrete") / g},
+                  // Fast counts give the same verdicts: the mode to set beside FCL, which answers verdicts only.
+                  {"gl_fast_ms", median_of(all, s.fast, "gl_osmesa")},
+                  {"fcl_continuous_over_gl_fast", median_of(all, s.analysis, "fcl_continuous") / median_of(all, s.fast, "gl_osmesa")},
                   {"gl_over_floor", g / median_of(all, s.floor, "gl_osmesa")},
                   {"raycast_over_floor", median_of(all, s.analysis, "raycast") / median_of(all, s.floor, "raycast")}};
         if (s.world == &w.paper) {

@@ -117,10 +117,12 @@ std::string report_markdown(const Json& r) {
 
     o << "\n## Figures to reach\n\nGL (OSMesa) analysis time on each scene, and how the others compare with it "
          "(ratios of medians; > 1: slower than GL). The floor is one environment pass and one query of the "
-         "target per direction, nothing else.\n\n";
+         "target per direction, nothing else. GL with fast counts gives the same verdicts as full counts "
+         "(only blocked counts may come from a coarser grid), so it is the GL to set beside FCL, which "
+         "answers verdicts only.\n\n";
     o << "| scene | grid | GL median | GL / paper 13 ms | GL / paper 20 ms | EGL / GL | ray caster / GL | FCL continuous / GL "
-         "| FCL discrete / GL | GL analysis / floor | ray caster analysis / floor |\n";
-    o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+         "| FCL discrete / GL | GL analysis / floor | ray caster analysis / floor | GL fast counts | FCL continuous / GL fast |\n";
+    o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const Json& f : r["figures"]) {
         const auto cell = [&](const char* key) {
             return f.contains(key) && f[key].is_number() ? ratio(f[key].get<double>()) : f.value(key, Json("")).is_string() ? f.value(key, std::string()) : std::string();
@@ -128,7 +130,9 @@ std::string report_markdown(const Json& r) {
         o << "| " << f["scene"].get<std::string>() << " | " << f["grid"].get<std::string>() << " | "
           << ms(f["gl_ms"].get<double>()) << " | " << cell("gl_over_13") << " | " << cell("gl_over_20") << " | "
           << cell("egl_over_gl") << " | " << cell("raycast_over_gl") << " | " << cell("fcl_continuous_over_gl") << " | "
-          << cell("fcl_discrete_over_gl") << " | " << cell("gl_over_floor") << " | " << cell("raycast_over_floor") << " |\n";
+          << cell("fcl_discrete_over_gl") << " | " << cell("gl_over_floor") << " | " << cell("raycast_over_floor") << " | "
+          << (f.contains("gl_fast_ms") ? ms(f["gl_fast_ms"].get<double>()) : std::string()) << " | "
+          << cell("fcl_continuous_over_gl_fast") << " |\n";
     }
 
     o << "\n## FCL's verdicts beside ours\n\nEvery query of the GL analysis decided again on exact geometry (FCL, "
@@ -195,6 +199,9 @@ std::string report_headlines(const Json& r) {
         for (const auto& [key, what] : {std::pair{"raycast_over_gl", "ray caster/GL"}, std::pair{"fcl_continuous_over_gl", "FCL-c/GL"},
                                         std::pair{"fcl_discrete_over_gl", "FCL-d/GL"}, std::pair{"gl_over_floor", "GL/floor"}})
             o << ", " << what << " " << ratio(f[key].get<double>());
+        if (f.contains("gl_fast_ms"))
+            o << "; fast counts: GL " << ms(f["gl_fast_ms"].get<double>()) << " ms, FCL-c/GL "
+              << ratio(f["fcl_continuous_over_gl_fast"].get<double>());
         o << "\n";
     }
     for (const Json& v : r["verdicts"])

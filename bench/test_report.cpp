@@ -74,7 +74,8 @@ TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
           {"cells", {{"cpu", text_cell("-")}, {"gl_osmesa", timing_cell(summarize({5, 6, 7}), counted)}}}}});
     r["figures"] = Json::array({{{"scene", "paper"}, {"grid", "1200 x 1200"}, {"gl_ms", 6.0}, {"gl_over_13", 6.0 / 13},
                                  {"raycast_over_gl", 8.0}, {"gl_over_floor", 1.5}, {"raycast_over_floor", 1.2},
-                                 {"egl_over_gl", 1.0}, {"fcl_continuous_over_gl", 0.5}, {"fcl_discrete_over_gl", 3.0}}});
+                                 {"egl_over_gl", 1.0}, {"fcl_continuous_over_gl", 0.5}, {"fcl_discrete_over_gl", 3.0},
+                                 {"gl_fast_ms", 2.5}, {"fcl_continuous_over_gl_fast", 1.2}}});
     r["verdicts"] = Json::array({{{"scene", "paper"}, {"queries", 13}, {"agree", 12}, {"subpixel_misses", 1},
                                   {"coarse_steps", 0}, {"other", 0}, {"details", {"-y object: sub-pixel miss of ours"}}}});
     const std::string md = report_markdown(r);
@@ -83,6 +84,7 @@ TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
     CHECK(md.find("not applicable: outside") != std::string::npos);
     CHECK(md.find("13 queries") != std::string::npos);
     CHECK(md.find("| paper | 13 | 12 | 1 | 0 | 0 |") != std::string::npos);
+    CHECK(md.find("| 1.5x | 1.2x | 2.50 | 1.2x |") != std::string::npos);  // floor ratios, then fast counts beside FCL
     CHECK(md.find("Test CPU, 2 hardware threads") != std::string::npos);
     const std::string csv = report_csv(r);
     CHECK_EQ(occurrences(csv, "\n"), 1u + 4u);  // header and two cells of two rows
@@ -90,6 +92,7 @@ TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
     const std::string head = report_headlines(r);
     CHECK(head.find("GL/OSMesa 6.00 / 7.00") != std::string::npos);
     CHECK(head.find("12 of 13 agree, 1 sub-pixel misses of ours") != std::string::npos);
+    CHECK(head.find("; fast counts: GL 2.50 ms, FCL-c/GL 1.2x") != std::string::npos);
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

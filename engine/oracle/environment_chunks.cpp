@@ -41,10 +41,11 @@ std::uint64_t spread_bits(std::uint64_t x) {
 // A triangle on its way into a chunk: its corners (vertex numbers) and where it lies.
 struct Triangle {
     std::array<std::uint32_t, 3> corners;
-    Vec3 centroid;
+    Vec3 centroid, extent;  // of its bounds
     bool inside_clip;
     bool closed;  // of an octree cell's cube, inside the clip region
     std::uint64_t morton = 0;
+    bool large = false;  // wider than two cells of the 16^3 grid along some axis
     int group() const { return closed ? 0 : inside_clip ? 1 : 2; }
 };
 
@@ -69,7 +70,7 @@ void collect(std::vector<Triangle>& out, const std::vector<float>& positions, co
         b.extend(p);
         inside = inside && clip.contains(p);
     }
-    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), inside, cube && inside});
+    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), b.max - b.min, inside, cube && inside});
 }
 
 }  // namespace
@@ -114,7 +115,9 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
     AlignedBox all;
     for (const Triangle& t : triangles) all.extend(t.centroid);
     const Vec3 scale = ((1 << morton_bits) - 1) / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array();
+    const Vec3 large_extent = (all.max - all.min) / 8;  // two cells of the 16^3 grid
     for (Triangle& t : triangles) {
+        t.large = (t.extent.array() > large_extent.array()).any();
         const Vec3 q = ((t.centroid - all.min).array() * scale.array()).round();
         t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
                    spread_bits(std::uint64_t(q.z())) << 2;
@@ -128,8 +131,12 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = triangles[i];
         // A chunk also ends where the codes leave a cell of a 16^3 grid over the environment,
-        // so that one chunk never spans far-apart meshes (a plate and a floor below it).
-        const bool new_cell = i == 0 || (t.morton >> cell_shift) != (triangles[i - 1].morton >> cell_shift);
+        // so that one chunk never spans far-apart meshes (a plate and a floor below it), and a
+        // triangle wider than two cells (a plane, a wall) lies alone: its bounds would keep the
+        // small triangles beside it in every view that sees it, and its depth in every one
+        // that does not (a table behind the target).
+        const bool new_cell = i == 0 || (t.morton >> cell_shift) != (triangles[i - 1].morton >> cell_shift) || t.large ||
+                              triangles[i - 1].large;
         if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().closed != t.closed ||
             new_cell || chunks.back().count == 3 * triangles_per_chunk)
             chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip, t.closed});
@@ -140,17 +147,27 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
         }
         chunk.count += 3;
     }
+    for (std::size_t k = 0; k < chunks.size(); k += chunks_per_group) {
+        AlignedBox b;
+        for (std::size_t j = k; j < std::min(k + chunks_per_group, chunks.size()); ++j)
+            b.extend(chunks[j].bounds.min), b.extend(chunks[j].bounds.max);
+        group_bounds_.push_back(b);
+    }
 }
 
 ChunkSelection ChunkedEnvironment::select(const View& view, double contact_tolerance) const {
     ChunkSelection s;
     const double cutoff = view.environment_cutoff(contact_tolerance);
-    for (std::size_t k = 0; k < chunks.size(); ++k) {
-        const EnvironmentChunk& c = chunks[k];
-        if (!may_reach_view(view, clip_, c.bounds) || view.depth_span(c.bounds).first > cutoff) continue;
-        (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
-        s.triangles += c.count / 3;
-        s.covered = bounding_rect(s.covered, view.footprint(c.bounds));
+    const auto may_draw = [&](const AlignedBox& b) { return may_reach_view(view, clip_, b) && view.depth_span(b).first <= cutoff; };
+    for (std::size_t g = 0; g < group_bounds_.size(); ++g) {
+        if (!may_draw(group_bounds_[g])) continue;  // nor can any of its chunks
+        for (std::size_t k = g * chunks_per_group; k < std::min((g + 1) * chunks_per_group, chunks.size()); ++k) {
+            const EnvironmentChunk& c = chunks[k];
+            if (!may_draw(c.bounds)) continue;
+            (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
+            s.triangles += c.count / 3;
+            s.covered = bounding_rect(s.covered, view.footprint(c.bounds));
+        }
     }
     s.covered = intersection(s.covered, view.region());
     return s;

@@ -14,7 +14,8 @@
 //   count. A clipped cube may lose its front faces to the clip, so it keeps all;
 // - within each group, triangles follow the Morton code of their centroid, a chunk holds
 //   at most `triangles_per_chunk` consecutive ones within one cell of a 16^3 grid over the
-//   environment, and large meshes split like any other.
+//   environment, and large meshes split like any other; a triangle wider than two cells (a
+//   plane, a wall) makes a chunk of its own, so that its bounds cull only itself.
 // The depth buffer keeps the nearest fragment whatever the order of the triangles, and
 // every triangle keeps its float vertices, so the passes' depths are those of drawing the
 // meshes one by one.
@@ -64,6 +65,10 @@ public:
     std::vector<EnvironmentChunk> chunks;
 
 private:
+    // Consecutive chunks (close in Morton order) are tested as groups first: a view culls
+    // a group its bounds cannot reach without looking at its chunks.
+    static constexpr std::size_t chunks_per_group = 32;
+    std::vector<AlignedBox> group_bounds_;
     std::uint64_t key_;
     Clip clip_;
 };

@@ -101,6 +101,25 @@ TEST_CASE(every_triangle_that_reaches_the_clip_lies_in_one_chunk_of_its_kind) {
     }
 }
 
+// A floor's faces are wider than two cells of the grid: each lies in a chunk of its own, so
+// that the small boxes standing on it are culled by their own bounds, not the floor's.
+TEST_CASE(a_triangle_wider_than_two_cells_makes_a_chunk_of_its_own) {
+    const TriangleMesh floor = box_mm({0, 0, 0}, {100, 100, 2});
+    std::vector<TriangleMesh> boxes;
+    for (int k = 0; k < 5; ++k) boxes.push_back(box_mm({10.0 + 18 * k, 40, 2}, {15.0 + 18 * k, 45, 7}));
+    std::vector<const TriangleMesh*> meshes{&floor};
+    for (const TriangleMesh& b : boxes) meshes.push_back(&b);
+    const ChunkedEnvironment e(meshes, nullptr, clip_of(workspace()));
+    std::size_t wide = 0;
+    for (const EnvironmentChunk& c : e.chunks) {
+        const Vec3 size = c.bounds.max - c.bounds.min;
+        if (size.x() < 0.05 && size.y() < 0.05) continue;  // the boxes' chunks
+        CHECK_EQ(c.count, 3u);  // one of the floor's triangles
+        ++wide;
+    }
+    CHECK_EQ(wide, 12u);  // all of them: each is 100 mm long along some axis
+}
+
 TEST_CASE(the_same_environment_and_clip_give_the_same_key) {
     const ChunkScene s;
     const auto meshes = s.meshes();
