@@ -318,7 +318,7 @@ public:
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
         view_.reset();
         conservative_ = conservative_next_;
-        ensure_framebuffer(view.width(), view.height());
+        ensure_framebuffer(view);
         view_ = view;
         clip_ = env.clip;
         tolerance_ = contact_tolerance;
@@ -550,11 +550,17 @@ private:
         if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
     }
 
-    void ensure_framebuffer(int width, int height) {
-        if (width > max_size_ || height > max_size_)
-            throw OracleFailure("the pixel grid " + std::to_string(width) + "x" + std::to_string(height) +
+    // The viewport is always the view's whole grid, so rasterization is that of the grid
+    // whatever the framebuffer; the framebuffer need only hold the grid's corner up to the
+    // far edges of the region, where every draw and query is scissored. llvmpipe bins the
+    // framebuffer's 64-pixel tiles, and a query's begin and end go to every tile, so a
+    // smaller framebuffer makes each query cheaper with the same counts.
+    void ensure_framebuffer(const View& view) {
+        if (view.width() > max_size_ || view.height() > max_size_)
+            throw OracleFailure("the pixel grid " + std::to_string(view.width()) + "x" + std::to_string(view.height()) +
                                 " exceeds this GL's limit of " + std::to_string(max_size_) + " pixels per edge");
-        // Kept at the largest grid yet: views of other sizes (fast counts' coarse grids) use a
+        int width = view.region().x1, height = view.region().y1;
+        // Kept at the largest yet: views needing less (fast counts' coarse grids) use a
         // corner of it, where reallocating would cost more than their passes.
         if (width <= width_ && height <= height_) return;
         width = std::max(width, width_), height = std::max(height, height_);
