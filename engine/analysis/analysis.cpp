@@ -141,6 +141,11 @@ struct TestedBodies {
         view.narrow_region(region);
         view.narrow_depth(deepest);
     }
+    // ... to where the target alone can be: a view only its object query uses.
+    void narrow_to_target(View& view) const {
+        view.narrow_region(view.footprint(target_box, target_pose));
+        view.narrow_depth(view.depth_span(target_box, target_pose).second);
+    }
 };
 
 }  // namespace
@@ -161,8 +166,17 @@ View access_view(const World& world, const AccessInstance& access) {
 }
 
 View coarse_access_view(const World& world, const AccessInstance& access, const View& fine) {
-    View coarse = world.settings.conservative ? fine.coarsened_squares(coarse_factor) : fine.coarsened_centres(coarse_factor);
-    TestedBodies(world, access).narrow(coarse);
+    const TestedBodies bodies(world, access);
+    if (world.settings.conservative) {  // the contacts, too, are tried there when it proves the object free
+        View coarse = fine.coarsened_squares(coarse_factor);
+        bodies.narrow(coarse);
+        return coarse;
+    }
+    // Plain counting: it only ever proves the object blocked, which ends the direction, so
+    // the object query is the only one asked there and its pass need draw no environment
+    // that only the gripper can reach.
+    View coarse = fine.coarsened_centres(coarse_factor);
+    bodies.narrow_to_target(coarse);
     return coarse;
 }
 

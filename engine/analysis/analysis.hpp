@@ -110,11 +110,13 @@ inline constexpr int coarse_factor = 3;
 // grid's extra pass costs more than the pixels it saves (bench/counts_bench.cpp measures it).
 inline constexpr long long coarse_min_region_pixels = 32 * 1024;
 
-// The coarse grid of fast counts over `fine` (access_view's), its region narrowed the same way.
+// The coarse grid of fast counts over `fine` (access_view's).
 // Plain counting: coarse_factor-coarser pixel centres, each a fine one, so a coarse count
 // is a count of some of the fine samples, and one occluded sample there proves the fine
-// query blocked. Conservative counting: coarse pixel squares, each the union of fine ones,
-// so no coarse sample occluded proves the fine query free. Any other coarse count leaves
+// query blocked; only the object query is asked there, so its region and depth are
+// narrowed to the target alone. Conservative counting: coarse pixel squares, each the
+// union of fine ones, so no coarse sample occluded proves the fine query free, and the
+// contacts are tried there too: narrowed as access_view's. Any other coarse count leaves
 // the query to the fine grid.
 View coarse_access_view(const World& world, const AccessInstance& access, const View& fine);
 // Whether a coarse count decides the query (see coarse_access_view).
