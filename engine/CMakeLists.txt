@@ -57,7 +57,7 @@ visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
-  SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/expectation.cpp
+  SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp
           analysis/work_bound.cpp analysis/result_json.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(compare compare

@@ -4,6 +4,7 @@
 #include <map>
 #include <span>
 
+#include "visaccess/analysis/coarse_cells.hpp"
 #include "visaccess/analysis/contact_order.hpp"
 #include "visaccess/analysis/quality.hpp"
 #include "visaccess/core/timers.hpp"
@@ -416,14 +417,21 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         std::optional<View> coarse;  // fast counts, where the region is large enough for the
                                      // pixels it saves to outweigh its extra pass
         std::optional<std::uint64_t> coarse_object;  // the object's coarse count, asked ahead
+        std::unique_ptr<CellSet> coarse_cells;       // plain counting: the cells its pass draws, when not all
+        Environment coarse_env;                      // the coarse object query's environment
     };
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
     grids.reserve(order.size());
+    std::optional<CellSelector> cell_selector;  // for the coarse passes' parts of many cells
+    if (s.counts == Counts::fast && !s.conservative && coarse_part_worth_trying(object_env)) cell_selector.emplace(*object_env.cells);
     for (const AccessInstance* access : order) {
-        Grids g{access_view(world, *access), std::nullopt, std::nullopt};
-        if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels)
+        Grids g{access_view(world, *access), std::nullopt, std::nullopt, nullptr, object_env};
+        if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
             g.coarse = coarse_access_view(world, *access, g.fine);
+            if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
+                g.coarse_env.cells = g.coarse_cells.get();  // on the heap: moving the grids keeps it
+        }
         grids.push_back(std::move(g));
     }
     // In near mode every direction is evaluated: the coarse object queries of all are asked
@@ -434,7 +442,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         const Stopwatch ahead;
         for (Grids& g : grids)
             if (g.coarse) {
-                timed.use(*g.coarse, object_env);
+                timed.use(*g.coarse, g.coarse_env);
                 timed.submit({&object, 1});
             }
         const std::vector<std::uint64_t> counts = timed.collect();
@@ -473,7 +481,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 d.object_occluded_samples = *grids[a].coarse_object;
                 timed.report(*coarse, coarse_query, d.object_occluded_samples);
             } else {
-                timed.use(*coarse, object_env);
+                timed.use(*coarse, grids[a].coarse_env);
                 d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
             }
             d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);

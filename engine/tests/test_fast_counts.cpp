@@ -5,7 +5,12 @@
 #include <string>
 
 #include "check.hpp"
+#include <algorithm>
+#include <set>
+
 #include "visaccess/analysis/analysis.hpp"
+#include "visaccess/analysis/coarse_cells.hpp"
+#include "visaccess/world/octree.hpp"
 #include "visaccess/compare/result_diff.hpp"
 #include "visaccess/io/scene_loader.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
@@ -120,14 +125,106 @@ TEST_CASE(a_coarse_count_decides_one_verdict_only) {
     CHECK(!coarse_count_decides(5, true));
 }
 
-TEST_CASE(the_coarse_view_holds_every_tested_body) {
-    const World w = paper_fixture(false, Counts::fast);
-    for (const AccessInstance& a : w.target_object().access) {
-        const View fine = access_view(w, a);
-        const View coarse = coarse_access_view(w, a, fine);
-        CHECK(coarse.in_region(coarse.footprint(w.target_object().local.bounds(), w.target_object().pose)));
-        CHECK(!coarse.region().empty() && coarse.region().area() * 9 < fine.region().area() * 2);
+// Plain counting asks only the object query on the coarse grid: its region and depth limit
+// are the target's. Conservative counting asks the contacts there too: the fine view's.
+TEST_CASE(the_coarse_view_holds_every_body_asked_there) {
+    for (const bool conservative : {false, true}) {
+        const World w = paper_fixture(conservative, Counts::fast);
+        const Object& target = w.target_object();
+        for (const AccessInstance& a : target.access) {
+            const View fine = access_view(w, a);
+            const View coarse = coarse_access_view(w, a, fine);
+            CHECK(coarse.in_region(coarse.footprint(target.local.bounds(), target.pose)));
+            CHECK(!coarse.region().empty() && coarse.region().area() * 9 < fine.region().area() * 2);
+            if (!conservative) {
+                CHECK_EQ(coarse.region().area(), coarse.footprint(target.local.bounds(), target.pose).area());
+                CHECK_EQ(coarse.depth_limit(), coarse.depth_span(target.local.bounds(), target.pose).second);
+            } else {
+                CHECK_EQ(coarse.depth_limit(), fine.depth_limit());
+            }
+        }
     }
+}
+
+World wall_of_cells(Counts counts) {
+    World w = load_scene(std::string(VISACCESS_SCENES) + "/points_wall_pcd_viewpoint.yaml");
+    w.settings.counts = counts;
+    return w;
+}
+
+// The fixture's wall of cells (x = 0.135) stands in the "-x" sweep (the box leaves toward +x)
+// with more cells than the budget: the coarse pass draws the budget of cells whose far side
+// lies deepest (nearest the target), in the set's order; the other directions see none that
+// may count, and draw what they see.
+TEST_CASE(a_coarse_pass_over_many_cells_draws_those_nearest_the_target) {
+    const World w = wall_of_cells(Counts::fast);
+    const Environment env = object_test_environment(w);
+    CHECK(env.cells && env.cells->cells.size() > coarse_cell_budget);
+    CHECK(coarse_part_worth_trying(env));
+    const CellSelector selector(*env.cells);
+    const double tolerance = w.settings.contact_tolerance;
+    for (const AccessInstance& a : w.target_object().access) {
+        const View coarse = coarse_access_view(w, a, access_view(w, a));
+        const std::unique_ptr<CellSet> part = cells_nearest_target(env, selector, coarse, tolerance);
+        if (a.name != "-x") {  // no cell that may count: the wall is behind, or beside, the target
+            CHECK(!part);
+            continue;
+        }
+        CHECK(part);
+        if (!part) continue;
+        CHECK_EQ(part->cells.size(), coarse_cell_budget);
+        CHECK_EQ(part->fingerprint, cells_fingerprint(part->cells));
+        // A subsequence of the set, and no cell left out lies deeper than one taken.
+        const auto far = [&](const Cell& c) { return coarse.depth_span(cell_mesh(c).bounds()).second; };
+        std::set<std::size_t> taken;
+        std::size_t next = 0;
+        for (const Cell& c : part->cells) {
+            while (next < env.cells->cells.size() && env.cells->cells[next].centre != c.centre) ++next;
+            CHECK(next < env.cells->cells.size());
+            taken.insert(next++);
+        }
+        double shallowest_taken = std::numeric_limits<double>::infinity();
+        for (const Cell& c : part->cells) shallowest_taken = std::min(shallowest_taken, far(c));
+        const CellSelection s = selector.select(coarse, env.clip);
+        for (const auto* list : {&s.inside_clip, &s.straddling})
+            for (const std::uint32_t i : *list)
+                if (!taken.contains(i) && coarse.depth_span(cell_mesh(env.cells->cells[i]).bounds()).first <=
+                                              coarse.environment_cutoff(tolerance))
+                    CHECK(far(env.cells->cells[i]) <= shallowest_taken + 1e-9);
+    }
+    // Meshes of more triangles than coarse_part_mesh_triangles: no part (it would copy them).
+    const TriangleMesh big = make_cylinder(0.01, 0.01, coarse_part_mesh_triangles);
+    Environment heavy = env;
+    heavy.meshes.push_back(&big);
+    CHECK(!coarse_part_worth_trying(heavy));
+    CHECK(!cells_nearest_target(heavy, selector, coarse_access_view(w, w.target_object().access[0], access_view(w, w.target_object().access[0])), tolerance));
+}
+
+// Against part of the cells, the blocked direction is still proven blocked on the coarse
+// grid, with fewer samples than against all of them, and both oracles give full verdicts.
+TEST_CASE(fast_counts_over_part_of_the_cells_give_full_verdicts) {
+    std::vector<std::unique_ptr<Oracle>> oracles;
+    oracles.push_back(make_raycast_oracle(2));
+    try {
+        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
+    } catch (const ContextUnavailable& e) {
+        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
+    }
+    std::vector<std::uint64_t> blocked_counts;
+    for (const auto& oracle : oracles) {
+        const AnalysisResult full = analyse(wall_of_cells(Counts::full), *oracle);
+        const AnalysisResult fast = analyse(wall_of_cells(Counts::fast), *oracle);
+        for (const std::string& line : diff_results(full, fast, verdicts_only)) std::printf("  %s\n", line.c_str());
+        CHECK(diff_results(full, fast, verdicts_only).empty());
+        for (std::size_t i = 0; i < fast.directions.size(); ++i) {
+            const DirectionResult& f = fast.directions[i];
+            if (f.name != "-x") continue;
+            CHECK(f.object_coarse);
+            CHECK(0 < f.object_occluded_samples && 9 * f.object_occluded_samples < 10 * full.directions[i].object_occluded_samples);
+            blocked_counts.push_back(f.object_occluded_samples);
+        }
+    }
+    if (blocked_counts.size() == 2) CHECK_EQ(blocked_counts[0], blocked_counts[1]);  // the same cells, the same pixel centres
 }
 
 TEST_CASE(fast_counts_give_full_verdicts_on_the_ray_caster) {

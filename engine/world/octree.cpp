@@ -121,6 +121,9 @@ void radix_sort_48(std::vector<std::uint64_t>& codes) {
     }
 }
 
+
+}  // namespace
+
 std::uint64_t cells_fingerprint(const std::vector<Cell>& cells) {
     // FNV-1a over 32-bit words with the final avalanche, as core's mesh fingerprint.
     std::uint64_t h = 1469598103934665603ull;
@@ -145,8 +148,6 @@ std::uint64_t cells_fingerprint(const std::vector<Cell>& cells) {
     h ^= h >> 33;
     return h;
 }
-
-}  // namespace
 
 std::optional<std::string> octree_range_defect(const std::vector<Vec3>& points_world, double resolution) {
     if (!(resolution > 0.0) || !std::isfinite(resolution)) {

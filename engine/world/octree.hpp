@@ -48,6 +48,9 @@ std::optional<std::string> octree_range_defect(const std::vector<Vec3>& points_w
 CellSet build_octree_cells(const std::vector<Vec3>& points_world, const OctreeSettings& settings,
                            const Vec3& target_centre, const AlignedBox& workspace);
 
+// The digest of a cell list, as CellSet::fingerprint (a subset made elsewhere sets its own).
+std::uint64_t cells_fingerprint(const std::vector<Cell>& cells);
+
 // The closed, outward-wound cube of one cell (12 triangles), as both oracles see it.
 TriangleMesh cell_mesh(const Cell& cell);
 

@@ -856,7 +856,9 @@ private:
     LazyProgram conservative_body_{env_vertex_shader, conservative_fragment(conservative_body_main), conservative_geometry()};
     bool conservative_next_ = false, conservative_ = false;  // set for the next prepare, and in force
     CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
-    static constexpr std::size_t max_cached_environments = 4;  // a world's two, and room for the next world's
+    // A world's environment and, with fast counts over many cells, a part per direction
+    // (analysis/coarse_cells.hpp), and room for the next world's.
+    static constexpr std::size_t max_cached_environments = 8;
     std::vector<std::unique_ptr<GpuChunks>> environments_;      // the latest first
     std::optional<CellSelector> selector_;  // of the latest cell set drawn
     std::vector<GLuint> queries_;  // occlusion query objects, as many as were ever in use at once

@@ -56,9 +56,10 @@ constexpr long long kPixelsPerTask = 4096;
 // A memoised depth being cast by another task (depths are never negative).
 constexpr float kPending = -1.0f;
 
-// Environment BVHs kept (the earliest built goes first): an analysis uses one, a bench
-// interleaving two worlds two.
-constexpr std::size_t kCachedEnvironments = 2;
+// Environment BVHs kept (the earliest built goes first): an analysis uses one, and with
+// fast counts over many cells one more per direction (analysis/coarse_cells.hpp, each a
+// few hundred cells and the meshes); a bench interleaving two worlds twice that.
+constexpr std::size_t kCachedEnvironments = 8;
 // Meshes added to one cached environment (switched on after a prepare() of it) kept at most.
 constexpr std::size_t kSwitchableMeshes = 4;
 
