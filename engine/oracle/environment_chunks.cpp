@@ -2,27 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 
 #include "visaccess/oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
 
-// FNV-1a over 64-bit words, as the meshes' own fingerprints.
-struct Digest {
-    std::uint64_t value = 14695981039346656037ull;
-    void add(std::uint64_t word) {
-        for (int k = 0; k < 8; ++k) {
-            value ^= (word >> (8 * k)) & 0xffu;
-            value *= 1099511628211ull;
-        }
-    }
-    void add(double d) { add(std::bit_cast<std::uint64_t>(d)); }
-    void add(const Vec3& v) {
-        for (int k = 0; k < 3; ++k) add(v[k]);
-    }
-};
 
 constexpr int morton_bits = 21;                 // per axis
 constexpr int cell_shift = 3 * (morton_bits - 4);  // the codes' top 4 bits per axis: a 16^3 grid
@@ -76,15 +61,7 @@ void collect(std::vector<Triangle>& out, const std::vector<float>& positions, co
 }  // namespace
 
 std::uint64_t ChunkedEnvironment::key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip) {
-    Digest d;
-    d.add(std::uint64_t{meshes.size()});
-    for (const TriangleMesh* m : meshes) d.add(fingerprint(*m));
-    d.add(cells ? cells->fingerprint : 0);
-    d.add(clip.workspace.min);
-    d.add(clip.workspace.max);
-    d.add(clip.sphere_centre.value_or(Vec3::Constant(-1)));
-    d.add(clip.sphere_centre ? clip.sphere_radius : -1.0);
-    return d.value;
+    return environment_fingerprint(meshes, cells, clip);
 }
 
 ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip)

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -40,6 +41,22 @@ Clip world_clip(const World& world) {
         clip.sphere_radius = *world.settings.locality_radius;
     }
     return clip;
+}
+
+std::uint64_t environment_fingerprint(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip) {
+    // FNV-1a over 64-bit words with a shift per word: the meshes' fingerprints are digests already.
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](std::uint64_t w) { h = (h ^ w) * 1099511628211ull; h ^= h >> 29; };
+    const auto mix_double = [&](double d) { mix(std::bit_cast<std::uint64_t>(d)); };
+    mix(meshes.size());
+    for (const TriangleMesh* m : meshes) mix(fingerprint(*m));
+    mix(cells ? cells->fingerprint : 0);
+    for (int k = 0; k < 3; ++k) mix_double(clip.workspace.min[k]), mix_double(clip.workspace.max[k]);
+    mix(clip.sphere_centre.has_value());
+    if (clip.sphere_centre)
+        for (int k = 0; k < 3; ++k) mix_double((*clip.sphere_centre)[k]);
+    mix_double(clip.sphere_radius);
+    return h;
 }
 
 static Environment environment(const World& world, bool with_target) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <span>
 #include <vector>
 
 #include "visaccess/core/error.hpp"
@@ -190,6 +191,12 @@ Environment object_test_environment(const World& world);
 // The gripper's environment also holds the target (paper VI): a gripper must not pass through it.
 Environment gripper_test_environment(const World& world);
 Clip world_clip(const World& world);
+// What an environment is made of, as one digest: its meshes' fingerprints in order, its
+// cells' and its clip region. The oracles key what they build per environment by it.
+std::uint64_t environment_fingerprint(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
+inline std::uint64_t environment_fingerprint(const Environment& env) {
+    return environment_fingerprint(env.meshes, env.cells, env.clip);
+}
 
 // The gripper's final pose at a contact sample (formats.md, gripper frame).
 Pose gripper_pose(const Vec3& contact, const Vec3& approach, const Vec3& closing);

@@ -569,28 +569,9 @@ private:
         std::vector<std::unique_ptr<SwitchableMesh>> switchable;
     };
 
-    // Everything the BVH is made of: the meshes' fingerprints in order, the cells' and the clip.
-    static std::uint64_t environment_key(const Environment& env) {
-        std::uint64_t h = 1469598103934665603ull;
-        const auto mix = [&h](std::uint64_t w) { h = (h ^ w) * 1099511628211ull; h ^= h >> 29; };
-        const auto mix_double = [&](double d) {
-            std::uint64_t w;
-            std::memcpy(&w, &d, sizeof w);
-            mix(w);
-        };
-        mix(env.meshes.size());
-        for (const TriangleMesh* m : env.meshes) mix(fingerprint(*m));
-        mix(env.cells ? env.cells->fingerprint : 0);
-        for (int k = 0; k < 3; ++k) mix_double(env.clip.workspace.min[k]), mix_double(env.clip.workspace.max[k]);
-        mix(env.clip.sphere_centre.has_value());
-        if (env.clip.sphere_centre)
-            for (int k = 0; k < 3; ++k) mix_double((*env.clip.sphere_centre)[k]);
-        mix_double(env.clip.sphere_radius);
-        return h;
-    }
 
     EnvScene& environment_scene(const Environment& env) {
-        const std::uint64_t key = environment_key(env);
+        const std::uint64_t key = environment_fingerprint(env);
         for (EnvScene& e : scenes_)
             if (e.key == key) return e;
         if (scenes_.size() >= kCachedEnvironments) scenes_.pop_front();
