@@ -166,6 +166,12 @@ View access_view(const World& world, const AccessInstance& access) {
     return view;
 }
 
+View object_access_view(const World& world, const AccessInstance& access, const View& fine) {
+    View object = fine;
+    TestedBodies(world, access).narrow_to_target(object);
+    return object;
+}
+
 View coarse_access_view(const World& world, const AccessInstance& access, const View& fine) {
     const TestedBodies bodies(world, access);
     if (world.settings.conservative) {  // the contacts, too, are tried there when it proves the object free
@@ -419,6 +425,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         std::optional<std::uint64_t> coarse_object;  // the object's coarse count, asked ahead
         std::unique_ptr<CellSet> coarse_cells;       // plain counting: the cells its pass draws, when not all
         Environment coarse_env;                      // the coarse object query's environment
+        std::optional<View> object;                  // the fine grid narrowed to the target (object_access_view)
     };
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
@@ -426,7 +433,8 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     std::optional<CellSelector> cell_selector;  // for the coarse passes' parts of many cells
     if (s.counts == Counts::fast && !s.conservative && coarse_part_worth_trying(object_env)) cell_selector.emplace(*object_env.cells);
     for (const AccessInstance* access : order) {
-        Grids g{access_view(world, *access), std::nullopt, std::nullopt, nullptr, object_env};
+        Grids g{access_view(world, *access), std::nullopt, std::nullopt, nullptr, object_env, std::nullopt};
+        g.object = object_access_view(world, *access, g.fine);
         if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
             g.coarse = coarse_access_view(world, *access, g.fine);
             if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
@@ -495,11 +503,11 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
                                target.world, view, d.object_coarse ? &*coarse : nullptr, s);
         if (!d.object_coarse) {
-            timed.use(view, object_env);
             // An object the coarse grid did not find blocked (plain counting) is most likely
             // free: in near mode its contact queries are asked with it, the target drawn in
             // between, so the direction waits once; they are reported only if it is free.
             if (coarse && !s.conservative && s.mode == Mode::near && timed.batches()) {
+                timed.use(view, object_env);
                 timed.submit({&object, 1});
                 timed.use(view, object_env, &target.world);
                 contacts.submit_fine_ahead();
@@ -508,6 +516,11 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 timed.report(view, object_query, counts[0]);
                 contacts.collected_fine_ahead({counts.begin() + 1, counts.end()});
             } else {
+                // Otherwise the object is asked alone first, on the fine grid narrowed to the
+                // target (the same count: no other pixel or depth can change it), so a blocked
+                // direction draws no environment only the gripper could reach. Pictures keep
+                // the whole view, for the surroundings they show.
+                timed.use(timed.batches() ? *grids[a].object : view, object_env);
                 d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
             }
         }

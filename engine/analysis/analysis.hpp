@@ -101,6 +101,9 @@ std::vector<const AccessInstance*> access_in_priority_order(const Object& target
 // gripper, its region narrowed to where the target and the gripper at any sample can be
 // (with quality, at any stand-off; with clearance, grown by up to max_clearance).
 View access_view(const World& world, const AccessInstance& access);
+// `fine` (access_view's) narrowed to where the target alone can be: the object query counts
+// the same there, and its pass draws no environment only the gripper could reach.
+View object_access_view(const World& world, const AccessInstance& access, const View& fine);
 
 // analysis.counts: fast asks each direction's object query (and, where the coarse grid
 // decided it free, its contact queries) first on a grid this many times coarser than
