@@ -17,6 +17,7 @@
 #include <set>
 #include <string>
 
+#include "both_oracles.hpp"
 #include "check.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/environment_chunks.hpp"
@@ -157,14 +158,7 @@ TEST_CASE(the_depth_limit_changes_no_count) {
     const View full(-Vec3::UnitZ(), workspace(), mm, 0.01);
     View limited = full;
     limited.narrow_depth(full.depth_span(cube.bounds(), at_mm(45, 40, 20)).second);
-    std::vector<std::unique_ptr<Oracle>> oracles;
-    oracles.push_back(make_raycast_oracle(2));
-    try {
-        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
-    } catch (const ContextUnavailable& e) {
-        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
-    }
-    for (const auto& oracle : oracles) {
+    for (const auto& oracle : test::both_oracles()) {
         std::uint64_t counts[2], drawn[2];
         for (int k = 0; k < 2; ++k) {
             const StatsSnapshot before = StatsSnapshot::now();
@@ -178,18 +172,6 @@ TEST_CASE(the_depth_limit_changes_no_count) {
         CHECK_EQ(counts[1], counts[0]);
         if (oracle->name() == "gl") CHECK_EQ(drawn[0] - drawn[1], 12u);  // the floor's
     }
-}
-
-// GL then the ray caster (alone where no OSMesa context is available).
-std::vector<std::unique_ptr<Oracle>> both_oracles() {
-    std::vector<std::unique_ptr<Oracle>> oracles;
-    try {
-        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
-    } catch (const ContextUnavailable& e) {
-        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
-    }
-    oracles.push_back(make_raycast_oracle(2));
-    return oracles;
 }
 
 // Environment lying less than the contact tolerance nearer than the bodies' far side
@@ -214,7 +196,7 @@ TEST_CASE(a_support_behind_the_bodies_is_left_out_and_changes_no_count) {
         std::uint64_t limited_triangles;  // GL's in the limited view: the support's top face (its only
                                           // chunk in the region and before the cut-off), the cube's 12
     } cases[] = {{&floor, 0, 0}, {&sunk_within, 0, 2 + 12}, {&sunk_beyond, 100, 2 + 12}};
-    for (const auto& oracle : both_oracles())
+    for (const auto& oracle : test::both_oracles())
         for (const auto& c : cases) {
             Environment env;
             env.clip = clip_of(workspace());
@@ -247,7 +229,7 @@ TEST_CASE(queries_count_only_over_what_was_drawn) {
     env.clip = clip_of(workspace());
     env.meshes = {&plate};
     const View view(-Vec3::UnitZ(), workspace(), mm, 0.01);
-    for (const auto& oracle : both_oracles()) {
+    for (const auto& oracle : test::both_oracles()) {
         const bool gl = oracle->name() == "gl";
         StatsSnapshot before = StatsSnapshot::now();
         oracle->prepare(view, env, 0.5 * mm);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "both_oracles.hpp"
 #include "check.hpp"
 #include <algorithm>
 #include <set>
@@ -203,15 +204,8 @@ TEST_CASE(a_coarse_pass_over_many_cells_draws_those_nearest_the_target) {
 // Against part of the cells, the blocked direction is still proven blocked on the coarse
 // grid, with fewer samples than against all of them, and both oracles give full verdicts.
 TEST_CASE(fast_counts_over_part_of_the_cells_give_full_verdicts) {
-    std::vector<std::unique_ptr<Oracle>> oracles;
-    oracles.push_back(make_raycast_oracle(2));
-    try {
-        oracles.push_back(make_gl_oracle(GlBackend::osmesa));
-    } catch (const ContextUnavailable& e) {
-        std::printf("no osmesa context (%s): the ray caster alone\n", e.what());
-    }
     std::vector<std::uint64_t> blocked_counts;
-    for (const auto& oracle : oracles) {
+    for (const auto& oracle : test::both_oracles()) {
         const AnalysisResult full = analyse(wall_of_cells(Counts::full), *oracle);
         const AnalysisResult fast = analyse(wall_of_cells(Counts::fast), *oracle);
         for (const std::string& line : diff_results(full, fast, verdicts_only)) std::printf("  %s\n", line.c_str());
