@@ -442,6 +442,10 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         }
         grids.push_back(std::move(g));
     }
+    for (const Grids& g : grids) {
+        oracle.reserve(g.fine);
+        if (g.coarse) oracle.reserve(*g.coarse);
+    }
     // In near mode every direction is evaluated: the coarse object queries of all are asked
     // before the first is read, so the rasterizer is waited on once for all of them.
     double ahead_ms = 0;  // shared among the directions asked ahead, in their analysis_ms

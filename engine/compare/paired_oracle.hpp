@@ -30,6 +30,10 @@ public:
         primary_.set_conservative(on);
         secondary_.set_conservative(on);
     }
+    void reserve(const View& view) override {
+        primary_.reserve(view);
+        secondary_.reserve(view);
+    }
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;

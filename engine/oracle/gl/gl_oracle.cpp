@@ -314,6 +314,10 @@ public:
     }
     const GlContext& context() const { return *context_; }
     void set_conservative(bool on) override { conservative_next_ = on; }
+    void reserve(const View& view) override {
+        reserved_width_ = std::max(reserved_width_, view.region().x1);
+        reserved_height_ = std::max(reserved_height_, view.region().y1);
+    }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
         view_.reset();
@@ -367,6 +371,7 @@ public:
         const std::size_t in_use = used_;
         try {
             extend_drawn(view_->region());  // pictures read depth around the footprint, drawn or not
+            ensure_colour();
             const GLuint query = take_query();
             begin_queries();
             const Program& program = issue(body, pose, rect, query);
@@ -561,32 +566,47 @@ private:
                                 " exceeds this GL's limit of " + std::to_string(max_size_) + " pixels per edge");
         int width = view.region().x1, height = view.region().y1;
         // Kept at the largest yet: views needing less (fast counts' coarse grids) use a
-        // corner of it, where reallocating would cost more than their passes.
+        // corner of it, where reallocating would cost more than their passes. A growth
+        // takes in every view reserved, so an analysis allocates once.
         if (width <= width_ && height <= height_) return;
-        width = std::max(width, width_), height = std::max(height, height_);
+        width = std::max({width, width_, std::min(reserved_width_, int(max_size_))});
+        height = std::max({height, height_, std::min(reserved_height_, int(max_size_))});
         if (!fbo_) {
             glGenFramebuffers(1, &fbo_);
             glGenRenderbuffers(1, &depth_);
-            glGenRenderbuffers(1, &colour_);
         }
         glBindRenderbuffer(GL_RENDERBUFFER, depth_);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-        // Colour is written only for pictures (per-pixel counts and depths).
-        glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_R32F, width, height);
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        width_ = width;
+        height_ = height;
+        if (colour_) attach_colour();  // pictures were drawn: keep their colour buffer the same size
+        check_framebuffer();
+    }
+    // Colour is written only for pictures (per-pixel counts and depths): its buffer is made
+    // when the first picture is drawn, at the depth buffer's size (llvmpipe zeroes every
+    // buffer it allocates, so one that is never used costs a process its memset).
+    void ensure_colour() {
+        if (colour_) return;
+        glGenRenderbuffers(1, &colour_);
+        attach_colour();
+        check_framebuffer();
+    }
+    void attach_colour() {
+        glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_R32F, width_, height_);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    }
+    void check_framebuffer() const {
         check_gl("framebuffer allocation");
         const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE)
-        {
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
             char hex[16];
             std::snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(status));
             throw OracleFailure(std::string("the framebuffer is incomplete (status ") + hex + ")");
         }
-        width_ = width;
-        height_ = height;
     }
 
     const GpuMesh& upload(const TriangleMesh& mesh) {
@@ -867,6 +887,7 @@ private:
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
+    int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view reserved
     std::optional<View> view_;  // of the latest prepare()
     PixelRect drawn_;           // inside its region, every pixel drawn into since, cleared before (empty: none)
     Clip clip_;
