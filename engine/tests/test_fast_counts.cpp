@@ -13,6 +13,7 @@
 #include "visaccess/analysis/coarse_cells.hpp"
 #include "visaccess/world/octree.hpp"
 #include "visaccess/compare/result_diff.hpp"
+#include "visaccess/core/timers.hpp"
 #include "visaccess/io/scene_loader.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
@@ -231,6 +232,22 @@ TEST_CASE(fast_counts_give_full_verdicts_on_gl) {
     auto gl = osmesa_or_skip();
     full_and_fast_agree(*gl, false);
     full_and_fast_agree(*gl, true);
+}
+
+// The analysis tells the oracle every view before the first (Oracle::reserve): GL allocates
+// its depth buffer once, though fast counts' coarse views come first and are smaller, and a
+// colour buffer only for pictures.
+TEST_CASE(an_analysis_allocates_the_gl_framebuffer_once) {
+    for (const bool pictures : {false, true}) {
+        auto gl = osmesa_or_skip();
+        AnalysisOptions options;
+        options.pictures = pictures;
+        options.observer = [](const QueryId&, const View&, std::uint64_t, const QueryPicture*) {};
+        const StatsSnapshot before = StatsSnapshot::now();
+        analyse(paper_fixture(false, Counts::fast), *gl, options);
+        analyse(paper_fixture(false, Counts::full), *gl, options);  // the same views: no more
+        CHECK_EQ(StatsSnapshot::now().since(before).counter("gl.framebuffer_allocations"), pictures ? 2u : 1u);
+    }
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -29,6 +29,7 @@ namespace {
 Counter triangles_drawn("gl.triangles_drawn");
 Counter queries_issued("gl.queries_issued");           // occlusion queries run (not those that count 0 undrawn)
 Counter pixels_cleared("gl.depth_pixels_cleared");     // by environment passes, before their draws
+Counter buffer_allocations("gl.framebuffer_allocations");  // depth and colour buffers (llvmpipe zeroes each)
 
 
 // The environment: world positions in, fragments outside the workspace or the locality
@@ -577,6 +578,7 @@ private:
         }
         glBindRenderbuffer(GL_RENDERBUFFER, depth_);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+        buffer_allocations.add();
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
         width_ = width;
@@ -596,6 +598,7 @@ private:
     void attach_colour() {
         glBindRenderbuffer(GL_RENDERBUFFER, colour_);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_R32F, width_, height_);
+        buffer_allocations.add();
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
     }
