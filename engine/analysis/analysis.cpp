@@ -425,7 +425,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         std::optional<std::uint64_t> coarse_object;  // the object's coarse count, asked ahead
         std::unique_ptr<CellSet> coarse_cells;       // plain counting: the cells its pass draws, when not all
         Environment coarse_env;                      // the coarse object query's environment
-        std::optional<View> object;                  // the fine grid narrowed to the target (object_access_view)
+        View object;                                 // the fine grid narrowed to the target (object_access_view)
     };
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
@@ -433,8 +433,9 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     std::optional<CellSelector> cell_selector;  // for the coarse passes' parts of many cells
     if (s.counts == Counts::fast && !s.conservative && coarse_part_worth_trying(object_env)) cell_selector.emplace(*object_env.cells);
     for (const AccessInstance* access : order) {
-        Grids g{access_view(world, *access), std::nullopt, std::nullopt, nullptr, object_env, std::nullopt};
-        g.object = object_access_view(world, *access, g.fine);
+        View fine = access_view(world, *access);
+        View target_only = object_access_view(world, *access, fine);
+        Grids g{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only)};
         if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
             g.coarse = coarse_access_view(world, *access, g.fine);
             if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
@@ -524,7 +525,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 // target (the same count: no other pixel or depth can change it), so a blocked
                 // direction draws no environment only the gripper could reach. Pictures keep
                 // the whole view, for the surroundings they show.
-                timed.use(timed.batches() ? *grids[a].object : view, object_env);
+                timed.use(timed.batches() ? grids[a].object : view, object_env);
                 d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
             }
         }

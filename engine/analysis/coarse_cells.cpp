@@ -20,8 +20,7 @@ std::unique_ptr<CellSet> cells_nearest_target(const Environment& env, const Cell
     const CellSelection selected = selector.select(coarse, env.clip);
     const double cutoff = coarse.environment_cutoff(contact_tolerance);
     // A cube's depth span in closed form: its centre's depth -+ half its edge times |f|_1.
-    const Vec3& f = coarse.forward();
-    const double depth_of_zero = coarse.depth_span(AlignedBox{Vec3::Zero(), Vec3::Zero()}).first, spread = f.cwiseAbs().sum();
+    const double spread = coarse.forward().cwiseAbs().sum();
     struct Candidate {
         double far;
         std::uint32_t index;
@@ -30,7 +29,7 @@ std::unique_ptr<CellSet> cells_nearest_target(const Environment& env, const Cell
     for (const auto* list : {&selected.inside_clip, &selected.straddling})
         for (const std::uint32_t i : *list) {
             const Cell& c = env.cells->cells[i];
-            const double centre = f.dot(c.centre) + depth_of_zero, half = 0.5 * c.edge * spread;
+            const double centre = coarse.to_grid(c.centre).z(), half = 0.5 * c.edge * spread;
             if (centre - half <= cutoff) candidates.push_back({centre + half, i});
         }
     if (candidates.size() <= coarse_cell_budget) return nullptr;

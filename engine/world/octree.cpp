@@ -121,7 +121,6 @@ void radix_sort_48(std::vector<std::uint64_t>& codes) {
     }
 }
 
-
 }  // namespace
 
 std::uint64_t cells_fingerprint(const std::vector<Cell>& cells) {

@@ -3,8 +3,8 @@
 // scene loader and read-only afterwards.
 #include <optional>
 #include <string>
-#include <utility>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "visaccess/core/error.hpp"

@@ -369,36 +369,23 @@ public:
             *picture = empty_picture(rect);
             return 0;
         }
-        const std::size_t in_use = used_;
-        try {
-            extend_drawn(view_->region());  // pictures read depth around the footprint, drawn or not
-            ensure_colour();
-            const GLuint query = take_query();
-            begin_queries();
-            const Program& program = issue(body, pose, rect, query);
-            const GLuint64 samples = read_query(query);
-            fill_picture(upload(body), program, view_->picture_rect(rect), samples, *picture);
-            end_queries();
-            used_ = in_use;
-            return samples;
-        } catch (...) {
-            used_ = in_use;
-            throw;
-        }
+        const QueriesTaken taken(used_);
+        extend_drawn(view_->region());  // pictures read depth around the footprint, drawn or not
+        ensure_colour();
+        const GLuint query = take_query();
+        begin_queries();
+        const Program& program = issue(body, pose, rect, query);
+        const GLuint64 samples = read_query(query);
+        fill_picture(upload(body), program, view_->picture_rect(rect), samples, *picture);
+        end_queries();
+        return samples;
     }
 
     // Every query is issued before the first result is read: the rasterizer works through
     // them all and the oracle waits on it once, not once per query.
     std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override {
-        const std::size_t in_use = used_;  // query objects of submissions still to collect stay theirs
-        try {
-            const std::vector<std::uint64_t> counts = read_all(issue_all(queries));
-            used_ = in_use;
-            return counts;
-        } catch (...) {
-            used_ = in_use;
-            throw;
-        }
+        const QueriesTaken taken(used_);
+        return read_all(issue_all(queries));
     }
 
     // Issued now, read in collect(): views prepared in between draw into the same depth
@@ -425,6 +412,17 @@ public:
     }
 
 private:
+    // The query objects a batch or picture takes go back when it ends, however it ends;
+    // those of submissions still to collect stay theirs.
+    struct QueriesTaken {
+        std::size_t& used;
+        const std::size_t before;
+        explicit QueriesTaken(std::size_t& u) : used(u), before(u) {}
+        QueriesTaken(const QueriesTaken&) = delete;
+        QueriesTaken& operator=(const QueriesTaken&) = delete;
+        ~QueriesTaken() { used = before; }
+    };
+
     void forget_submitted() {
         pending_.clear();
         used_ = 0;
