@@ -6,7 +6,7 @@ set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
 add_custom_command(
   OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
   COMMAND ${VISACCESS_GLAD_PYTHON} -m glad --quiet --reproducible --api gl:core=3.3
-          --extensions GL_KHR_debug --out-path ${glad_dir} c
+          --extensions GL_KHR_debug,GL_ARB_get_program_binary --out-path ${glad_dir} c
   COMMENT "Generating the GL 3.3 core loader with glad"
   VERBATIM)
 add_library(visaccess_glad STATIC ${glad_dir}/src/gl.c)
@@ -16,7 +16,7 @@ set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # libOSMesa and libEGL are opened at run time (gl_library.hpp), not linked: only their
 # headers are used here.
 visaccess_layer(gl oracle/gl
-  SOURCES gl_context.cpp gl_library.cpp gl_oracle.cpp
+  SOURCES gl_context.cpp gl_library.cpp gl_oracle.cpp program_store.cpp
   PUBLIC visaccess_oracle
   PRIVATE visaccess_glad ${CMAKE_DL_LIBS})
 if(VISACCESS_WITH_OSMESA)

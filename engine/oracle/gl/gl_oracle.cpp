@@ -21,6 +21,7 @@
 #include "visaccess/oracle/conservative_environment.hpp"
 #include "visaccess/oracle/conservative_rule.hpp"
 #include "visaccess/oracle/environment_chunks.hpp"
+#include "visaccess/oracle/gl/program_store.hpp"
 
 namespace visaccess {
 namespace {
@@ -30,6 +31,8 @@ Counter triangles_drawn("gl.triangles_drawn");
 Counter queries_issued("gl.queries_issued");           // occlusion queries run (not those that count 0 undrawn)
 Counter pixels_cleared("gl.depth_pixels_cleared");     // by environment passes, before their draws
 Counter buffer_allocations("gl.framebuffer_allocations");  // depth and colour buffers (llvmpipe zeroes each)
+Counter programs_compiled("gl.programs_compiled");     // from GLSL
+Counter programs_read("gl.programs_read");             // from binaries kept by an earlier oracle (program_store.hpp)
 
 
 // The environment: world positions in, fragments outside the workspace or the locality
@@ -204,28 +207,70 @@ GLuint compile(GLenum type, const std::string& text) {
     return s;
 }
 
+// Where linked programs are kept between processes, and the driver they are kept for.
+struct ProgramBinaries {
+    ProgramBinaryStore store = ProgramBinaryStore::from_environment();
+    std::string driver;  // vendor, renderer and version: one driver's binaries are not another's
+
+    std::string key(const std::string& vs, const std::string& fs, const std::string& gs) const {
+        return driver + "\n--vertex--\n" + vs + "\n--fragment--\n" + fs + "\n--geometry--\n" + gs;
+    }
+};
+
+// The program kept for `key`, linked from its binary; 0 where there is none or the driver
+// refuses it (another Mesa build): that is no failure, the program is compiled instead.
+GLuint read_program(const ProgramBinaries& binaries, const std::string& key) {
+    if (!GLAD_GL_ARB_get_program_binary) return 0;
+    const std::optional<ProgramBinary> binary = binaries.store.load(key);
+    if (!binary) return 0;
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &count);
+    std::vector<GLint> formats(static_cast<std::size_t>(std::max(count, 0)));
+    if (count > 0) glGetIntegerv(GL_PROGRAM_BINARY_FORMATS, formats.data());
+    // Another format would be GL_INVALID_ENUM, not a refusal.
+    if (std::find(formats.begin(), formats.end(), static_cast<GLint>(binary->format)) == formats.end()) return 0;
+    const GLuint id = glCreateProgram();
+    glProgramBinary(id, binary->format, binary->bytes.data(), static_cast<GLsizei>(binary->bytes.size()));
+    GLint ok = 0;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (ok) {
+        check_gl("program binary");
+        programs_read.add(1);
+        return id;
+    }
+    glDeleteProgram(id);
+    while (glGetError() != GL_NO_ERROR) {}
+    debug_message().clear();
+    return 0;
+}
+
+void keep_program(const ProgramBinaries& binaries, const std::string& key, GLuint id) {
+    if (!binaries.store.enabled() || !GLAD_GL_ARB_get_program_binary) return;
+    GLint length = 0;
+    glGetProgramiv(id, GL_PROGRAM_BINARY_LENGTH, &length);
+    if (length <= 0) return;
+    ProgramBinary binary;
+    binary.bytes.resize(static_cast<std::size_t>(length));
+    GLsizei written = 0;
+    GLenum format = 0;
+    glGetProgramBinary(id, length, &written, &format, binary.bytes.data());
+    check_gl("reading a program binary");
+    binary.bytes.resize(static_cast<std::size_t>(std::max(written, 0)));
+    binary.format = format;
+    binaries.store.store(key, binary);
+}
+
 // A linked program and the locations of its uniforms (-1 where it has none).
 struct Program {
     GLuint id = 0;
     GLint clip_from_model = -1, clip_min = -1, clip_max = -1, sphere = -1, depth_offset = -1, write_depth = -1;
     GLint viewport = -1, cull = -1, tolerance_depth = -1;
-    void build(const std::string& vs, const std::string& fs, const std::string& gs = "") {
-        const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
-        const GLuint g = gs.empty() ? 0 : compile(GL_GEOMETRY_SHADER, gs);
-        id = glCreateProgram();
-        glAttachShader(id, v);
-        glAttachShader(id, f);
-        if (g) glAttachShader(id, g);
-        glLinkProgram(id);
-        glDeleteShader(v);
-        glDeleteShader(f);
-        if (g) glDeleteShader(g);
-        GLint ok = 0;
-        glGetProgramiv(id, GL_LINK_STATUS, &ok);
-        if (!ok) {
-            char log[2048];
-            glGetProgramInfoLog(id, sizeof log, nullptr, log);
-            throw OracleFailure(std::string("GLSL link failed: ") + log);
+    void build(const ProgramBinaries& binaries, const std::string& vs, const std::string& fs, const std::string& gs) {
+        const std::string key = binaries.store.enabled() ? binaries.key(vs, fs, gs) : std::string();
+        id = binaries.store.enabled() ? read_program(binaries, key) : 0;
+        if (!id) {
+            id = compile_and_link(vs, fs, gs);
+            keep_program(binaries, key, id);
         }
         const auto uniform = [this](const char* name) { return glGetUniformLocation(id, name); };
         clip_from_model = uniform("clip_from_model");
@@ -238,15 +283,39 @@ struct Program {
         cull = uniform("cull");
         tolerance_depth = uniform("tolerance_depth");
     }
+
+private:
+    static GLuint compile_and_link(const std::string& vs, const std::string& fs, const std::string& gs) {
+        const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+        const GLuint g = gs.empty() ? 0 : compile(GL_GEOMETRY_SHADER, gs);
+        const GLuint program = glCreateProgram();
+        glAttachShader(program, v);
+        glAttachShader(program, f);
+        if (g) glAttachShader(program, g);
+        if (GLAD_GL_ARB_get_program_binary) glProgramParameteri(program, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+        glLinkProgram(program);
+        glDeleteShader(v);
+        glDeleteShader(f);
+        if (g) glDeleteShader(g);
+        GLint ok = 0;
+        glGetProgramiv(program, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[2048];
+            glGetProgramInfoLog(program, sizeof log, nullptr, log);
+            throw OracleFailure(std::string("GLSL link failed: ") + log);
+        }
+        programs_compiled.add(1);
+        return program;
+    }
 };
 
-// A program compiled the first time a pass needs it: an analysis in plain mode never
-// compiles the conservative mode's, nor a scene without octree cells the cells' (shader
-// compilation is most of a GL oracle's start-up).
+// A program built the first time a pass needs it: an analysis in plain mode never builds
+// the conservative mode's, nor a scene without octree cells the cells' (compiling shaders
+// is most of a GL oracle's start-up; a program kept by an earlier process is read instead).
 class LazyProgram {
 public:
-    LazyProgram(std::string vertex, std::string fragment, std::string geometry = "")
-        : vertex_(std::move(vertex)), fragment_(std::move(fragment)), geometry_(std::move(geometry)) {}
+    LazyProgram(const ProgramBinaries& binaries, std::string vertex, std::string fragment, std::string geometry = "")
+        : binaries_(binaries), vertex_(std::move(vertex)), fragment_(std::move(fragment)), geometry_(std::move(geometry)) {}
     LazyProgram(const LazyProgram&) = delete;
     LazyProgram& operator=(const LazyProgram&) = delete;
     ~LazyProgram() {
@@ -255,13 +324,14 @@ public:
     const Program& get() {
         if (!built_) {
             Program p;
-            p.build(vertex_, fragment_, geometry_);
+            p.build(binaries_, vertex_, fragment_, geometry_);
             built_ = p;
         }
         return *built_;
     }
 
 private:
+    const ProgramBinaries& binaries_;
     std::string vertex_, fragment_, geometry_;
     std::optional<Program> built_;
 };
@@ -298,6 +368,11 @@ public:
         glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
         max_size_ = std::min({max_size_, dims[0], dims[1]});
         glFrontFace(GL_CCW);
+        for (const GLenum name : {GL_VENDOR, GL_RENDERER, GL_VERSION}) {
+            const GLubyte* text = glGetString(name);
+            binaries_.driver += text ? reinterpret_cast<const char*>(text) : "?";
+            binaries_.driver += '\n';
+        }
         check_gl("set-up");
     }
     ~GlOracle() override {
@@ -869,12 +944,15 @@ private:
     }
 
     std::unique_ptr<GlContext> context_;
+    ProgramBinaries binaries_;
     // After the context: deleted before it goes.
-    LazyProgram env_{env_vertex_shader, env_fragment_shader};
-    LazyProgram env_unclipped_{env_vertex_shader, env_unclipped_fragment_shader};
-    LazyProgram body_{body_vertex_shader, body_fragment_shader};
-    LazyProgram conservative_env_{env_vertex_shader, conservative_fragment(conservative_env_main), conservative_geometry()};
-    LazyProgram conservative_body_{env_vertex_shader, conservative_fragment(conservative_body_main), conservative_geometry()};
+    LazyProgram env_{binaries_, env_vertex_shader, env_fragment_shader};
+    LazyProgram env_unclipped_{binaries_, env_vertex_shader, env_unclipped_fragment_shader};
+    LazyProgram body_{binaries_, body_vertex_shader, body_fragment_shader};
+    LazyProgram conservative_env_{binaries_, env_vertex_shader, conservative_fragment(conservative_env_main),
+                                  conservative_geometry()};
+    LazyProgram conservative_body_{binaries_, env_vertex_shader, conservative_fragment(conservative_body_main),
+                                   conservative_geometry()};
     bool conservative_next_ = false, conservative_ = false;  // set for the next prepare, and in force
     CutCache cut_;  // environment meshes cut to the clip region, for conservative passes
     // A world's environment and, with fast counts over many cells, a part per direction
