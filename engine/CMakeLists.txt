@@ -41,7 +41,7 @@ function(visaccess_layer name dir)
 endfunction()
 
 visaccess_layer(core core
-  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/safe_write.cpp core/timers.cpp
+  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/process_memory.cpp core/safe_write.cpp core/timers.cpp
   PUBLIC Eigen3::Eigen)
 visaccess_layer(world world
   SOURCES world/world.cpp world/polygon.cpp world/clip_geometry.cpp world/contact_curve.cpp

@@ -25,6 +25,7 @@
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
 #include "visaccess/core/error.hpp"
+#include "visaccess/core/process_memory.hpp"
 #include "visaccess/core/safe_write.hpp"
 #include "visaccess/exact/query_judge.hpp"
 #include "visaccess/io/scene_loader.hpp"
@@ -585,6 +586,7 @@ int cmd_diff(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    prefer_huge_pages_for_the_heap();
     try {
         // The world-model commands take their own options.
         const std::vector<std::string> rest(argc > 2 ? argv + 2 : argv + argc, argv + argc);

@@ -54,3 +54,9 @@ set_tests_properties(unit.test_batch_queries PROPERTIES LABELS unit SKIP_RETURN_
 
 # The environment's chunks and the views' depth limit (GL cases on OSMesa, where it runs).
 visaccess_unit_test(test_environment_chunks visaccess_gl visaccess_raycast)
+
+# Start-up: GL programs kept between processes, and the heap on huge pages.
+add_executable(test_start_up test_start_up.cpp)
+target_link_libraries(test_start_up PRIVATE visaccess_engine visaccess_gl visaccess_warnings)
+visaccess_check_cases(test_start_up PREFIX unit.test_start_up LABELS unit SKIP_RETURN_CODE 77)
+target_compile_definitions(test_start_up PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
