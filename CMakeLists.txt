@@ -53,7 +53,7 @@ include(CMakePackageConfigHelpers)
 set(visaccess_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/visaccess)
 install(TARGETS visaccess_engine ${VISACCESS_INSTALLED_LAYERS} visaccess_glad EXPORT visaccessTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS visaccess RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS visaccess visaccess-exact RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT visaccessTargets NAMESPACE visaccess:: DESTINATION ${visaccess_cmake_dir})
 configure_package_config_file(cmake/visaccessConfig.cmake.in ${PROJECT_BINARY_DIR}/visaccessConfig.cmake
                               INSTALL_DESTINATION ${visaccess_cmake_dir})

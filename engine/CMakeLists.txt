@@ -41,8 +41,9 @@ function(visaccess_layer name dir)
 endfunction()
 
 visaccess_layer(core core
-  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/process_memory.cpp core/safe_write.cpp core/timers.cpp
-  PUBLIC Eigen3::Eigen)
+  SOURCES core/error.cpp core/mesh.cpp core/pose.cpp core/process_memory.cpp core/safe_write.cpp core/system_library.cpp core/timers.cpp
+  PUBLIC Eigen3::Eigen
+  PRIVATE ${CMAKE_DL_LIBS})
 visaccess_layer(world world
   SOURCES world/world.cpp world/polygon.cpp world/clip_geometry.cpp world/contact_curve.cpp
           world/octree.cpp world/capture.cpp
@@ -83,11 +84,19 @@ target_link_libraries(visaccess_engine INTERFACE
 
 add_subdirectory(exact)
 
-# The command line, on top of everything.
-add_executable(visaccess cli/main.cpp cli/world_commands.cpp)
-target_include_directories(visaccess PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(visaccess PRIVATE visaccess_engine visaccess_exact visaccess_warnings CLI11::CLI11)
-set_target_properties(visaccess PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The command line, on top of everything, twice: visaccess, and visaccess-exact, the same
+# with the exact checker (FCL) for compare --exact, which visaccess hands that command to.
+# FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
+# command needs them.
+foreach(cli visaccess visaccess-exact)
+  add_executable(${cli} cli/main.cpp cli/world_commands.cpp)
+  target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
+  set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endforeach()
+target_link_libraries(visaccess-exact PRIVATE visaccess_exact)
+target_compile_definitions(visaccess-exact PRIVATE VISACCESS_WITH_EXACT=1)
+add_dependencies(visaccess visaccess-exact)  # built together: one runs the other
 
 add_subdirectory(tests)
 

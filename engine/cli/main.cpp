@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,7 +28,11 @@
 #include "visaccess/core/error.hpp"
 #include "visaccess/core/process_memory.hpp"
 #include "visaccess/core/safe_write.hpp"
+#if VISACCESS_WITH_EXACT
 #include "visaccess/exact/query_judge.hpp"
+#else
+#include <unistd.h>
+#endif
 #include "visaccess/io/scene_loader.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
@@ -463,8 +468,9 @@ int cmd_check(const Options& o) {
     return unmet ? 1 : 0;
 }
 
+#if VISACCESS_WITH_EXACT
 // compare --exact: every query of both oracles, in both modes, against the exact geometry.
-int cmd_compare_exact(const Options& o) {
+int cmd_compare_exact(const Options& o, char**) {
     if (o.images) throw UsageError("--images and --exact do not go together");
     World world;
     load(o, world);
@@ -514,8 +520,22 @@ int cmd_compare_exact(const Options& o) {
     return failures ? 1 : 0;
 }
 
-int cmd_compare(const Options& o) {
-    if (o.exact) return cmd_compare_exact(o);
+#else
+// compare --exact in visaccess-exact, the same command line built with the exact checker
+// (FCL): FCL's libraries take about 9 ms to load, which every other command would pay.
+// Runs it with the same arguments in this process's place.
+int cmd_compare_exact(const Options&, char** argv) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path checker = (ec ? fs::path(argv[0]).parent_path() : self.parent_path()) / "visaccess-exact";
+    execv(checker.c_str(), argv);
+    throw std::runtime_error("compare --exact runs " + checker.string() + " (visaccess with the exact checker): " +
+                             std::strerror(errno));
+}
+#endif
+
+int cmd_compare(const Options& o, char** argv) {
+    if (o.exact) return cmd_compare_exact(o, argv);
     World world;
     load(o, world);
     check_work(o, world);
@@ -599,7 +619,7 @@ int main(int argc, char** argv) {
         const Options o = parse(argc, argv, help_exit);
         if (help_exit >= 0) return help_exit;
         if (o.command == "analyze") return cmd_analyze(o);
-        if (o.command == "compare") return cmd_compare(o);
+        if (o.command == "compare") return cmd_compare(o, argv);
         if (o.command == "diff") return cmd_diff(o);
         return cmd_check(o);
     } catch (...) {

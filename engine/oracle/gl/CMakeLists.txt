@@ -13,12 +13,12 @@ add_library(visaccess_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(visaccess_glad SYSTEM PUBLIC $<BUILD_INTERFACE:${glad_dir}/include>)
 set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# libOSMesa and libEGL are opened at run time (gl_library.hpp), not linked: only their
+# libOSMesa and libEGL are opened at run time (core/system_library.hpp), not linked: only their
 # headers are used here.
 visaccess_layer(gl oracle/gl
-  SOURCES gl_context.cpp gl_library.cpp gl_oracle.cpp program_store.cpp
+  SOURCES gl_context.cpp gl_oracle.cpp program_store.cpp
   PUBLIC visaccess_oracle
-  PRIVATE visaccess_glad ${CMAKE_DL_LIBS})
+  PRIVATE visaccess_glad)
 if(VISACCESS_WITH_OSMESA)
   target_sources(visaccess_gl PRIVATE osmesa_context.cpp)
   target_include_directories(visaccess_gl SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -8,15 +8,15 @@
 #include <string>
 
 #include "visaccess/core/error.hpp"
+#include "visaccess/core/system_library.hpp"
 #include "visaccess/oracle/gl/gl_context.hpp"
-#include "visaccess/oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {
 
-// libEGL's entry points, opened once (gl_library.hpp: a missing library is exit 3).
+// libEGL's entry points, opened once (system_library.hpp: a missing library is exit 3).
 struct EglApi {
-    GlLibrary library{"egl", "libEGL.so.1", "VISACCESS_EGL_LIBRARY", "install libegl1 and libegl-mesa0"};
+    SystemLibrary library{"egl", "libEGL.so.1", "VISACCESS_EGL_LIBRARY", "install libegl1 and libegl-mesa0", no_context};
     decltype(&eglGetProcAddress) get_proc_address = library.function<decltype(get_proc_address)>("eglGetProcAddress");
     decltype(&eglQueryString) query_string = library.function<decltype(query_string)>("eglQueryString");
     decltype(&eglInitialize) initialize = library.function<decltype(initialize)>("eglInitialize");

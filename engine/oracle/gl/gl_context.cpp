@@ -6,6 +6,8 @@
 
 namespace visaccess {
 
+void no_context(const std::string& message) { throw ContextUnavailable(message); }
+
 const char* to_string(GlBackend backend) { return backend == GlBackend::osmesa ? "osmesa" : "egl"; }
 
 GlBackend default_gl_backend() {

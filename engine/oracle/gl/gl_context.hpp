@@ -32,6 +32,9 @@ private:
 // Throws ContextUnavailable naming what is missing (a backend not built, no display, no GL 3.3).
 std::unique_ptr<GlContext> make_gl_context(GlBackend backend);
 
+// Throws ContextUnavailable(message): how a backend's missing library fails (exit 3).
+[[noreturn]] void no_context(const std::string& message);
+
 // Backend factories, defined where the backend is built.
 std::unique_ptr<GlContext> make_osmesa_context();
 std::unique_ptr<GlContext> make_egl_context();

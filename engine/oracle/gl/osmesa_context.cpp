@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "visaccess/core/error.hpp"
+#include "visaccess/core/system_library.hpp"
 #include "visaccess/oracle/gl/gl_context.hpp"
-#include "visaccess/oracle/gl/gl_library.hpp"
 
 namespace visaccess {
 namespace {
 
-// libOSMesa's entry points, opened once (gl_library.hpp: a missing library is exit 3).
+// libOSMesa's entry points, opened once (system_library.hpp: a missing library is exit 3).
 struct OsmesaApi {
-    GlLibrary library{"osmesa", "libOSMesa.so.8", "VISACCESS_OSMESA_LIBRARY", "install libosmesa6"};
+    SystemLibrary library{"osmesa", "libOSMesa.so.8", "VISACCESS_OSMESA_LIBRARY", "install libosmesa6", no_context};
     decltype(&OSMesaCreateContextAttribs) create_context = library.function<decltype(create_context)>("OSMesaCreateContextAttribs");
     decltype(&OSMesaMakeCurrent) make_current = library.function<decltype(make_current)>("OSMesaMakeCurrent");
     decltype(&OSMesaGetProcAddress) get_proc_address = library.function<decltype(get_proc_address)>("OSMesaGetProcAddress");

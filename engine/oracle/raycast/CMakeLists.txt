@@ -1,4 +1,6 @@
+# Embree is opened at run time (embree_api.hpp): only its header is used here.
 visaccess_layer(raycast oracle/raycast
-  SOURCES raycast_oracle.cpp range_sensor.cpp
+  SOURCES embree_api.cpp raycast_oracle.cpp range_sensor.cpp
   PUBLIC visaccess_oracle
-  PRIVATE embree TBB::tbb Threads::Threads)
+  PRIVATE TBB::tbb Threads::Threads)
+target_include_directories(visaccess_raycast SYSTEM PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,6 +1,5 @@
 #include "visaccess/oracle/raycast/range_sensor.hpp"
 
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "visaccess/core/error.hpp"
+#include "visaccess/oracle/raycast/embree_api.hpp"
 
 namespace visaccess {
 namespace {
@@ -44,7 +44,7 @@ public:
             self.first_ = "Embree error " + std::to_string(int(code)) + (message ? std::string(": ") + message : "");
     }
     void check(RTCDevice device, const char* step) {
-        const RTCError code = rtcGetDeviceError(device);
+        const RTCError code = embree().rtcGetDeviceError(device);
         std::string message;
         {
             const std::lock_guard lock(mutex_);
@@ -60,10 +60,10 @@ private:
 };
 
 struct DeviceRelease {
-    void operator()(RTCDevice d) const { rtcReleaseDevice(d); }
+    void operator()(RTCDevice d) const { embree().rtcReleaseDevice(d); }
 };
 struct SceneRelease {
-    void operator()(RTCScene s) const { rtcReleaseScene(s); }
+    void operator()(RTCScene s) const { embree().rtcReleaseScene(s); }
 };
 
 bool finite(const Vec3& v) { return v.allFinite(); }
@@ -147,29 +147,29 @@ std::vector<Vec3> simulate_range_capture(const std::vector<const TriangleMesh*>&
     const double cx = 0.5 * camera.width, cy = 0.5 * camera.height;
 
     ErrorLog errors;  // before the device: the device reports into it until released
-    const std::unique_ptr<RTCDeviceTy, DeviceRelease> device(rtcNewDevice(nullptr));
+    const std::unique_ptr<RTCDeviceTy, DeviceRelease> device(embree().rtcNewDevice(nullptr));
     if (!device) throw OracleFailure("range sensor: Embree device creation failed (error " +
-                                     std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    rtcSetDeviceErrorFunction(device.get(), &ErrorLog::callback, &errors);
-    if (rtcGetDeviceProperty(device.get(), RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
+                                     std::to_string(int(embree().rtcGetDeviceError(nullptr))) + ")");
+    embree().rtcSetDeviceErrorFunction(device.get(), &ErrorLog::callback, &errors);
+    if (embree().rtcGetDeviceProperty(device.get(), RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
         throw OracleFailure("range sensor: this Embree build culls back faces");
-    const std::unique_ptr<RTCSceneTy, SceneRelease> scene(rtcNewScene(device.get()));
+    const std::unique_ptr<RTCSceneTy, SceneRelease> scene(embree().rtcNewScene(device.get()));
     errors.check(device.get(), "scene creation");
-    rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
+    embree().rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
 
     // The geometry goes in the camera frame (in double, then float): every ray starts at the
     // exact origin, and float rounding of vertices is relative to their distance from the sensor.
     const Pose world_to_camera = camera.pose.inverse(Eigen::Isometry);
     for (const TriangleMesh* mesh : meshes_world) {
         if (mesh->triangles.empty()) continue;
-        RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+        RTCGeometry g = embree().rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
         errors.check(device.get(), "geometry creation");
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+        auto* v = static_cast<float*>(embree().rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                               3 * sizeof(float), mesh->vertices.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+        auto* t = static_cast<unsigned*>(embree().rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                  3 * sizeof(unsigned), mesh->triangles.size()));
         if (!v || !t) {
-            rtcReleaseGeometry(g);
+            embree().rtcReleaseGeometry(g);
             errors.check(device.get(), "geometry buffers");
             throw OracleFailure("range sensor: Embree returned no geometry buffer");
         }
@@ -179,12 +179,12 @@ std::vector<Vec3> simulate_range_capture(const std::vector<const TriangleMesh*>&
         }
         for (const auto& tri : mesh->triangles)
             for (int k = 0; k < 3; ++k) *t++ = tri[k];
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(scene.get(), g);
-        rtcReleaseGeometry(g);  // the scene holds it now
+        embree().rtcCommitGeometry(g);
+        embree().rtcAttachGeometry(scene.get(), g);
+        embree().rtcReleaseGeometry(g);  // the scene holds it now
         errors.check(device.get(), "geometry set-up");
     }
-    rtcCommitScene(scene.get());
+    embree().rtcCommitScene(scene.get());
     errors.check(device.get(), "the scene build");
 
     // Every vertex and the camera lie within kMaxCoordinate per axis, so no hit is farther than
@@ -234,7 +234,7 @@ std::vector<Vec3> simulate_range_capture(const std::vector<const TriangleMesh*>&
                 rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
                 rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
             }
-            rtcIntersect16(valid, scene.get(), &context, &rh);
+            embree().rtcIntersect16(valid, scene.get(), &context, &rh);
             for (int k = 0; k < kPacket && col0 + k < width; ++k)
                 if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
                     measure(row, col0 + k, Vec3(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]), rh.ray.tfar[k], out);

@@ -1,6 +1,5 @@
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
 
-#include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -28,6 +27,7 @@
 #include "visaccess/oracle/cell_selection.hpp"
 #include "visaccess/oracle/conservative_environment.hpp"
 #include "visaccess/oracle/conservative_rule.hpp"
+#include "visaccess/oracle/raycast/embree_api.hpp"
 
 namespace visaccess {
 namespace {
@@ -91,7 +91,7 @@ public:
         if (first_.empty()) first_ = std::string(embree_error_name(code)) + (message ? std::string(": ") + message : "");
     }
     void check(RTCDevice device, const char* step) {
-        const RTCError code = rtcGetDeviceError(device);
+        const RTCError code = embree().rtcGetDeviceError(device);
         std::string message;
         {
             const std::lock_guard lock(mutex_);
@@ -107,10 +107,10 @@ private:
 };
 
 struct DeviceRelease {
-    void operator()(RTCDevice d) const { rtcReleaseDevice(d); }
+    void operator()(RTCDevice d) const { embree().rtcReleaseDevice(d); }
 };
 struct SceneRelease {
-    void operator()(RTCScene s) const { rtcReleaseScene(s); }
+    void operator()(RTCScene s) const { embree().rtcReleaseScene(s); }
 };
 using DeviceHandle = std::unique_ptr<RTCDeviceTy, DeviceRelease>;
 using SceneHandle = std::unique_ptr<RTCSceneTy, SceneRelease>;
@@ -278,12 +278,12 @@ public:
         : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
           arena_(static_cast<int>(threads_)) {
         // Embree's builders use the same number of threads as the queries.
-        device_.reset(rtcNewDevice(("threads=" + std::to_string(threads_)).c_str()));
+        device_.reset(embree().rtcNewDevice(("threads=" + std::to_string(threads_)).c_str()));
         if (!device_)
             throw OracleFailure(std::string("Embree device creation failed: ") +
-                                embree_error_name(rtcGetDeviceError(nullptr)));
-        rtcSetDeviceErrorFunction(device_.get(), &ErrorLog::callback, &errors_);
-        const auto property = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(device_.get(), p); };
+                                embree_error_name(embree().rtcGetDeviceError(nullptr)));
+        embree().rtcSetDeviceErrorFunction(device_.get(), &ErrorLog::callback, &errors_);
+        const auto property = [&](RTCDeviceProperty p) { return embree().rtcGetDeviceProperty(device_.get(), p); };
         if (!property(RTC_DEVICE_PROPERTY_TRIANGLE_GEOMETRY_SUPPORTED) ||
             !property(RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) ||
             property(RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
@@ -336,14 +336,14 @@ public:
                 if (e.switchable.size() >= kSwitchableMeshes) {
                     const auto off = std::find_if(e.switchable.begin(), e.switchable.end(), [](const auto& m) { return !m->on; });
                     if (off != e.switchable.end()) {
-                        if ((*off)->geometry != RTC_INVALID_GEOMETRY_ID) rtcDetachGeometry(e.scene.get(), (*off)->geometry);
+                        if ((*off)->geometry != RTC_INVALID_GEOMETRY_ID) embree().rtcDetachGeometry(e.scene.get(), (*off)->geometry);
                         e.switchable.erase(off);
                     }
                 }
                 auto m = std::make_unique<SwitchableMesh>(SwitchableMesh{&clip_, key});
                 m->geometry = attach(e.scene.get(), mesh_world, &keep_if_switched_on, m.get());
                 e.switchable.push_back(std::move(m));
-                rtcCommitScene(e.scene.get());
+                embree().rtcCommitScene(e.scene.get());
                 environment_builds.add();
                 errors_.check(device_.get(), "the environment build");
             } catch (...) {
@@ -479,7 +479,7 @@ private:
         BodyRay ray{{}, b.normals.data(), frame.direction, &hits};
         rtcInitIntersectContext(&ray.embree);
         RTCRayHit rh = make_ray(frame.to_body * origin, frame.direction, static_cast<float>(view_->depth_range()));
-        rtcIntersect1(b.scene.get(), &ray.embree, &rh);
+        embree().rtcIntersect1(b.scene.get(), &ray.embree, &rh);
         to_layers(hits, layer_merge_);
     }
 
@@ -579,7 +579,7 @@ private:
         e.scene = new_scene();
         for (const TriangleMesh* mesh : env.meshes) attach(e.scene.get(), *mesh, &keep_inside_clip, &clip_);
         if (env.cells) e.cells = attach_cells(e.scene.get(), *env.cells);
-        rtcCommitScene(e.scene.get());
+        embree().rtcCommitScene(e.scene.get());
         environment_builds.add();
         errors_.check(device_.get(), "the environment build");
         scenes_.push_back(std::move(e));
@@ -600,23 +600,23 @@ private:
     }
 
     SceneHandle new_scene() {
-        SceneHandle scene(rtcNewScene(device_.get()));
+        SceneHandle scene(embree().rtcNewScene(device_.get()));
         errors_.check(device_.get(), "scene creation");
-        rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
+        embree().rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
         return scene;
     }
 
     // Float vertices, as the GL oracle uploads them. Returns the geometry's id in the scene.
     unsigned attach(RTCScene scene, const TriangleMesh& mesh, RTCFilterFunctionN filter, void* user) {
         if (mesh.triangles.empty()) return RTC_INVALID_GEOMETRY_ID;
-        RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+        RTCGeometry g = embree().rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
         errors_.check(device_.get(), "geometry creation");
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+        auto* v = static_cast<float*>(embree().rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                               3 * sizeof(float), mesh.vertices.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+        auto* t = static_cast<unsigned*>(embree().rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                  3 * sizeof(unsigned), mesh.triangles.size()));
         if (!v || !t) {
-            rtcReleaseGeometry(g);
+            embree().rtcReleaseGeometry(g);
             errors_.check(device_.get(), "geometry buffers");
             throw OracleFailure("Embree returned no geometry buffer");
         }
@@ -624,11 +624,11 @@ private:
             for (int k = 0; k < 3; ++k) *v++ = static_cast<float>(p[k]);
         for (const auto& tri : mesh.triangles)
             for (int k = 0; k < 3; ++k) *t++ = tri[k];
-        rtcSetGeometryIntersectFilterFunction(g, filter);
-        rtcSetGeometryUserData(g, user);
-        rtcCommitGeometry(g);
-        const unsigned id = rtcAttachGeometry(scene, g);
-        rtcReleaseGeometry(g);  // the scene holds it now
+        embree().rtcSetGeometryIntersectFilterFunction(g, filter);
+        embree().rtcSetGeometryUserData(g, user);
+        embree().rtcCommitGeometry(g);
+        const unsigned id = embree().rtcAttachGeometry(scene, g);
+        embree().rtcReleaseGeometry(g);  // the scene holds it now
         errors_.check(device_.get(), "geometry set-up");
         return id;
     }
@@ -640,15 +640,15 @@ private:
         boxes->clip = &clip_;
         for (const std::uint32_t i : cells_reaching(cells, clip_)) boxes->add(cells.cells[i]);
         if (boxes->size() == 0) return boxes;
-        RTCGeometry g = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_USER);
+        RTCGeometry g = embree().rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_USER);
         errors_.check(device_.get(), "cell geometry creation");
-        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(boxes->size()));
-        rtcSetGeometryUserData(g, boxes.get());
-        rtcSetGeometryBoundsFunction(g, &cell_bounds, nullptr);
-        rtcSetGeometryIntersectFunction(g, &cell_intersect);
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(scene, g);
-        rtcReleaseGeometry(g);
+        embree().rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(boxes->size()));
+        embree().rtcSetGeometryUserData(g, boxes.get());
+        embree().rtcSetGeometryBoundsFunction(g, &cell_bounds, nullptr);
+        embree().rtcSetGeometryIntersectFunction(g, &cell_intersect);
+        embree().rtcCommitGeometry(g);
+        embree().rtcAttachGeometry(scene, g);
+        embree().rtcReleaseGeometry(g);
         errors_.check(device_.get(), "cell geometry set-up");
         return boxes;
     }
@@ -668,7 +668,7 @@ private:
             Body& b = it->second;
             b.scene = new_scene();
             attach(b.scene.get(), mesh, &collect_back_faces, nullptr);
-            rtcCommitScene(b.scene.get());
+            embree().rtcCommitScene(b.scene.get());
             errors_.check(device_.get(), "a body build");
             b.normals.reserve(mesh.triangles.size());
             for (const auto& tri : mesh.triangles) {
@@ -705,7 +705,7 @@ private:
         rtcInitIntersectContext(&context);
         const double cutoff = view_->environment_cutoff(tolerance_);
         RTCRayHit rh = make_ray(origin, view_->forward(), static_cast<float>(std::min(view_->depth_range(), cutoff)));
-        rtcIntersect1(env_->scene.get(), &context, &rh);
+        embree().rtcIntersect1(env_->scene.get(), &context, &rh);
         return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kNoHit : rh.ray.tfar;
     }
 

@@ -144,6 +144,10 @@ cli_test(conservative_key_warns_at_its_position RC 0
 cli_test(compare_exact_names_the_false_accepts RC 1
   COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact
   STDOUT "FALSE ACCEPT  gl plain q00 -z object: 0 samples; exact: meets obstacles\\[0\\] 150 mm in front of a back face")
+# visaccess hands compare --exact to visaccess-exact beside it; without it, it says so.
+cli_test(compare_exact_names_its_missing_checker RC 1
+  COMMAND sh -c "rm -rf ${out}/alone && mkdir -p ${out}/alone && cp $<TARGET_FILE:visaccess> ${out}/alone/ && exec ${out}/alone/visaccess compare ${paper} --exact"
+  STDERR "compare --exact runs [^ ]*/alone/visaccess-exact \\(visaccess with the exact checker\\): No such file or directory")
 cli_test(compare_exact_refuses_images RC 2
   COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact --images ${out}/exact_images
   STDERR "--images and --exact do not go together")

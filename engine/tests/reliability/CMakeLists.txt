@@ -262,7 +262,7 @@ reliability_test(work.pixel_limit_raised RC 0 TIMEOUT 120
   STDOUT "accessible along v0 at sample 0")
 
 # --- GL robustness: each failure simulated on the real code path, never read as 0 samples ----
-# No library: libOSMesa and libEGL are opened at run time (oracle/gl/gl_library.hpp), so a
+# No library: libOSMesa and libEGL are opened at run time (core/system_library.hpp), so a
 # machine without them runs the ray caster and says what a GL command lacks. The library
 # named here does not exist, as on a machine without the package; the ray caster still runs.
 foreach(backend osmesa egl)
@@ -276,6 +276,17 @@ foreach(backend osmesa egl)
     ENV "VISACCESS_${upper}_LIBRARY=${out}/no_such_lib${backend}.so"
     STDOUT "accessible along -y at sample 4")
 endforeach()
+
+# No Embree: it is opened at run time too (oracle/raycast/embree_api.hpp). The ray caster
+# says what it lacks (exit 1); GL still runs.
+reliability_test(raycast.embree_library_missing RC 1
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --oracle raycast
+  ENV "VISACCESS_EMBREE_LIBRARY=${out}/no_such_libembree.so"
+  STDERR "visaccess: error: the ray caster: cannot load [^ ]*no_such_libembree.so \\([^)]*No such file or directory\\); install libembree3-3, or name the library with VISACCESS_EMBREE_LIBRARY")
+reliability_test(raycast.embree_library_missing_gl_runs RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper}
+  ENV "VISACCESS_EMBREE_LIBRARY=${out}/no_such_libembree.so"
+  STDOUT "accessible along -y at sample 4")
 
 # No driver: OSMesa and EGL with a GALLIUM_DRIVER that Mesa does not have (Mesa 22's OSMesa
 # crashed on it: SIGSEGV inside OSMesaCreateContextAttribs), and EGL with no vendor library
