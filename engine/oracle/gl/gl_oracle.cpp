@@ -379,6 +379,8 @@ public:
         for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
         for (auto& e : environments_) delete_buffers(e->gpu);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
+        glDeleteVertexArrays(1, &far_plane_.vao);
+        glDeleteBuffers(1, &far_plane_.vbo);
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
@@ -601,16 +603,15 @@ private:
     // are never cleared, and a pass that draws nothing costs nothing.
     void extend_drawn(const PixelRect& rect) {
         const PixelRect grown = bounding_rect(drawn_, rect);
-        const auto clear = [](int x0, int y0, int x1, int y1) {
+        const auto clear = [this](int x0, int y0, int x1, int y1) {
             if (x1 <= x0 || y1 <= y0) return;
             glScissor(x0, y0, x1 - x0, y1 - y0);
-            glClear(GL_DEPTH_BUFFER_BIT);
+            draw_far_plane();
             pixels_cleared.add(static_cast<std::uint64_t>(x1 - x0) * static_cast<std::uint64_t>(y1 - y0));
         };
         glEnable(GL_SCISSOR_TEST);
         glDrawBuffer(GL_NONE);
-        glDepthMask(GL_TRUE);
-        glClearDepth(1.0);
+        begin_far_plane();
         if (drawn_.empty()) {
             clear(grown.x0, grown.y0, grown.x1, grown.y1);
         } else {  // the bands of `grown` around the old rect
@@ -619,11 +620,40 @@ private:
             clear(grown.x0, drawn_.y0, drawn_.x0, drawn_.y1);
             clear(drawn_.x1, drawn_.y0, grown.x1, drawn_.y1);
         }
+        glDisable(GL_DEPTH_CLAMP);
         const PixelRect& region = view_->region();
         glScissor(region.x0, region.y0, region.width(), region.height());
         check_gl("environment clear");
         drawn_ = grown;
     }
+
+    // A scissored part of the depth buffer set to the far plane (1.0) by a triangle over the
+    // whole viewport, drawn at the far plane without a test (depth clamped, so it is exactly
+    // 1.0 and never clipped away). Not glClear: Mesa clears a scissored part by drawing a quad
+    // with shaders of its own, which it builds at the first such clear, about 23 ms of a
+    // process; this draw uses the environment's program. The callers set their state after.
+    void begin_far_plane() {
+        if (!far_plane_.vao) {
+            const float corners[] = {-1, -1, 1, 3, -1, 1, -1, 3, 1};  // covers [-1, 1]^2
+            glGenVertexArrays(1, &far_plane_.vao);
+            glBindVertexArray(far_plane_.vao);
+            glGenBuffers(1, &far_plane_.vbo);
+            glBindBuffer(GL_ARRAY_BUFFER, far_plane_.vbo);
+            glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+            glEnableVertexAttribArray(0);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        }
+        const Program& program = env_unclipped_.get();
+        glUseProgram(program.id);
+        set_matrix(program.clip_from_model, Eigen::Matrix4d::Identity());
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glDepthMask(GL_TRUE);
+        glEnable(GL_DEPTH_CLAMP);
+        glBindVertexArray(far_plane_.vao);
+    }
+    static void draw_far_plane() { glDrawArrays(GL_TRIANGLES, 0, 3); }
 
     void require_prepared() const {
         if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
@@ -964,6 +994,9 @@ private:
     std::size_t used_ = 0;         // of them, in use: the submitted ones, then a batch's while it runs
     std::vector<GLuint> pending_;  // per query submitted since the last collect(): its object, or 0 (no pixels)
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
+    struct {
+        GLuint vao = 0, vbo = 0;
+    } far_plane_;  // the triangle that clears depth (begin_far_plane)
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
     int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view reserved
