@@ -8,14 +8,16 @@ namespace {
 
 // Does a box (centre, half extents) cover any pixel centre of the view's region? Pixel i's
 // centre is at grid coordinate i + 0.5; one pixel of slack, as View::footprint keeps.
-bool may_cover_region(const View& view, const Vec3& centre, const Vec3& half) {
-    const Eigen::Vector3d g = view.to_grid(centre);
+bool covers_region(const View& view, const Eigen::Vector3d& g, const Vec3& half) {
     const Vec3 u = view.right().cwiseAbs(), v = view.up().cwiseAbs();
     const double hu = u.dot(half) / view.resolution(), hv = v.dot(half) / view.resolution();
     const PixelRect& r = view.region();
     constexpr double slack = 1.0;
     return g.x() + hu >= r.x0 + 0.5 - slack && g.x() - hu <= r.x1 - 0.5 + slack &&  //
            g.y() + hv >= r.y0 + 0.5 - slack && g.y() - hv <= r.y1 - 0.5 + slack;
+}
+bool may_cover_region(const View& view, const Vec3& centre, const Vec3& half) {
+    return covers_region(view, view.to_grid(centre), half);
 }
 
 // A box from its two corners.
@@ -46,6 +48,15 @@ bool inside_clip(const Clip& clip, const AlignedBox& box) {
 bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box) {
     if (box.empty()) return false;
     return may_cover_region(view, box.centre(), 0.5 * (box.max - box.min)) && reaches_clip(clip, box);
+}
+
+bool may_reach_region_before(const View& view, const AlignedBox& box, double cutoff) {
+    if (box.empty()) return false;
+    const Vec3 half = 0.5 * (box.max - box.min);
+    const Eigen::Vector3d g = view.to_grid(box.centre());
+    // The box's nearest depth from its centre's, as its nearest corner's up to rounding,
+    // which the cut-off's quarter pixel of slack dwarfs.
+    return covers_region(view, g, half) && g.z() - view.forward().cwiseAbs().dot(half) <= cutoff;
 }
 
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip) {

@@ -22,6 +22,10 @@ struct CellSelection {
 // projection misses the view's region (a pixel of slack) or the box lies outside the clip
 // region: both oracles then leave the mesh out of the view's environment pass.
 bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box);
+// For a box known to reach the clip region: its projection may cover a pixel centre of
+// the region, as above, and its nearest point lies no deeper than `cutoff` (a depth below
+// the near plane: View::environment_cutoff). One projection, of its centre.
+bool may_reach_region_before(const View& view, const AlignedBox& box, double cutoff);
 
 // Does a box reach into the clip region (workspace box and locality sphere, with Clip::slack)?
 bool reaches_clip(const Clip& clip, const AlignedBox& box);

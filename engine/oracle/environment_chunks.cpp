@@ -65,7 +65,7 @@ std::uint64_t ChunkedEnvironment::key(std::span<const TriangleMesh* const> meshe
 }
 
 ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip)
-    : key_(key(meshes, cells, clip)), clip_(clip) {
+    : key_(key(meshes, cells, clip)) {
     std::vector<Triangle> triangles;
     for (const TriangleMesh* m : meshes) {
         const auto base = static_cast<std::uint32_t>(positions.size() / 3);
@@ -124,27 +124,51 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
         }
         chunk.count += 3;
     }
-    for (std::size_t k = 0; k < chunks.size(); k += chunks_per_group) {
-        AlignedBox b;
-        for (std::size_t j = k; j < std::min(k + chunks_per_group, chunks.size()); ++j)
-            b.extend(chunks[j].bounds.min), b.extend(chunks[j].bounds.max);
-        group_bounds_.push_back(b);
+    if (!chunks.empty()) build_tree(0, static_cast<std::uint32_t>(chunks.size()));
+}
+
+void ChunkedEnvironment::build_tree(std::uint32_t first, std::uint32_t last) {
+    const std::size_t at = tree_.size();
+    tree_.push_back({{}, first, last, 0});
+    if (last - first > chunks_per_leaf) {
+        const std::uint32_t middle = first + (last - first) / 2;
+        const std::size_t left = tree_.size();
+        build_tree(first, middle);
+        const std::size_t right = tree_.size();
+        build_tree(middle, last);
+        for (const std::size_t child : {left, right})
+            tree_[at].bounds.extend(tree_[child].bounds.min), tree_[at].bounds.extend(tree_[child].bounds.max);
+    } else {
+        for (std::uint32_t k = first; k < last; ++k)
+            tree_[at].bounds.extend(chunks[k].bounds.min), tree_[at].bounds.extend(chunks[k].bounds.max);
     }
+    tree_[at].next = static_cast<std::uint32_t>(tree_.size());
 }
 
 ChunkSelection ChunkedEnvironment::select(const View& view, double contact_tolerance) const {
     ChunkSelection s;
     const double cutoff = view.environment_cutoff(contact_tolerance);
-    const auto may_draw = [&](const AlignedBox& b) { return may_reach_view(view, clip_, b) && view.depth_span(b).first <= cutoff; };
-    for (std::size_t g = 0; g < group_bounds_.size(); ++g) {
-        if (!may_draw(group_bounds_[g])) continue;  // nor can any of its chunks
-        for (std::size_t k = g * chunks_per_group; k < std::min((g + 1) * chunks_per_group, chunks.size()); ++k) {
+    // Every chunk holds only triangles that reach the clip region (collect), so its box
+    // and its nodes' do too.
+    const auto may_draw = [&](const AlignedBox& b) { return may_reach_region_before(view, b, cutoff); };
+    for (std::size_t i = 0; i < tree_.size();) {
+        const Node& n = tree_[i];
+        if (!may_draw(n.bounds)) {  // nor can any chunk under it
+            i = n.next;
+            continue;
+        }
+        if (n.next != i + 1) {  // an inner node: its children follow
+            ++i;
+            continue;
+        }
+        for (std::uint32_t k = n.first; k < n.last; ++k) {
             const EnvironmentChunk& c = chunks[k];
             if (!may_draw(c.bounds)) continue;
-            (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(static_cast<std::uint32_t>(k));
+            (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(k);
             s.triangles += c.count / 3;
             s.covered = bounding_rect(s.covered, view.footprint(c.bounds));
         }
+        i = n.next;
     }
     s.covered = intersection(s.covered, view.region());
     return s;

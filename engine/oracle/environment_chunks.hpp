@@ -55,8 +55,8 @@ public:
     static std::uint64_t key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
     std::uint64_t key() const { return key_; }
 
-    // Chunks whose box may cover a pixel centre of the view's region, reaches the clip
-    // region, and does not lie wholly beyond the view's environment cut-off
+    // Chunks whose box may cover a pixel centre of the view's region (every chunk reaches
+    // the clip region) and does not lie wholly beyond the view's environment cut-off
     // (View::environment_cutoff): there it cannot make a sample pass.
     ChunkSelection select(const View& view, double contact_tolerance) const;
 
@@ -65,12 +65,19 @@ public:
     std::vector<EnvironmentChunk> chunks;
 
 private:
-    // Consecutive chunks (close in Morton order) are tested as groups first: a view culls
-    // a group its bounds cannot reach without looking at its chunks.
-    static constexpr std::size_t chunks_per_group = 32;
-    std::vector<AlignedBox> group_bounds_;
+    // A binary tree over runs of consecutive chunks (close in Morton order), in pre-order:
+    // a view culls a node its bounds cannot reach, and every chunk under it, at once, so a
+    // pass over a world of many meshes out of its sight tests a few boxes, not every chunk.
+    // A chunk's box lies in its node's: what the node's cannot reach, the chunk's cannot.
+    struct Node {
+        AlignedBox bounds;
+        std::uint32_t first = 0, last = 0;  // its chunks [first, last)
+        std::uint32_t next = 0;             // the node after its subtree
+    };
+    static constexpr std::uint32_t chunks_per_leaf = 4;
+    void build_tree(std::uint32_t first, std::uint32_t last);
+    std::vector<Node> tree_;
     std::uint64_t key_;
-    Clip clip_;
 };
 
 }  // namespace visaccess
