@@ -19,7 +19,9 @@
 
 #include "both_oracles.hpp"
 #include "check.hpp"
+#include "visaccess/core/splitmix64.hpp"
 #include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
 #include "visaccess/oracle/environment_chunks.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
@@ -119,6 +121,45 @@ TEST_CASE(a_triangle_wider_than_two_cells_makes_a_chunk_of_its_own) {
         ++wide;
     }
     CHECK_EQ(wide, 12u);  // all of them: each is 100 mm long along some axis
+}
+
+// The chunk tree culls whole runs of chunks at once; it must never cull one that the view
+// may draw. 1000 small boxes scattered through the workspace, seen from six directions
+// with regions and depth limits drawn at random: the selection is exactly the chunks that
+// pass the test one by one, in order, and most views leave most of them out.
+TEST_CASE(the_chunk_tree_culls_no_chunk_a_view_may_draw) {
+    SplitMix64 random{7};
+    std::vector<TriangleMesh> boxes;
+    for (int i = 0; i < 1000; ++i) {
+        const Vec3 lo(random.uniform(0, 95), random.uniform(0, 95), random.uniform(0, 95));
+        boxes.push_back(box_mm(lo, lo + Vec3::Constant(random.uniform(1, 5))));
+    }
+    std::vector<const TriangleMesh*> meshes;
+    for (const TriangleMesh& b : boxes) meshes.push_back(&b);
+    const ChunkedEnvironment e(meshes, nullptr, clip_of(workspace()));
+    CHECK(e.chunks.size() > 100u);
+    int views = 0, culling = 0, drawing = 0;
+    for (const Vec3& d : std::vector<Vec3>{Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()}) {
+        for (int k = 0; k < 20; ++k, ++views) {
+            View view(d, workspace(), mm, 0.01);
+            const int x0 = int(random.below(90)), y0 = int(random.below(90));
+            view.narrow_region({x0, y0, x0 + 1 + int(random.below(40)), y0 + 1 + int(random.below(40))});
+            view.narrow_depth(random.uniform(0.01, 0.12));
+            const double tolerance = 0.5 * mm, cutoff = view.environment_cutoff(tolerance);
+            ChunkSelection expected;
+            for (std::uint32_t c = 0; c < e.chunks.size(); ++c)
+                if (may_reach_region_before(view, e.chunks[c].bounds, cutoff)) expected.inside_clip.push_back(c);
+            const ChunkSelection got = e.select(view, tolerance);
+            CHECK(got.closed.empty() && got.straddling.empty());  // boxes inside the workspace
+            CHECK(got.inside_clip == expected.inside_clip);
+            culling += expected.inside_clip.size() * 4 < e.chunks.size();
+            drawing += !expected.inside_clip.empty();
+        }
+    }
+    std::printf("%zu chunks; of %d views, %d draw some, %d leave out three quarters or more\n", e.chunks.size(), views,
+                drawing, culling);
+    CHECK(culling > views / 2);
+    CHECK(drawing > views / 2);
 }
 
 TEST_CASE(the_same_environment_and_clip_give_the_same_key) {
