@@ -50,10 +50,11 @@ visaccess_layer(world world
   PUBLIC visaccess_core
   PRIVATE octomap octomath)
 target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+# assimp is opened at run time (io/mesh_file.cpp): only its headers are used here.
 visaccess_layer(io io
   SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
-  PUBLIC visaccess_world yaml-cpp
-  PRIVATE assimp::assimp)
+  PUBLIC visaccess_world yaml-cpp)
+target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
   PUBLIC visaccess_world)

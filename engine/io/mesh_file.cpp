@@ -1,11 +1,12 @@
 #include "visaccess/io/mesh_file.hpp"
 
+#include <assimp/cimport.h>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <array>
-#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -13,9 +14,13 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
+
+#include "visaccess/core/system_library.hpp"
 
 namespace visaccess {
 namespace fs = std::filesystem;
@@ -34,6 +39,49 @@ std::uint64_t limit_from_environment(const char* variable, std::uint64_t fallbac
 }
 
 namespace {
+
+// assimp's C API, from libassimp opened at run time (core/system_library.hpp): its loading
+// (about 9 ms, for its 42k relocations) is paid by the scenes that name mesh files, not by
+// every visaccess process. The C API wraps the same Importer as the C++ one.
+[[noreturn]] void no_assimp(const std::string& message) { throw std::runtime_error(message); }
+
+struct AssimpApi {
+    SystemLibrary library{"mesh files", "libassimp.so.5", "VISACCESS_ASSIMP_LIBRARY", "install libassimp5", no_assimp};
+    decltype(&aiImportFileExWithProperties) import_file = library.function<decltype(import_file)>("aiImportFileExWithProperties");
+    decltype(&aiApplyPostProcessing) apply_post_processing =
+        library.function<decltype(apply_post_processing)>("aiApplyPostProcessing");
+    decltype(&aiReleaseImport) release_import = library.function<decltype(release_import)>("aiReleaseImport");
+    decltype(&aiGetErrorString) get_error_string = library.function<decltype(get_error_string)>("aiGetErrorString");
+    decltype(&aiCreatePropertyStore) create_property_store =
+        library.function<decltype(create_property_store)>("aiCreatePropertyStore");
+    decltype(&aiReleasePropertyStore) release_property_store =
+        library.function<decltype(release_property_store)>("aiReleasePropertyStore");
+    decltype(&aiSetImportPropertyInteger) set_import_property_integer =
+        library.function<decltype(set_import_property_integer)>("aiSetImportPropertyInteger");
+};
+
+const AssimpApi& assimp() {
+    static const AssimpApi api;  // a throw leaves it unmade: the next call tries again
+    return api;
+}
+
+// An imported scene, released however the reading ends. A failed post-processing step
+// releases the scene itself (aiApplyPostProcessing), which is then no longer held.
+class ImportedScene {
+public:
+    ImportedScene(const AssimpApi& ai, const aiScene* scene) : ai_(ai), scene_(scene) {}
+    ImportedScene(const ImportedScene&) = delete;
+    ImportedScene& operator=(const ImportedScene&) = delete;
+    ~ImportedScene() {
+        if (scene_) ai_.release_import(scene_);
+    }
+    const aiScene* get() const { return scene_; }
+    const aiScene* post_process(unsigned flags) { return scene_ = ai_.apply_post_processing(scene_, flags); }
+
+private:
+    const AssimpApi& ai_;
+    const aiScene* scene_;
+};
 
 std::string bytes_text(std::uint64_t bytes) {
     std::string text = std::to_string(bytes) + " bytes";
@@ -752,13 +800,16 @@ TriangleMesh load_mesh_file(const fs::path& path, const Field& named_at) {
     else if (lower_extension(path) == ".stl") StlScreen(path, size, limits).run();
     else if (lower_extension(path) == ".obj") ObjScreen(path, limits).run();
 
-    Assimp::Importer importer;
+    const AssimpApi& ai = assimp();
     // Points and lines are dropped; everything else becomes triangles in one frame.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    const std::unique_ptr<aiPropertyStore, void (*)(aiPropertyStore*)> properties(ai.create_property_store(),
+                                                                                 ai.release_property_store);
+    ai.set_import_property_integer(properties.get(), AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     // Read and validated first, checked here, and only then post-processed: assimp's
     // triangulation asserts on a face without indices and trusts every index it is given.
-    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
-    if (!scene) named_at.fail("cannot read mesh '" + path.string() + "': " + shown(importer.GetErrorString()));
+    ImportedScene imported(ai, ai.import_file(path.c_str(), aiProcess_ValidateDataStructure, nullptr, properties.get()));
+    const aiScene* scene = imported.get();
+    if (!scene) named_at.fail("cannot read mesh '" + path.string() + "': " + shown(ai.get_error_string()));
     std::uint64_t triangles = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* am = scene->mMeshes[m];
@@ -776,8 +827,8 @@ TriangleMesh load_mesh_file(const fs::path& path, const Field& named_at) {
             named_at.fail("mesh '" + path.string() + "' has more than " + std::to_string(limits.max_triangles) + " triangles; " +
                           triangle_limit_text(limits.max_triangles));
     }
-    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
-    if (!scene) named_at.fail("cannot read mesh '" + path.string() + "': " + shown(importer.GetErrorString()));
+    scene = imported.post_process(aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+    if (!scene) named_at.fail("cannot post-process mesh '" + path.string() + "'");
 
     TriangleMesh mesh;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

@@ -288,6 +288,17 @@ reliability_test(raycast.embree_library_missing_gl_runs RC 0
   ENV "VISACCESS_EMBREE_LIBRARY=${out}/no_such_libembree.so"
   STDOUT "accessible along -y at sample 4")
 
+# No assimp: opened at run time (io/mesh_file.cpp) when a scene names a mesh file, which
+# then says what it lacks (exit 1); a scene of primitive shapes does not need it.
+reliability_test(io.assimp_library_missing RC 1
+  COMMAND $<TARGET_FILE:visaccess> analyze ${PROJECT_SOURCE_DIR}/scenes/mesh_hex_prism_target.yaml
+  ENV "VISACCESS_ASSIMP_LIBRARY=${out}/no_such_libassimp.so"
+  STDERR "visaccess: error: mesh files: cannot load [^ ]*no_such_libassimp.so \\([^)]*No such file or directory\\); install libassimp5, or name the library with VISACCESS_ASSIMP_LIBRARY")
+reliability_test(io.assimp_library_missing_primitives_run RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper}
+  ENV "VISACCESS_ASSIMP_LIBRARY=${out}/no_such_libassimp.so"
+  STDOUT "accessible along -y at sample 4")
+
 # No driver: OSMesa and EGL with a GALLIUM_DRIVER that Mesa does not have (Mesa 22's OSMesa
 # crashed on it: SIGSEGV inside OSMesaCreateContextAttribs), and EGL with no vendor library
 # for glvnd to load (libegl-mesa0 missing). Real conditions, no shim: exit 3, naming what is missing.
