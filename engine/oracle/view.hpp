@@ -23,6 +23,7 @@ struct PixelRect {
     int height() const { return y1 - y0; }
     bool empty() const { return x1 <= x0 || y1 <= y0; }
     long long area() const { return empty() ? 0 : static_cast<long long>(width()) * height(); }
+    bool operator==(const PixelRect&) const = default;
 };
 
 class View {

@@ -603,6 +603,7 @@ private:
     // are never cleared, and a pass that draws nothing costs nothing.
     void extend_drawn(const PixelRect& rect) {
         const PixelRect grown = bounding_rect(drawn_, rect);
+        if (grown.empty() || grown == drawn_) return;  // no pixel gained
         const auto clear = [this](int x0, int y0, int x1, int y1) {
             if (x1 <= x0 || y1 <= y0) return;
             glScissor(x0, y0, x1 - x0, y1 - y0);
