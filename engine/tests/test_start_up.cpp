@@ -160,6 +160,9 @@ TEST_CASE(gl_programs_kept_by_one_oracle_are_read_by_the_next_and_count_alike) {
 // a mapping of its own.
 TEST_CASE(the_heap_is_marked_for_huge_pages) {
     ScopedEnv tunables("GLIBC_TUNABLES", nullptr);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    SKIP("a sanitizer's allocator stands in for glibc's malloc here");
+#endif
     const std::string thp = read_all("/sys/kernel/mm/transparent_hugepage/enabled");
     if (thp.empty() || thp.find("[never]") != std::string::npos)
         SKIP("this kernel offers no transparent huge pages (" + thp + ")");
