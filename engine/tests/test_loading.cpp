@@ -8,7 +8,6 @@
 // and column, and a fragment of its message. Each row is its own case (and ctest entry).
 // Object, gripper and mesh files live in engine/tests/data/ (each says at its top what it
 // breaks, and marks the offending line); `$DATA` in scene text stands for that folder.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "scratch_dir.hpp"
 #include "visaccess/io/scene_loader.hpp"
 
 using namespace visaccess;
@@ -37,22 +37,9 @@ fs::path data_dir() {
 
 fs::path data(const std::string& relative) { return data_dir() / relative; }
 
-// A folder of its own for this run's scene files, removed at exit.
-struct Scratch {
-    fs::path dir;
-    Scratch() {
-        dir = fs::temp_directory_path() / ("visaccess_test_loading_" + std::to_string(::getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(dir, ec);
-    }
-};
-
+// A folder of its own for this run's files, removed at exit.
 const fs::path& scratch() {
-    static const Scratch s;
+    static const visaccess::test::ScratchDir s("test_loading");
     return s.dir;
 }
 

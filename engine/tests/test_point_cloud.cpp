@@ -4,7 +4,6 @@
 //
 // Every cloud is written from here into a scratch folder, byte by byte, so each case shows
 // the exact file it reads. Text files are raw strings whose first line is line 1.
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "scratch_dir.hpp"
 #include "visaccess/io/point_cloud.hpp"
 
 using namespace visaccess;
@@ -25,21 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // A folder of its own for this run's files, removed at exit.
-struct Scratch {
-    fs::path dir;
-    Scratch() {
-        dir = fs::temp_directory_path() / ("visaccess_test_point_cloud_" + std::to_string(::getpid()));
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(dir, ec);
-    }
-};
-
 const fs::path& scratch() {
-    static const Scratch s;
+    static const visaccess::test::ScratchDir s("test_point_cloud");
     return s.dir;
 }
 

@@ -6,9 +6,9 @@
 #include <iterator>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "check.hpp"
+#include "scratch_dir.hpp"
 #include "visaccess/analysis/analysis.hpp"
 #include "visaccess/compare/result_diff.hpp"
 #include "visaccess/compare/tolerance.hpp"
@@ -22,15 +22,6 @@ using namespace visaccess;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-    fs::path dir = fs::temp_directory_path() / ("visaccess_test_start_up_" + std::to_string(::getpid()));
-    TempDir() { fs::create_directories(dir); }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(dir, ignored);
-    }
-};
 
 // Sets (or, with nullptr, unsets) an environment variable for the scope.
 struct ScopedEnv {
@@ -53,7 +44,7 @@ void write_all(const fs::path& p, const std::string& data) { std::ofstream(p, st
 }  // namespace
 
 TEST_CASE(a_program_binary_is_read_back_only_under_its_whole_key) {
-    TempDir t;
+    const test::ScratchDir t("test_start_up");
     const ProgramBinaryStore store(t.dir / "programs");
     const ProgramBinary binary{0x8764, std::string("\x01\x00\x02 binary", 10)};
     CHECK(!store.load("driver\nsources").has_value());  // nothing kept yet
@@ -110,7 +101,7 @@ TEST_CASE(the_store_folder_follows_the_environment) {
 // second reads them, the third finds them damaged (the driver refuses them) and compiles
 // again; all three count alike, in plain and in conservative mode (a geometry shader).
 TEST_CASE(gl_programs_kept_by_one_oracle_are_read_by_the_next_and_count_alike) {
-    TempDir t;
+    const test::ScratchDir t("test_start_up");
     ScopedEnv dir("VISACCESS_CACHE_DIR", t.dir.c_str()), enabled("MESA_SHADER_CACHE_DISABLE", nullptr);
     World world = load_scene(std::string(VISACCESS_SCENES) + "/paper_cereal_box.yaml");
     const auto run = [&](std::uint64_t& compiled, std::uint64_t& read) {

@@ -210,7 +210,7 @@ GLuint compile(GLenum type, const std::string& text) {
 // Where linked programs are kept between processes, and the driver they are kept for.
 struct ProgramBinaries {
     ProgramBinaryStore store = ProgramBinaryStore::from_environment();
-    std::string driver;  // vendor, renderer and version: one driver's binaries are not another's
+    std::string driver;  // backend, renderer and version (GlOracle::renderer): one driver's binaries are not another's
 
     std::string key(const std::string& vs, const std::string& fs, const std::string& gs) const {
         return driver + "\n--vertex--\n" + vs + "\n--fragment--\n" + fs + "\n--geometry--\n" + gs;
@@ -266,8 +266,8 @@ struct Program {
     GLint clip_from_model = -1, clip_min = -1, clip_max = -1, sphere = -1, depth_offset = -1, write_depth = -1;
     GLint viewport = -1, cull = -1, tolerance_depth = -1;
     void build(const ProgramBinaries& binaries, const std::string& vs, const std::string& fs, const std::string& gs) {
-        const std::string key = binaries.store.enabled() ? binaries.key(vs, fs, gs) : std::string();
-        id = binaries.store.enabled() ? read_program(binaries, key) : 0;
+        const std::string key = binaries.key(vs, fs, gs);
+        id = read_program(binaries, key);  // 0 without a store
         if (!id) {
             id = compile_and_link(vs, fs, gs);
             keep_program(binaries, key, id);
@@ -368,19 +368,14 @@ public:
         glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
         max_size_ = std::min({max_size_, dims[0], dims[1]});
         glFrontFace(GL_CCW);
-        for (const GLenum name : {GL_VENDOR, GL_RENDERER, GL_VERSION}) {
-            const GLubyte* text = glGetString(name);
-            binaries_.driver += text ? reinterpret_cast<const char*>(text) : "?";
-            binaries_.driver += '\n';
-        }
+        binaries_.driver = renderer();
         check_gl("set-up");
     }
     ~GlOracle() override {
         for (auto& [mesh, gpu] : meshes_) delete_buffers(gpu);
         for (auto& e : environments_) delete_buffers(e->gpu);
         if (!queries_.empty()) glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
-        glDeleteVertexArrays(1, &far_plane_.vao);
-        glDeleteBuffers(1, &far_plane_.vbo);
+        delete_buffers(far_plane_);
         glDeleteFramebuffers(1, &fbo_);
         glDeleteRenderbuffers(1, &depth_);
         glDeleteRenderbuffers(1, &colour_);
@@ -635,14 +630,10 @@ private:
     // process; this draw uses the environment's program. The callers set their state after.
     void begin_far_plane() {
         if (!far_plane_.vao) {
-            const float corners[] = {-1, -1, 1, 3, -1, 1, -1, 3, 1};  // covers [-1, 1]^2
-            glGenVertexArrays(1, &far_plane_.vao);
-            glBindVertexArray(far_plane_.vao);
-            glGenBuffers(1, &far_plane_.vbo);
-            glBindBuffer(GL_ARRAY_BUFFER, far_plane_.vbo);
-            glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-            glEnableVertexAttribArray(0);
-            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+            TriangleMesh triangle;  // in clip coordinates, covering [-1, 1]^2 at z = 1
+            triangle.vertices = {{-1, -1, 1}, {3, -1, 1}, {-1, 3, 1}};
+            triangle.triangles = {{0, 1, 2}};
+            fill_buffers(triangle, far_plane_);
         }
         const Program& program = env_unclipped_.get();
         glUseProgram(program.id);
@@ -654,7 +645,7 @@ private:
         glEnable(GL_DEPTH_CLAMP);
         glBindVertexArray(far_plane_.vao);
     }
-    static void draw_far_plane() { glDrawArrays(GL_TRIANGLES, 0, 3); }
+    void draw_far_plane() const { glDrawElements(GL_TRIANGLES, far_plane_.index_count, GL_UNSIGNED_INT, nullptr); }
 
     void require_prepared() const {
         if (!view_) throw OracleFailure("the GL oracle was queried without a successful prepare()");
@@ -995,9 +986,7 @@ private:
     std::size_t used_ = 0;         // of them, in use: the submitted ones, then a batch's while it runs
     std::vector<GLuint> pending_;  // per query submitted since the last collect(): its object, or 0 (no pixels)
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
-    struct {
-        GLuint vao = 0, vbo = 0;
-    } far_plane_;  // the triangle that clears depth (begin_far_plane)
+    GpuMesh far_plane_;  // the triangle that clears depth (begin_far_plane)
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
     int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view reserved
