@@ -57,6 +57,7 @@ visaccess_layer(io io
 target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
+          oracle/free_space_proof.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp

@@ -8,64 +8,97 @@
 #include "visaccess/analysis/contact_order.hpp"
 #include "visaccess/analysis/quality.hpp"
 #include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/free_space_proof.hpp"
 
 namespace visaccess {
 namespace {
 
 // Registered where they happen (core/timers.hpp); the result's timing_ms is booked from the same scopes.
 Stage analysis_stage("analysis"), environment_stage("analysis.environment"), query_stage("analysis.queries");
+Stage proof_stage("analysis.free_space_proofs");  // part of analysis.queries
 Counter passes_counter("analysis.environment_passes"), queries_counter("analysis.queries");
 
 // Runs oracle calls, keeps the split between environment passes and queries, and knows
 // which environment the oracle holds, so that a pass runs only when the next query needs
-// another one (fast counts move between a direction's coarse and fine grids).
+// another one (fast counts move between a direction's coarse and fine grids). With a
+// free-space proof (fast counts, plain counting), a query it proves free counts 0 without
+// the oracle, and a pass is drawn only once a query needs the oracle.
 class TimedOracle {
 public:
-    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance)
-        : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance) {}
+    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove)
+        : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance), prove_(prove && batches()) {}
 
     // The next queries run on `view` over `env`, with `joined` drawn in when given (the
     // target, for the gripper tests). Views are told apart by address: forget() before a
-    // view the oracle may hold goes out of scope.
+    // view the oracle may hold goes out of scope. Queries on a coarse grid of fast counts
+    // are not tried for proofs: plain counting asks there to find the object blocked.
     void use(const View& view, const Environment& env, const TriangleMesh* joined = nullptr) {
-        if (view_ == &view && env_ == &env && joined_ == joined) return;
-        const bool extend = view_ == &view && env_ == &env && joined_ == nullptr;
-        forget();  // until both steps succeed: no query may run on a half-made environment
-        if (!extend) prepare(view, env);
-        if (joined) add(*joined);
-        view_ = &view, env_ = &env, joined_ = joined;
+        wanted_ = {&view, &env, joined};
+        proving_ = prove_;
+        if (proving_) proof_.use(view, env, joined, tolerance_);
     }
-    void forget() { view_ = nullptr, env_ = nullptr, joined_ = nullptr; }
+    void use_coarse(const View& view, const Environment& env, const TriangleMesh* joined = nullptr) {
+        wanted_ = {&view, &env, joined};
+        proving_ = false;
+    }
+    void forget() {
+        held_ = wanted_ = {};
+        proof_.forget();
+    }
 
     // One query on the environment in use, used at once (with pictures, every query goes this way).
     std::uint64_t query(const TriangleMesh& body, const Pose& pose, QueryId id) {
+        id.query = {&body, pose};
+        if (proved_free(id.query)) {
+            report(*wanted_.view, id, 0);
+            return 0;
+        }
+        hold_wanted();
         QueryPicture picture;
         Stage::Scope t(query_stage);
         const std::uint64_t n = oracle_.occluded_samples(body, pose, options_.pictures ? &picture : nullptr);
         timing_.query_ms += t.stop();
-        id.query = {&body, pose};
-        report(*view_, id, n, options_.pictures ? &picture : nullptr);
+        report(*wanted_.view, id, n, options_.pictures ? &picture : nullptr);
         return n;
     }
     // Queries asked together on the environment in use, ahead of their use: each is
     // reported (with the view it was asked on) when the analysis uses it.
     std::vector<std::uint64_t> ask(std::span<const BodyQuery> queries) {
-        Stage::Scope t(query_stage);
-        std::vector<std::uint64_t> counts = oracle_.batch_occluded_samples(queries);
-        timing_.query_ms += t.stop();
+        std::vector<std::uint64_t> counts(queries.size(), 0);
+        const Unproved rest = unproved(queries);
+        if (!rest.queries.empty()) {
+            hold_wanted();
+            Stage::Scope t(query_stage);
+            const std::vector<std::uint64_t> asked = oracle_.batch_occluded_samples(rest.queries);
+            timing_.query_ms += t.stop();
+            for (std::size_t n = 0; n < asked.size(); ++n) counts[rest.positions[n]] = asked[n];
+        }
         return counts;
     }
     // Queries asked on the environment in use, counted later (collect), after other views:
     // GL draws those views' environments before it waits.
     void submit(std::span<const BodyQuery> queries) {
+        const Unproved rest = unproved(queries);
+        for (std::size_t i = 0, n = 0; i < queries.size(); ++i) {
+            const bool asked = n < rest.positions.size() && rest.positions[n] == i;
+            submitted_to_oracle_.push_back(asked);
+            n += asked;
+        }
+        if (rest.queries.empty()) return;
+        hold_wanted();
         Stage::Scope t(query_stage);
-        oracle_.submit(queries);
+        oracle_.submit(rest.queries);
         timing_.query_ms += t.stop();
     }
     std::vector<std::uint64_t> collect() {
+        const std::vector<bool> submitted = std::exchange(submitted_to_oracle_, {});
+        std::vector<std::uint64_t> counts(submitted.size(), 0);
+        if (std::find(submitted.begin(), submitted.end(), true) == submitted.end()) return counts;
         Stage::Scope t(query_stage);
-        std::vector<std::uint64_t> counts = oracle_.collect();
+        const std::vector<std::uint64_t> asked = oracle_.collect();
         timing_.query_ms += t.stop();
+        for (std::size_t i = 0, n = 0; i < submitted.size(); ++i)
+            if (submitted[i]) counts[i] = asked[n++];
         return counts;
     }
     // A query the analysis used: counted and observed.
@@ -77,6 +110,41 @@ public:
     bool batches() const { return !options_.pictures; }
 
 private:
+    struct Held {
+        const View* view = nullptr;
+        const Environment* env = nullptr;
+        const TriangleMesh* joined = nullptr;
+        bool operator==(const Held&) const = default;
+    };
+    // The queries the proof leaves to the oracle, and where they stand among those asked.
+    struct Unproved {
+        std::vector<BodyQuery> queries;
+        std::vector<std::size_t> positions;
+    };
+
+    bool proved_free(const BodyQuery& q) {
+        if (!proving_) return false;
+        Stage::Scope t(query_stage), p(proof_stage);
+        const bool free = proof_.proves_free(*q.body, q.pose);
+        timing_.query_ms += t.stop();
+        return free;
+    }
+    Unproved unproved(std::span<const BodyQuery> queries) {
+        Unproved rest;
+        for (std::size_t i = 0; i < queries.size(); ++i)
+            if (!proved_free(queries[i])) rest.queries.push_back(queries[i]), rest.positions.push_back(i);
+        return rest;
+    }
+
+    // The oracle made to hold the environment in use: drawn, or extended by the joined mesh.
+    void hold_wanted() {
+        if (held_ == wanted_) return;
+        const bool extend = held_.view == wanted_.view && held_.env == wanted_.env && held_.joined == nullptr;
+        held_ = {};  // until both steps succeed: no query may run on a half-made environment
+        if (!extend) prepare(*wanted_.view, *wanted_.env);
+        if (wanted_.joined) add(*wanted_.joined);
+        held_ = wanted_;
+    }
     void prepare(const View& view, const Environment& env) {
         Stage::Scope t(environment_stage);
         oracle_.prepare(view, env, tolerance_);
@@ -94,9 +162,11 @@ private:
     Timing& timing_;
     const AnalysisOptions& options_;
     double tolerance_;
-    const View* view_ = nullptr;  // what the oracle holds: nothing, or these
-    const Environment* env_ = nullptr;
-    const TriangleMesh* joined_ = nullptr;
+    bool prove_;
+    bool proving_ = false;  // the queries on the environment in use are tried
+    FreeSpaceProof proof_;
+    Held wanted_, held_;  // the environment in use, and what the oracle holds: nothing, or that
+    std::vector<bool> submitted_to_oracle_;  // per query submitted since the last collect: not proved free
 };
 
 }  // namespace
@@ -327,7 +397,7 @@ private:
     std::uint64_t count(Grid& g, std::size_t i) {
         const QueryId q = id(g, i);
         if (!timed_.batches()) {
-            timed_.use(*g.view, env_, &target_);
+            use(g);
             return timed_.query(*q.query.body, q.query.pose, q);
         }
         if (!g.asked.contains(i)) ask(g, i);
@@ -335,9 +405,13 @@ private:
         timed_.report(*g.view, q, n);
         return n;
     }
+    void use(const Grid& g) {
+        if (&g == &fine_) timed_.use(*g.view, env_, &target_);
+        else timed_.use_coarse(*g.view, env_, &target_);
+    }
     // A window of `g`'s queries from position i on.
     void ask(Grid& g, std::size_t i) {
-        timed_.use(*g.view, env_, &target_);
+        use(g);
         std::vector<std::size_t> positions;
         for (std::size_t j = i; j < order_.size() && positions.size() < g.window; ++j) {
             if (&g == &fine_ && coarse_ && !coarse_->asked.contains(j)) break;  // not known to need it yet
@@ -412,7 +486,8 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.timing.planes_ms = world.build_timing.planes_ms;
     result.timing.objects_ms = world.build_timing.objects_ms;
     result.timing.octree_ms = world.build_timing.octree_ms;
-    TimedOracle timed(oracle, result.timing, options, s.contact_tolerance);
+    // Fast counts (plain counting) report a query proved free on the CPU without asking.
+    TimedOracle timed(oracle, result.timing, options, s.contact_tolerance, s.counts == Counts::fast && !s.conservative);
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
@@ -455,7 +530,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         const Stopwatch ahead;
         for (Grids& g : grids)
             if (g.coarse) {
-                timed.use(*g.coarse, g.coarse_env);
+                timed.use_coarse(*g.coarse, g.coarse_env);
                 timed.submit({&object, 1});
             }
         const std::vector<std::uint64_t> counts = timed.collect();
@@ -494,7 +569,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 d.object_occluded_samples = *grids[a].coarse_object;
                 timed.report(*coarse, coarse_query, d.object_occluded_samples);
             } else {
-                timed.use(*coarse, grids[a].coarse_env);
+                timed.use_coarse(*coarse, grids[a].coarse_env);
                 d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
             }
             d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);

@@ -1,0 +1,238 @@
+#include "visaccess/oracle/free_space_proof.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <limits>
+#include <mutex>
+
+#include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/cell_selection.hpp"
+
+namespace visaccess {
+namespace {
+
+Counter proven_counter("free_space.proven");          // queries shown to count 0
+Counter unproven_counter("free_space.not_proven");    // tried, left to the oracle
+Counter dense_counter("free_space.too_dense");        // not tried: too many triangles near
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// The square (i, j) of `size` pixels as the unit pixel (i, j) of the conservative rule.
+conservative::GridTriangle scaled(const conservative::GridTriangle& t, double inverse_size) {
+    conservative::GridTriangle s = t;
+    for (int k = 0; k < 3; ++k) s.x[k] *= inverse_size, s.y[k] *= inverse_size;  // a power of 2: exact
+    return s;
+}
+
+PixelRect grown(const PixelRect& r, int by) { return {r.x0 - by, r.y0 - by, r.x1 + by, r.y1 + by}; }
+
+}  // namespace
+
+std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const TriangleMesh* const> meshes, const CellSet* cells,
+                                                        const Clip& clip) {
+    static std::mutex mutex;
+    static std::vector<std::shared_ptr<const ChunkedEnvironment>> latest;  // the latest first
+    constexpr std::size_t kept = 4;
+    const std::uint64_t key = ChunkedEnvironment::key(meshes, cells, clip);
+    const std::lock_guard lock(mutex);
+    const auto hit = std::find_if(latest.begin(), latest.end(), [&](const auto& c) { return c->key() == key; });
+    if (hit != latest.end()) {
+        std::rotate(latest.begin(), hit, hit + 1);
+        return latest.front();
+    }
+    auto made = std::make_shared<const ChunkedEnvironment>(meshes, cells, clip);
+    if (latest.size() == kept) latest.pop_back();
+    latest.insert(latest.begin(), made);
+    return made;
+}
+
+void FreeSpaceProof::use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance) {
+    if (&view != view_) ++generation_;  // every projection is of another grid
+    view_ = &view, env_ = &env, joined_ = joined;
+    tolerance_ = contact_tolerance;
+    room_lost_ = 1e-5 * view.depth_range();
+}
+
+void FreeSpaceProof::forget() {
+    view_ = nullptr, env_ = nullptr, joined_ = nullptr;
+    parts_.clear();
+}
+
+// The part made of `source` (the environment, or the joined mesh when given), its chunks
+// found at its first proof.
+FreeSpaceProof::Part& FreeSpaceProof::part_of(const void* source, const Environment& env, const TriangleMesh* mesh) {
+    for (Part& p : parts_)
+        if (p.source == source) return p;
+    Part& part = parts_.emplace_back();
+    part.source = source;
+    // One pixel beyond the oracles' clip region on every side: never fewer triangles than they draw.
+    Clip clip = env.clip;
+    const double pixel = view_->resolution();
+    clip.workspace.min.array() -= pixel;
+    clip.workspace.max.array() += pixel;
+    clip.sphere_radius += pixel;
+    const TriangleMesh* meshes[] = {mesh};
+    part.chunks = mesh ? shared_chunks(meshes, nullptr, clip) : shared_chunks(env.meshes, env.cells, clip);
+    part.projected.assign(part.chunks->chunks.size(), 0);  // generations start at 1
+    part.first.assign(part.chunks->chunks.size(), 0);
+    return part;
+}
+
+const FreeSpaceProof::GridTriangle* FreeSpaceProof::project(Part& part, std::uint32_t chunk) {
+    if (part.generation != generation_) {  // the triangles on an older view's grid go
+        part.triangles.clear();
+        part.generation = generation_;
+    }
+    if (part.projected[chunk] != generation_) {
+        const ChunkedEnvironment& ce = *part.chunks;
+        const EnvironmentChunk& c = ce.chunks[chunk];
+        const auto vertex = [&](std::uint32_t index) {
+            const std::uint32_t v = ce.indices[index];
+            return Vec3(ce.positions[3 * v], ce.positions[3 * v + 1], ce.positions[3 * v + 2]);  // the float vertices drawn
+        };
+        part.projected[chunk] = generation_;
+        part.first[chunk] = static_cast<std::uint32_t>(part.triangles.size());
+        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3) {
+            GridTriangle t;
+            t.g = conservative::to_grid(*view_, vertex(i), vertex(i + 1), vertex(i + 2));
+            t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
+            t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
+            t.zmin = std::min({t.g.z[0], t.g.z[1], t.g.z[2]});
+            part.triangles.push_back(t);
+        }
+    }
+    return part.triangles.data() + part.first[chunk];
+}
+
+// The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass.
+ChunkSelection FreeSpaceProof::near_footprint(Part& part, const View& near) {
+    const ChunkedEnvironment& ce = *part.chunks;
+    if (part.seen_generation != generation_) {
+        part.seen_generation = generation_;
+        part.seen.reset();
+        const ChunkSelection s = ce.select(*view_, tolerance_);
+        if (s.closed.size() + s.inside_clip.size() + s.straddling.size() <= max_listed_chunks) {
+            part.seen.emplace(s.closed);
+            part.seen->insert(part.seen->end(), s.inside_clip.begin(), s.inside_clip.end());
+            part.seen->insert(part.seen->end(), s.straddling.begin(), s.straddling.end());
+        }
+    }
+    if (!part.seen) return ce.select(near, tolerance_);
+    ChunkSelection s;  // as select() makes it, from the chunks listed
+    const double cutoff = near.environment_cutoff(tolerance_);
+    for (const std::uint32_t k : *part.seen) {
+        const EnvironmentChunk& c = ce.chunks[k];
+        if (!may_reach_region_before(near, c.bounds, cutoff)) continue;
+        (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(k);
+        s.triangles += c.count / 3;
+    }
+    return s;
+}
+
+bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
+    const PixelRect footprint = footprint_ = view_->query_footprint(body.bounds(), pose);
+    if (footprint.empty()) return true;  // no pixel to count
+
+    body_.clear();
+    double deepest = -inf;
+    for (const auto& tri : body.triangles) {
+        GridTriangle t;
+        t.g = conservative::to_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]],
+                                    pose * body.vertices[tri[2]]);
+        t.x0 = t.x1 = t.y0 = t.y1 = t.zmin = 0;  // unused for the body
+        deepest = std::max({deepest, t.g.z[0], t.g.z[1], t.g.z[2]});
+        body_.push_back(t);
+    }
+
+    // The environment near the footprint: chunks wholly beyond the cut-off of a view as
+    // deep as the body (and the room lost) lie deeper than any back face less the tolerance.
+    View near = *view_;
+    const PixelRect around = grown(footprint, 1);
+    near.narrow_region(around);
+    near.narrow_depth(deepest + room_lost_);
+    Part* parts[2] = {&part_of(env_, *env_, nullptr), joined_ ? &part_of(joined_, *env_, joined_) : nullptr};
+    const std::size_t used = joined_ ? 2 : 1;
+    near_chunks_.resize(used);
+    std::uint64_t triangles = 0;
+    for (std::size_t p = 0; p < used; ++p) {
+        near_chunks_[p] = near_footprint(*parts[p], near);
+        triangles += near_chunks_[p].triangles;
+    }
+    if (triangles > max_environment_triangles) {
+        dense_counter.add();
+        return false;
+    }
+    const auto each_chunk = [&](auto&& f) {
+        for (std::size_t p = 0; p < used; ++p)
+            for (const auto* list : {&near_chunks_[p].closed, &near_chunks_[p].inside_clip, &near_chunks_[p].straddling})
+                for (const std::uint32_t k : *list) f(*parts[p], k);
+    };
+    each_chunk([&](Part& part, std::uint32_t k) { project(part, k); });  // every one before any is pointed to
+    near_.clear();
+    each_chunk([&](Part& part, std::uint32_t k) {
+        const GridTriangle* t = project(part, k);
+        for (std::uint32_t n = 0; n < part.chunks->chunks[k].count / 3; ++n, ++t)
+            if (t->x1 >= around.x0 && t->x0 <= around.x1 && t->y1 >= around.y0 && t->y0 <= around.y1) near_.push_back(t);
+    });
+
+    // Squares from one as large as the footprint, aligned to their size (at most 2 x 2 of
+    // them cover it), halved where they do not show the room.
+    const int top = static_cast<int>(std::bit_ceil(static_cast<unsigned>(std::max(footprint.width(), footprint.height()))));
+    const std::size_t levels = 2 + static_cast<std::size_t>(std::countr_zero(static_cast<unsigned>(top)));
+    body_at_.resize(std::max(body_at_.size(), levels));
+    env_at_.resize(std::max(env_at_.size(), levels));
+    body_at_[0].clear();
+    for (const GridTriangle& t : body_) body_at_[0].push_back(&t);
+    env_at_[0] = near_;
+    const auto square = [top](int v) { return v >= 0 ? v / top : -((-v + top - 1) / top); };
+    for (int j = square(footprint.y0); j * top < footprint.y1; ++j)
+        for (int i = square(footprint.x0); i * top < footprint.x1; ++i)
+            if (!free_over(i, j, top, 0)) {
+                unproven_counter.add();
+                return false;
+            }
+    proven_counter.add();
+    return true;
+}
+
+// Whether square (i, j) of `size` pixels holds no occluded sample, given the triangles of
+// level `depth` that may reach it (its parent's).
+bool FreeSpaceProof::free_over(int i, int j, int size, std::size_t depth) {
+    // Only pixels of the footprint are counted (the oracles look nowhere else).
+    if (intersection({i * size, j * size, (i + 1) * size, (j + 1) * size}, footprint_).empty()) return true;
+    const double inverse = 1.0 / size;
+    std::vector<const GridTriangle*>& body = body_at_[depth + 1];
+    body.clear();
+    double far = -inf;
+    for (const GridTriangle* t : body_at_[depth]) {
+        const conservative::GridTriangle g = scaled(t->g, inverse);
+        if (!conservative::overlaps_pixel(g, i, j)) continue;
+        body.push_back(t);
+        far = std::max(far, conservative::depth_bound(g, i, j, false));
+    }
+    if (body.empty()) return true;
+    // An environment triangle no nearer than this cannot take the room here, nor in any
+    // part of the square, whose bodies' far bounds are no farther.
+    const double harmless = far - tolerance_ + room_lost_;
+    const double x0 = double(i) * size - 1, x1 = double(i + 1) * size + 1, y0 = double(j) * size - 1,
+                 y1 = double(j + 1) * size + 1;
+    std::vector<const GridTriangle*>& env = env_at_[depth + 1];
+    env.clear();
+    double nearest = inf;
+    for (const GridTriangle* t : env_at_[depth]) {
+        if (t->zmin >= harmless || t->x1 < x0 || t->x0 > x1 || t->y1 < y0 || t->y0 > y1) continue;
+        const conservative::GridTriangle g = scaled(t->g, inverse);
+        if (!conservative::overlaps_pixel(g, i, j)) continue;
+        env.push_back(t);
+        nearest = std::min(nearest, conservative::depth_bound(g, i, j, true));
+    }
+    if (nearest >= harmless) return true;
+    if (size == 1) return false;
+    const int half = size / 2;
+    for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di)
+            if (!free_over(2 * i + di, 2 * j + dj, half, depth + 1)) return false;
+    return true;
+}
+
+}  // namespace visaccess

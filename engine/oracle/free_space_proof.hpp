@@ -1,0 +1,103 @@
+#pragma once
+// A proof, on the CPU and without rendering, that a query counts 0 on the plain pixel rule
+// (oracle.hpp), whichever oracle would answer it: fast counts (analysis.counts: fast) then
+// report the 0 without asking. Where nothing lies near a body's footprint but the target,
+// a handful of triangles decide what a GL pass and a read-back of the rasterizer, or a few
+// thousand rays, would (the free direction of a scene, every sample of it).
+//
+// The bound is the conservative rule's (conservative_rule.hpp) on squares as large as the
+// body's footprint and halves of them down to single pixels: over a square, every back face of the body lies no
+// deeper than the far bound of the body's triangles there, and every environment surface
+// no nearer than the least near bound of the environment's triangles there. A sample at a
+// pixel centre is occluded only where its back face lies deeper than the environment there
+// by more than the tolerance; a square whose bounds leave no such room holds no occluded
+// sample. Squares are split until the room is shown everywhere (proved) or a single pixel
+// lacks it (not proved: the oracle is asked). It errs only one way:
+// - every triangle of the body counts, front faces and edge-on ones too, and every
+//   environment triangle that reaches the clip region grown by a pixel (ChunkedEnvironment
+//   of it): more triangles can only hide room, never make it;
+// - a rasterizer that snaps a vertex by a fraction of a pixel, or computes in float,
+//   samples the same planes within a pixel centre's half pixel of its square, and 1e-5 of
+//   the view's depth range is taken off the room for float depths (the GL oracle's depth
+//   buffer holds 32-bit floats in [0, 1]: its rounding is a hundred times less).
+// Not for the conservative counting of analysis.conservative, whose environment is cut to
+// the clip region and counted by its own rule.
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "visaccess/oracle/conservative_rule.hpp"
+#include "visaccess/oracle/environment_chunks.hpp"
+#include "visaccess/oracle/view.hpp"
+#include "visaccess/world/world.hpp"
+
+namespace visaccess {
+
+class FreeSpaceProof {
+public:
+    // A body whose footprint has more environment triangles near it (before the cut-off)
+    // is left to the oracle untried: there a proof costs more than the query it may save,
+    // and clutter that close mostly blocks (bench/speed_bench.cpp measures both).
+    static constexpr std::uint64_t max_environment_triangles = 512;
+
+    // The environment the next proofs are against: `env`, and `joined` when given (the
+    // target, for the gripper), on `view`'s grid. Each must outlive the proofs made on it.
+    void use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance);
+    // True only where the query counts 0 on the plain pixel rule; false proves nothing.
+    // The footprint is checked as the oracles check it (View::query_footprint throws).
+    bool proves_free(const TriangleMesh& body, const Pose& pose);
+    // Before the view or environment in use goes out of scope: the next use() starts afresh.
+    void forget();
+
+private:
+    struct GridTriangle {
+        conservative::GridTriangle g;
+        double x0, y0, x1, y1, zmin;  // its bounds on the grid, and its nearest depth
+    };
+    // One chunked part of the environment (an Environment, or the joined mesh) and the
+    // triangles of its chunks on the grid of the view in use, projected when a proof first
+    // needs them.
+    struct Part {
+        const void* source = nullptr;  // what it was made of
+        std::shared_ptr<const ChunkedEnvironment> chunks;  // made at its first proof
+        std::uint32_t generation = 0;          // of the view `triangles` are on
+        std::vector<std::uint32_t> projected;  // per chunk: the generation it was projected in
+        std::vector<std::uint32_t> first;      // per chunk: its first triangle in `triangles`
+        std::vector<GridTriangle> triangles;
+        // The chunks the view's region may see, when few: a proof tests those instead of the tree.
+        std::uint32_t seen_generation = 0;
+        std::optional<std::vector<std::uint32_t>> seen;
+    };
+    // Beyond this many chunks in a view's region, a proof searches the chunks' tree.
+    static constexpr std::size_t max_listed_chunks = 256;
+    Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
+    const GridTriangle* project(Part& part, std::uint32_t chunk);
+    ChunkSelection near_footprint(Part& part, const View& near);
+    bool free_over(int i, int j, int size, std::size_t depth);
+
+    // What use() was given.
+    const View* view_ = nullptr;
+    const Environment* env_ = nullptr;
+    const TriangleMesh* joined_ = nullptr;
+    double tolerance_ = 0, room_lost_ = 0;
+    std::uint32_t generation_ = 0;  // of the view in use: what parts hold for older ones is stale
+    std::deque<Part> parts_;        // one per environment and joined mesh used (a deque: parts stay put)
+    // A proof's footprint and triangles, and per level of squares those that reach the square there.
+    PixelRect footprint_;
+    std::vector<GridTriangle> body_;
+    std::vector<const GridTriangle*> near_;
+    std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
+    std::vector<ChunkSelection> near_chunks_;  // per part: the chunks near a footprint
+};
+
+// The chunks of an environment's meshes and cells that reach `clip`, shared by every proof
+// in the process (the latest few environments are kept): one oracle may serve many worlds,
+// and a bench analyses one world many times.
+std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const TriangleMesh* const> meshes, const CellSet* cells,
+                                                        const Clip& clip);
+
+}  // namespace visaccess
