@@ -26,6 +26,15 @@ conservative::GridTriangle scaled(const conservative::GridTriangle& t, double in
 
 PixelRect grown(const PixelRect& r, int by) { return {r.x0 - by, r.y0 - by, r.x1 + by, r.y1 + by}; }
 
+// `clip` and `by` metres more on every side: never fewer triangles, nor less room, than the oracles'.
+Clip grown(const Clip& clip, double by) {
+    Clip g = clip;
+    g.workspace.min.array() -= by;
+    g.workspace.max.array() += by;
+    g.sphere_radius += by;
+    return g;
+}
+
 }  // namespace
 
 std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const TriangleMesh* const> meshes, const CellSet* cells,
@@ -47,7 +56,17 @@ std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const Triangle
 }
 
 void FreeSpaceProof::use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance) {
-    if (&view != view_) ++generation_;  // every projection is of another grid
+    const bool new_view = &view != view_;
+    if (new_view) ++generation_;  // every projection is of another grid
+    if (new_view || &env != env_) {
+        // The clip region on this grid: the workspace box's faces and the sphere's centre.
+        clip_ = grown(env.clip, view.resolution());
+        const TriangleMesh box = make_box(clip_.workspace.max - clip_.workspace.min, clip_.workspace.centre());
+        clip_box_.clear();
+        for (const auto& t : box.triangles)
+            clip_box_.push_back(conservative::to_grid(view, box.vertices[t[0]], box.vertices[t[1]], box.vertices[t[2]]));
+        if (clip_.sphere_centre) sphere_centre_ = view.to_grid(*clip_.sphere_centre);
+    }
     view_ = &view, env_ = &env, joined_ = joined;
     tolerance_ = contact_tolerance;
     room_lost_ = 1e-5 * view.depth_range();
@@ -66,11 +85,7 @@ FreeSpaceProof::Part& FreeSpaceProof::part_of(const void* source, const Environm
     Part& part = parts_.emplace_back();
     part.source = source;
     // One pixel beyond the oracles' clip region on every side: never fewer triangles than they draw.
-    Clip clip = env.clip;
-    const double pixel = view_->resolution();
-    clip.workspace.min.array() -= pixel;
-    clip.workspace.max.array() += pixel;
-    clip.sphere_radius += pixel;
+    const Clip clip = grown(env.clip, view_->resolution());
     const TriangleMesh* meshes[] = {mesh};
     part.chunks = mesh ? shared_chunks(meshes, nullptr, clip) : shared_chunks(env.meshes, env.cells, clip);
     part.projected.assign(part.chunks->chunks.size(), 0);  // generations start at 1
@@ -195,6 +210,24 @@ bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     return true;
 }
 
+// The least depth at which rays through square (i, j) of `size` pixels enter the clip region
+// (grown); +inf where none does.
+double FreeSpaceProof::clip_entry(int i, int j, int size) const {
+    const double inverse = 1.0 / size;
+    double box = inf;  // the box's faces over the square: the nearest is a front face's
+    for (const conservative::GridTriangle& t : clip_box_) {
+        const conservative::GridTriangle g = scaled(t, inverse);
+        if (conservative::overlaps_pixel(g, i, j)) box = std::min(box, conservative::depth_bound(g, i, j, true));
+    }
+    if (!clip_.sphere_centre) return box;
+    // The ray through the square's point nearest the centre enters the sphere first.
+    const double dx = std::clamp(sphere_centre_.x(), double(i) * size, double(i + 1) * size) - sphere_centre_.x();
+    const double dy = std::clamp(sphere_centre_.y(), double(j) * size, double(j + 1) * size) - sphere_centre_.y();
+    const double off_axis = std::hypot(dx, dy) * view_->resolution(), r = clip_.sphere_radius;
+    if (off_axis >= r) return inf;
+    return std::max(box, sphere_centre_.z() - std::sqrt(r * r - off_axis * off_axis));
+}
+
 // Whether square (i, j) of `size` pixels holds no occluded sample, given the triangles of
 // level `depth` that may reach it (its parent's).
 bool FreeSpaceProof::free_over(int i, int j, int size, std::size_t depth) {
@@ -226,6 +259,9 @@ bool FreeSpaceProof::free_over(int i, int j, int size, std::size_t depth) {
         env.push_back(t);
         nearest = std::min(nearest, conservative::depth_bound(g, i, j, true));
     }
+    // The oracles keep only environment inside the clip region: none lies nearer than where
+    // the square's rays enter it.
+    if (nearest < harmless) nearest = std::max(nearest, clip_entry(i, j, size));
     if (nearest >= harmless) return true;
     if (size == 1) return false;
     const int half = size / 2;

@@ -78,12 +78,16 @@ private:
     const GridTriangle* project(Part& part, std::uint32_t chunk);
     ChunkSelection near_footprint(Part& part, const View& near);
     bool free_over(int i, int j, int size, std::size_t depth);
+    double clip_entry(int i, int j, int size) const;
 
     // What use() was given.
     const View* view_ = nullptr;
     const Environment* env_ = nullptr;
     const TriangleMesh* joined_ = nullptr;
     double tolerance_ = 0, room_lost_ = 0;
+    Clip clip_;  // the environment's, grown by a pixel
+    std::vector<conservative::GridTriangle> clip_box_;  // its workspace's faces on the grid
+    Eigen::Vector3d sphere_centre_;                    // its sphere's centre on the grid
     std::uint32_t generation_ = 0;  // of the view in use: what parts hold for older ones is stale
     std::deque<Part> parts_;        // one per environment and joined mesh used (a deque: parts stay put)
     // A proof's footprint and triangles, and per level of squares those that reach the square there.

@@ -60,3 +60,9 @@ add_executable(test_start_up test_start_up.cpp)
 target_link_libraries(test_start_up PRIVATE visaccess_engine visaccess_gl visaccess_warnings)
 visaccess_check_cases(test_start_up PREFIX unit.test_start_up LABELS unit SKIP_RETURN_CODE 77)
 target_compile_definitions(test_start_up PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+
+# The free-space proof of fast counts: what it proves free, both oracles count 0.
+add_executable(test_free_space_proof test_free_space_proof.cpp)
+target_link_libraries(test_free_space_proof PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+visaccess_check_cases(test_free_space_proof PREFIX unit.test_free_space_proof LABELS unit)
+target_compile_definitions(test_free_space_proof PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")

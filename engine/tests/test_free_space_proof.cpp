@@ -1,0 +1,329 @@
+// The free-space proof (oracle/free_space_proof.hpp) errs only one way: a query it proves
+// free counts 0 on both oracles. Hand cases at 1 mm pixels in a 100 mm workspace, looking
+// down -z, a 0.5 mm tolerance; then random worlds of boxes, a tilted plane, octree cells
+// and a joined target, seen along random directions, with bodies laid on the environment's
+// surfaces within a pixel of the tolerance, where a loose bound would show first. Then the
+// analysis: fast counts prove the paper fixture's free direction without the oracle, with
+// the counts of full counts, and full counts never use the proof.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "both_oracles.hpp"
+#include "check.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/compare/result_diff.hpp"
+#include "visaccess/core/splitmix64.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/io/scene_loader.hpp"
+#include "visaccess/oracle/free_space_proof.hpp"
+#include "visaccess/world/octree.hpp"
+
+using namespace visaccess;
+
+namespace {
+
+constexpr double mm = 0.001;
+constexpr double tolerance = 0.5 * mm;
+
+TriangleMesh box_mm(const Vec3& lo, const Vec3& hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
+
+Pose at_mm(double x, double y, double z) {
+    Pose p = Pose::Identity();
+    p.translation() = Vec3(x, y, z) * mm;
+    return p;
+}
+
+AlignedBox workspace() {
+    AlignedBox b;
+    b.min = Vec3::Zero();
+    b.max = Vec3(0.1, 0.1, 0.1);
+    return b;
+}
+
+// What each oracle counts for `queries` on `env` (and `joined`) in `view`.
+std::vector<std::vector<std::uint64_t>> oracle_counts(std::vector<std::unique_ptr<Oracle>>& oracles, const View& view,
+                                                      const Environment& env, const TriangleMesh* joined,
+                                                      const std::vector<BodyQuery>& queries) {
+    std::vector<std::vector<std::uint64_t>> counts;
+    for (auto& oracle : oracles) {
+        oracle->prepare(view, env, tolerance);
+        if (joined) oracle->add_to_environment(*joined);
+        counts.push_back(oracle->batch_occluded_samples(queries));
+    }
+    return counts;
+}
+
+// A plate at z 40-42 mm under the view, a 10 mm cube standing on it (x, y 40-50), and a
+// 6 mm cube as the body, whose bottom face is its deepest back face.
+struct PlateScene {
+    TriangleMesh plate = box_mm({0, 0, 40}, {100, 100, 42});
+    TriangleMesh tower = box_mm({40, 40, 42}, {50, 50, 80});
+    TriangleMesh body = box_mm({-3, -3, -3}, {3, 3, 3});
+    Environment env;
+    View view = View(-Vec3::UnitZ(), workspace(), mm, 0.02);
+    PlateScene() {
+        env.clip.workspace = workspace();
+        env.meshes = {&plate, &tower};
+        for (TriangleMesh* m : {&plate, &tower, &body}) m->seal();
+    }
+};
+
+TEST_CASE(a_body_above_the_surface_by_less_than_the_tolerance_is_proved_free) {
+    PlateScene s;
+    auto oracles = test::both_oracles();
+    FreeSpaceProof proof;
+    proof.use(s.view, s.env, nullptr, tolerance);
+    // Bottom at z 42 - 0.4 mm: into the plate by less than the tolerance (free); at 42 - 0.6:
+    // by more (every sample of the bottom counts); at 42 + 5: well clear.
+    const std::vector<BodyQuery> queries{{&s.body, at_mm(20, 20, 42 + 3 - 0.4)},
+                                         {&s.body, at_mm(20, 20, 42 + 3 - 0.6)},
+                                         {&s.body, at_mm(20, 20, 42 + 3 + 5)}};
+    const auto counts = oracle_counts(oracles, s.view, s.env, nullptr, queries);
+    for (const auto& c : counts) {
+        CHECK_EQ(c[0], 0u);
+        CHECK_EQ(c[1], 36u);  // 6 x 6 pixel centres of the bottom face
+        CHECK_EQ(c[2], 0u);
+    }
+    CHECK(proof.proves_free(*queries[0].body, queries[0].pose));
+    CHECK(!proof.proves_free(*queries[1].body, queries[1].pose));
+    CHECK(proof.proves_free(*queries[2].body, queries[2].pose));
+}
+
+TEST_CASE(a_body_two_pixels_beside_a_taller_box_is_proved_free_pixel_by_pixel) {
+    PlateScene s;
+    auto oracles = test::both_oracles();
+    FreeSpaceProof proof;
+    proof.use(s.view, s.env, nullptr, tolerance);
+    // The tower's top (z 80) lies nearer than the body's bottom over the tower only: a body
+    // 2 mm beside it (x 52-58) is free, one overlapping it by 2 mm (x 42-48 ... 48-54) is not.
+    const std::vector<BodyQuery> queries{{&s.body, at_mm(55, 45, 60)}, {&s.body, at_mm(51, 45, 60)}};
+    const auto counts = oracle_counts(oracles, s.view, s.env, nullptr, queries);
+    for (const auto& c : counts) {
+        CHECK_EQ(c[0], 0u);
+        CHECK(c[1] > 0u);
+    }
+    const StatsSnapshot before = StatsSnapshot::now();
+    CHECK(proof.proves_free(*queries[0].body, queries[0].pose));
+    CHECK(!proof.proves_free(*queries[1].body, queries[1].pose));
+    const StatsSnapshot done = StatsSnapshot::now().since(before);
+    CHECK_EQ(done.counter("free_space.proven"), 1u);
+    CHECK_EQ(done.counter("free_space.not_proven"), 1u);
+}
+
+TEST_CASE(a_query_outside_the_region_throws_as_the_oracles_do) {
+    PlateScene s;
+    View narrowed = s.view;
+    AlignedBox corner;
+    corner.min = Vec3::Zero();
+    corner.max = Vec3(0.03, 0.03, 0.1);
+    narrowed.narrow_region(narrowed.footprint(corner));
+    FreeSpaceProof proof;
+    proof.use(narrowed, s.env, nullptr, tolerance);
+    CHECK(proof.proves_free(s.body, at_mm(10, 10, 60)));
+    CHECK_THROWS(OracleFailure, proof.proves_free(s.body, at_mm(70, 70, 60)));
+    // An empty body has no pixel to count.
+    CHECK(proof.proves_free(TriangleMesh{}, at_mm(10, 10, 60)));
+}
+
+TEST_CASE(clutter_near_the_footprint_is_left_to_the_oracle_untried) {
+    PlateScene s;
+    // 200 small boxes (2400 triangles) over the body's footprint, nearer than its bottom.
+    std::vector<TriangleMesh> clutter;
+    for (int i = 0; i < 200; ++i) {
+        const double x = 15.0 + (i % 10), y = 15.0 + (i / 10) % 10, z = 62.0 + i / 100;
+        clutter.push_back(box_mm({x, y, z}, {x + 0.5, y + 0.5, z + 0.5}));
+    }
+    Environment env = s.env;
+    for (TriangleMesh& m : clutter) {
+        m.seal();
+        env.meshes.push_back(&m);
+    }
+    FreeSpaceProof proof;
+    proof.use(s.view, env, nullptr, tolerance);
+    const StatsSnapshot before = StatsSnapshot::now();
+    CHECK(!proof.proves_free(s.body, at_mm(20, 20, 60)));
+    CHECK_EQ(StatsSnapshot::now().since(before).counter("free_space.too_dense"), 1u);
+    // Far from the clutter, the same environment is proved free.
+    CHECK(proof.proves_free(s.body, at_mm(70, 70, 60)));
+}
+
+// A rotation about a random axis.
+Eigen::Matrix3d random_rotation(SplitMix64& rng) {
+    const Vec3 axis = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    return Eigen::AngleAxisd(rng.uniform(0, 6.283185307179586), axis).toRotationMatrix();
+}
+
+Vec3 random_direction(SplitMix64& rng) {
+    for (;;) {
+        const Vec3 d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        if (d.norm() > 0.2 && d.norm() <= 1) return d.normalized();
+    }
+}
+
+// A random world: a tilted plane through the workspace, boxes, octree cells, a target.
+struct RandomWorld {
+    std::vector<TriangleMesh> meshes;
+    TriangleMesh target;
+    CellSet cells;
+    Environment env;
+
+    explicit RandomWorld(SplitMix64& rng) {
+        const Vec3 centre = Vec3::Constant(0.05);
+        // The plane: a 300 mm square (beyond the workspace: the clip region cuts it).
+        const Eigen::Matrix3d tilt = Eigen::AngleAxisd(rng.uniform(-0.6, 0.6), Vec3::UnitX()).toRotationMatrix() *
+                                     Eigen::AngleAxisd(rng.uniform(-0.6, 0.6), Vec3::UnitY()).toRotationMatrix();
+        TriangleMesh plane;
+        for (const auto& [u, v] : {std::pair{-0.15, -0.15}, {0.15, -0.15}, {0.15, 0.15}, {-0.15, 0.15}})
+            plane.vertices.push_back(centre + tilt * Vec3(u, v, rng.uniform(-0.03, -0.01)));
+        plane.triangles = {{0, 1, 2}, {0, 2, 3}};
+        meshes.push_back(plane);
+        const auto box = [&](double lo, double hi) {
+            TriangleMesh b = make_box(Vec3(rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)));
+            Pose p = Pose::Identity();
+            p.linear() = random_rotation(rng);
+            p.translation() = Vec3(rng.uniform(0.01, 0.09), rng.uniform(0.01, 0.09), rng.uniform(0.01, 0.09));
+            return b.transformed(p);
+        };
+        const std::size_t boxes = rng.below(6);
+        for (std::size_t i = 0; i < boxes; ++i) meshes.push_back(box(0.004, 0.03));
+        target = box(0.015, 0.04);
+        for (std::size_t i = rng.below(8); i > 0; --i)
+            cells.cells.push_back({Vec3(rng.uniform(0, 0.1), rng.uniform(0, 0.1), rng.uniform(0, 0.1)), 0.004 * double(1 + rng.below(3)), 0});
+        for (const Cell& c : cells.cells) {
+            cells.bounds.extend(c.centre - Vec3::Constant(c.edge / 2));
+            cells.bounds.extend(c.centre + Vec3::Constant(c.edge / 2));
+        }
+        cells.fingerprint = cells_fingerprint(cells.cells);
+        for (TriangleMesh& m : meshes) m.seal();
+        target.seal();
+        env.clip.workspace = workspace();
+        if (rng.below(3) == 0) {  // a locality sphere, as the paper's
+            env.clip.sphere_centre = target.bounds().centre();
+            env.clip.sphere_radius = rng.uniform(0.02, 0.08);
+        }
+        for (const TriangleMesh& m : meshes) env.meshes.push_back(&m);
+        if (!cells.empty()) env.cells = &cells;
+    }
+};
+
+TEST_CASE(a_proved_query_counts_zero_on_both_oracles_in_random_worlds) {
+    auto oracles = test::both_oracles();
+    SplitMix64 rng{20261215};
+    const TriangleMesh body = [] {
+        TriangleMesh b = make_box(Vec3(0.012, 0.006, 0.009));
+        b.seal();
+        return b;
+    }();
+    std::size_t queries = 0, zero = 0, proved = 0, close_proved = 0;
+    for (int world = 0; world < 60; ++world) {
+        const RandomWorld w(rng);
+        for (int v = 0; v < 3; ++v) {
+            const double resolution = rng.below(2) ? mm : 0.7 * mm;
+            const View view(random_direction(rng), workspace(), resolution, 0.03);
+            const Vec3 f = view.forward();
+            // Bodies laid on the environment: the deepest corner at a surface point seen along
+            // the view, offset by the tolerance and up to a pixel either way; and some anywhere.
+            std::vector<BodyQuery> asked;
+            std::vector<bool> close;
+            for (int b = 0; b < 10; ++b) {
+                Pose p = Pose::Identity();
+                p.linear() = rng.below(2) ? random_rotation(rng) : Eigen::Matrix3d::Identity();
+                p.translation() = Vec3(rng.uniform(0.01, 0.09), rng.uniform(0.01, 0.09), rng.uniform(0.01, 0.09));
+                const bool laid = b < 7;
+                if (laid) {
+                    const TriangleMesh& m = rng.below(3) == 0 ? w.target : w.meshes[rng.below(w.meshes.size())];
+                    const auto& t = m.triangles[rng.below(m.triangles.size())];
+                    const double a = rng.uniform(0, 1), c = rng.uniform(0, 1 - a);
+                    const Vec3 surface = m.vertices[t[0]] + a * (m.vertices[t[1]] - m.vertices[t[0]]) +
+                                         c * (m.vertices[t[2]] - m.vertices[t[0]]);
+                    double deepest = -1e9;
+                    for (const Vec3& corner : body.bounds().corners()) deepest = std::max(deepest, f.dot(p.linear() * corner));
+                    const double offset = tolerance + rng.uniform(-1, 1) * resolution;
+                    p.translation() = surface - f * deepest + f * offset;
+                }
+                // Inside the workspace's grid and depth (the view's margin holds them).
+                AlignedBox placed;
+                for (const Vec3& corner : body.bounds().corners()) placed.extend(p * corner);
+                if ((placed.min.array() < 0.0).any() || (placed.max.array() > 0.1).any()) continue;
+                asked.push_back({&body, p});
+                close.push_back(laid);
+            }
+            const auto counts = oracle_counts(oracles, view, w.env, &w.target, asked);
+            FreeSpaceProof proof;
+            proof.use(view, w.env, &w.target, tolerance);
+            for (std::size_t q = 0; q < asked.size(); ++q) {
+                const bool free = proof.proves_free(*asked[q].body, asked[q].pose);
+                bool all_zero = true;
+                for (std::size_t o = 0; o < oracles.size(); ++o) {
+                    all_zero = all_zero && counts[o][q] == 0;
+                    if (free && counts[o][q] != 0)
+                        std::printf("  world %d view %d query %zu: proved free, %s counts %llu\n", world, v, q,
+                                    oracles[o]->name().c_str(), static_cast<unsigned long long>(counts[o][q]));
+                    CHECK(!free || counts[o][q] == 0);
+                }
+                ++queries;
+                zero += all_zero;
+                proved += free;
+                close_proved += free && close[q];
+            }
+        }
+    }
+    std::printf("  %zu queries: %zu count 0 on both oracles, %zu of them proved (%zu laid on a surface)\n", queries, zero,
+                proved, close_proved);
+    // The test means something: queries of both kinds, and the proof shows most free ones,
+    // those laid within a pixel of the tolerance too.
+    CHECK(queries >= 1000u);
+    CHECK(zero >= queries / 4 && zero <= queries - queries / 4);
+    CHECK(proved >= zero / 2);
+    CHECK(close_proved >= 50u);
+}
+
+World paper_fixture(Counts counts) {
+    World w = load_scene(std::string(VISACCESS_SCENES) + "/paper_cereal_box.yaml");
+    w.settings.counts = counts;
+    return w;
+}
+
+TEST_CASE(fast_counts_prove_the_paper_fixtures_free_direction_without_the_oracle) {
+    for (auto& oracle : test::both_oracles()) {
+        const AnalysisResult full = analyse(paper_fixture(Counts::full), *oracle);
+        StatsSnapshot before = StatsSnapshot::now();
+        const AnalysisResult fast = analyse(paper_fixture(Counts::fast), *oracle);
+        const StatsSnapshot work = StatsSnapshot::now().since(before);
+        std::printf("  %s: %llu proved free, %llu environment passes\n", oracle->name().c_str(),
+                    static_cast<unsigned long long>(work.counter("free_space.proven")),
+                    static_cast<unsigned long long>(work.counter("analysis.environment_passes")));
+        CHECK(diff_results(full, fast, verdicts_only).empty());
+        // The free direction: its object and its nine contacts, each proved; their counts
+        // are full counts' (0), not coarse ones.
+        CHECK_EQ(work.counter("free_space.proven"), 10u);
+        for (std::size_t i = 0; i < fast.directions.size(); ++i) {
+            const DirectionResult& d = fast.directions[i];
+            if (!d.retrievable) continue;
+            CHECK(!d.object_coarse);
+            CHECK_EQ(d.object_occluded_samples, full.directions[i].object_occluded_samples);
+            CHECK_EQ(d.gripper.size(), full.directions[i].gripper.size());
+            for (std::size_t k = 0; k < d.gripper.size(); ++k)
+                CHECK_EQ(d.gripper[k].occluded_samples, full.directions[i].gripper[k].occluded_samples);
+        }
+        // Only the four coarse object passes are drawn, no fine one.
+        CHECK_EQ(work.counter("analysis.environment_passes"), 4u);
+
+        // Full counts, and fast counts with pictures (which every query draws), never prove.
+        before = StatsSnapshot::now();
+        analyse(paper_fixture(Counts::full), *oracle);
+        AnalysisOptions pictures;
+        pictures.pictures = true;
+        analyse(paper_fixture(Counts::fast), *oracle, pictures);
+        const StatsSnapshot unproved = StatsSnapshot::now().since(before);
+        CHECK_EQ(unproved.counter("free_space.proven") + unproved.counter("free_space.not_proven") +
+                     unproved.counter("free_space.too_dense"),
+                 0u);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
