@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <mutex>
+#include <unordered_map>
 
 #include "visaccess/oracle/cell_selection.hpp"
 
@@ -55,10 +57,33 @@ void collect(std::vector<Triangle>& out, const std::vector<float>& positions, co
         b.extend(p);
         inside = inside && clip.contains(p);
     }
-    if (reaches_clip(clip, b)) out.push_back({corners, b.centre(), b.max - b.min, inside, cube && inside});
+    AlignedBox reach = b;  // with the slack again (see the header)
+    reach.min.array() -= Clip::slack;
+    reach.max.array() += Clip::slack;
+    if (reaches_clip(clip, reach)) out.push_back({corners, b.centre(), b.max - b.min, inside, cube && inside});
 }
 
 }  // namespace
+
+std::shared_ptr<const ChunkedEnvironment> ChunkedEnvironment::shared(std::span<const TriangleMesh* const> meshes,
+                                                                    const CellSet* cells, const Clip& clip) {
+    static std::mutex mutex;
+    static std::unordered_map<std::uint64_t, std::weak_ptr<const ChunkedEnvironment>> live;  // by key
+    static std::vector<std::shared_ptr<const ChunkedEnvironment>> latest;  // kept alive, the latest first
+    constexpr std::size_t kept = 4;
+    const std::uint64_t k = key(meshes, cells, clip);
+    const std::lock_guard lock(mutex);
+    std::shared_ptr<const ChunkedEnvironment> found = live[k].lock();
+    if (!found) {
+        found = std::make_shared<const ChunkedEnvironment>(meshes, cells, clip);
+        live[k] = found;
+        std::erase_if(live, [](const auto& entry) { return entry.second.expired(); });
+    }
+    std::erase(latest, found);
+    latest.insert(latest.begin(), found);
+    if (latest.size() > kept) latest.pop_back();
+    return found;
+}
 
 std::uint64_t ChunkedEnvironment::key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip) {
     return environment_fingerprint(meshes, cells, clip);

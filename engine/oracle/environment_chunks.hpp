@@ -2,7 +2,9 @@
 // An environment (its meshes and octree cells, already in world coordinates) as one vertex
 // and index buffer cut into spatial chunks, so that a pass draws what the view can reach in
 // a few calls instead of one per mesh. Built once per environment and clip region:
-// - triangles that cannot reach the clip region are left out;
+// - triangles that cannot reach the clip region are left out (judged with twice its slack, so
+//   that a triangle left out lies farther from it than any float rounding of either oracle
+//   could carry a sample: what the ray caster could hit inside the region is here too);
 // - triangles wholly inside it are kept apart from those crossing it, so that a chunk is
 //   either drawn without per-fragment clipping (the rasterizer may then test depth early)
 //   or clipped as a whole;
@@ -20,6 +22,7 @@
 // every triangle keeps its float vertices, so the passes' depths are those of drawing the
 // meshes one by one.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -50,6 +53,12 @@ public:
     static constexpr std::size_t triangles_per_chunk = 256;
 
     ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);
+
+    // The chunks of this environment, built once and shared while anyone holds them (and the
+    // latest few kept besides): the GL oracle draws them, and fast counts' free-space proof
+    // reads the same triangles. Thread-safe.
+    static std::shared_ptr<const ChunkedEnvironment> shared(std::span<const TriangleMesh* const> meshes,
+                                                             const CellSet* cells, const Clip& clip);
 
     // What the chunks were built from: the meshes', the cells' and the clip's fingerprints.
     static std::uint64_t key(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip);

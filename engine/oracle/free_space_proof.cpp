@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
-#include <mutex>
 
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/cell_selection.hpp"
@@ -37,24 +36,6 @@ Clip grown(const Clip& clip, double by) {
 
 }  // namespace
 
-std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const TriangleMesh* const> meshes, const CellSet* cells,
-                                                        const Clip& clip) {
-    static std::mutex mutex;
-    static std::vector<std::shared_ptr<const ChunkedEnvironment>> latest;  // the latest first
-    constexpr std::size_t kept = 4;
-    const std::uint64_t key = ChunkedEnvironment::key(meshes, cells, clip);
-    const std::lock_guard lock(mutex);
-    const auto hit = std::find_if(latest.begin(), latest.end(), [&](const auto& c) { return c->key() == key; });
-    if (hit != latest.end()) {
-        std::rotate(latest.begin(), hit, hit + 1);
-        return latest.front();
-    }
-    auto made = std::make_shared<const ChunkedEnvironment>(meshes, cells, clip);
-    if (latest.size() == kept) latest.pop_back();
-    latest.insert(latest.begin(), made);
-    return made;
-}
-
 void FreeSpaceProof::use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance) {
     const bool new_view = &view != view_;
     if (new_view) ++generation_;  // every projection is of another grid
@@ -84,10 +65,10 @@ FreeSpaceProof::Part& FreeSpaceProof::part_of(const void* source, const Environm
         if (p.source == source) return p;
     Part& part = parts_.emplace_back();
     part.source = source;
-    // One pixel beyond the oracles' clip region on every side: never fewer triangles than they draw.
-    const Clip clip = grown(env.clip, view_->resolution());
+    // The GL oracle's own chunks: every triangle either oracle may count.
     const TriangleMesh* meshes[] = {mesh};
-    part.chunks = mesh ? shared_chunks(meshes, nullptr, clip) : shared_chunks(env.meshes, env.cells, clip);
+    part.chunks = mesh ? ChunkedEnvironment::shared(meshes, nullptr, env.clip)
+                       : ChunkedEnvironment::shared(env.meshes, env.cells, env.clip);
     part.projected.assign(part.chunks->chunks.size(), 0);  // generations start at 1
     part.first.assign(part.chunks->chunks.size(), 0);
     return part;

@@ -14,8 +14,9 @@
 // sample. Squares are split until the room is shown everywhere (proved) or a single pixel
 // lacks it (not proved: the oracle is asked). It errs only one way:
 // - every triangle of the body counts, front faces and edge-on ones too, and every
-//   environment triangle that reaches the clip region grown by a pixel (ChunkedEnvironment
-//   of it): more triangles can only hide room, never make it;
+//   environment triangle that reaches the clip region (the GL oracle's chunks, shared):
+//   more triangles can only hide room, never make it; the environment lies no nearer
+//   than where a square's rays enter the clip region (grown by a pixel);
 // - a rasterizer that snaps a vertex by a fraction of a pixel, or computes in float,
 //   samples the same planes within a pixel centre's half pixel of its square, and 1e-5 of
 //   the view's depth range is taken off the room for float depths (the GL oracle's depth
@@ -97,11 +98,5 @@ private:
     std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
     std::vector<ChunkSelection> near_chunks_;  // per part: the chunks near a footprint
 };
-
-// The chunks of an environment's meshes and cells that reach `clip`, shared by every proof
-// in the process (the latest few environments are kept): one oracle may serve many worlds,
-// and a bench analyses one world many times.
-std::shared_ptr<const ChunkedEnvironment> shared_chunks(std::span<const TriangleMesh* const> meshes, const CellSet* cells,
-                                                        const Clip& clip);
 
 }  // namespace visaccess

@@ -350,7 +350,7 @@ struct GpuMesh {
 
 // An environment's chunks (environment_chunks.hpp) and their buffers.
 struct GpuChunks {
-    ChunkedEnvironment chunks;
+    std::shared_ptr<const ChunkedEnvironment> chunks;  // shared with the free-space proof of fast counts
     GpuMesh gpu;
 };
 
@@ -826,7 +826,7 @@ private:
     // shader (the cells' cubes there without their back faces), the others clipped per fragment.
     void draw_chunks(const Environment& env) {
         const GpuChunks& e = chunks_for(env);
-        const ChunkSelection selection = e.chunks.select(*view_, tolerance_);
+        const ChunkSelection selection = e.chunks->select(*view_, tolerance_);
         if (selection.covered.empty()) return;
         extend_drawn(selection.covered);
         begin_environment_draw();
@@ -845,7 +845,7 @@ private:
             counts.clear();
             offsets.clear();
             for (const std::uint32_t k : *list) {
-                const EnvironmentChunk& c = e.chunks.chunks[k];
+                const EnvironmentChunk& c = e.chunks->chunks[k];
                 counts.push_back(static_cast<GLsizei>(c.count));
                 offsets.push_back(reinterpret_cast<const void*>(std::uintptr_t{c.first} * sizeof(std::uint32_t)));
             }
@@ -864,14 +864,14 @@ private:
     // The chunks of an environment, from the cache (the latest few environments) or built now.
     const GpuChunks& chunks_for(const Environment& env) {
         const std::uint64_t key = ChunkedEnvironment::key(env.meshes, env.cells, env.clip);
-        const auto hit = std::find_if(environments_.begin(), environments_.end(), [&](const auto& e) { return e->chunks.key() == key; });
+        const auto hit = std::find_if(environments_.begin(), environments_.end(), [&](const auto& e) { return e->chunks->key() == key; });
         if (hit != environments_.end()) {
             std::rotate(environments_.begin(), hit, hit + 1);  // the latest first
             return *environments_.front();
         }
-        auto e = std::make_unique<GpuChunks>(GpuChunks{ChunkedEnvironment(env.meshes, env.cells, env.clip), {}});
+        auto e = std::make_unique<GpuChunks>(GpuChunks{ChunkedEnvironment::shared(env.meshes, env.cells, env.clip), {}});
         try {
-            upload_chunks(e->chunks, e->gpu);
+            upload_chunks(*e->chunks, e->gpu);
         } catch (...) {
             delete_buffers(e->gpu);
             throw;
@@ -884,8 +884,8 @@ private:
         return *environments_.front();
     }
 
-    // The chunks' buffers; the CPU copies go once uploaded (the chunk table stays).
-    static void upload_chunks(ChunkedEnvironment& chunks, GpuMesh& gpu) {
+    // The chunks' buffers (the CPU copies stay: the free-space proof reads them).
+    static void upload_chunks(const ChunkedEnvironment& chunks, GpuMesh& gpu) {
         glGenVertexArrays(1, &gpu.vao);
         glBindVertexArray(gpu.vao);
         glGenBuffers(1, &gpu.vbo);
@@ -900,8 +900,6 @@ private:
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
         gpu.index_count = static_cast<GLsizei>(chunks.indices.size());
         check_gl("environment chunks upload");
-        std::vector<float>().swap(chunks.positions);
-        std::vector<std::uint32_t>().swap(chunks.indices);
     }
 
     QueryPicture empty_picture(const PixelRect& rect) const {
