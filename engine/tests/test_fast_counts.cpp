@@ -250,4 +250,20 @@ TEST_CASE(an_analysis_allocates_the_gl_framebuffer_once) {
     }
 }
 
+// A run whose views need far fewer pixels than an earlier run's gets a framebuffer of its
+// own size (every query pays for the buffer's tiles), once; its counts are a fresh oracle's.
+TEST_CASE(a_run_of_smaller_views_shrinks_the_gl_framebuffer_once) {
+    auto gl = osmesa_or_skip();
+    World fine = paper_fixture(false, Counts::fast);
+    fine.settings.resolution = 0.00025;  // 2400 x 2400: four times the pixels
+    analyse(fine, *gl);
+    const World paper = paper_fixture(false, Counts::fast);
+    const StatsSnapshot before = StatsSnapshot::now();
+    const AnalysisResult shrunk = analyse(paper, *gl);
+    analyse(paper, *gl);  // the same views again: no more
+    CHECK_EQ(StatsSnapshot::now().since(before).counter("gl.framebuffer_allocations"), 1u);
+    auto fresh = osmesa_or_skip();
+    CHECK(diff_results(analyse(paper, *fresh), shrunk, exact_counts).empty());
+}
+
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -388,12 +388,17 @@ public:
     const GlContext& context() const { return *context_; }
     void set_conservative(bool on) override { conservative_next_ = on; }
     void reserve(const View& view) override {
+        if (prepared_since_reserve_) {  // a new run: the views reserved before were another's
+            reserved_width_ = reserved_height_ = 0;
+            prepared_since_reserve_ = false;
+        }
         reserved_width_ = std::max(reserved_width_, view.region().x1);
         reserved_height_ = std::max(reserved_height_, view.region().y1);
     }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {
         view_.reset();
+        prepared_since_reserve_ = true;
         conservative_ = conservative_next_;
         ensure_framebuffer(view);
         view_ = view;
@@ -661,12 +666,17 @@ private:
             throw OracleFailure("the pixel grid " + std::to_string(view.width()) + "x" + std::to_string(view.height()) +
                                 " exceeds this GL's limit of " + std::to_string(max_size_) + " pixels per edge");
         int width = view.region().x1, height = view.region().y1;
-        // Kept at the largest yet: views needing less (fast counts' coarse grids) use a
-        // corner of it, where reallocating would cost more than their passes. A growth
-        // takes in every view reserved, so an analysis allocates once.
-        if (width <= width_ && height <= height_) return;
-        width = std::max({width, width_, std::min(reserved_width_, int(max_size_))});
-        height = std::max({height, height_, std::min(reserved_height_, int(max_size_))});
+        // Kept at the largest the run reserved: views needing less (fast counts' coarse
+        // grids) use a corner of it, where reallocating would cost more than their passes,
+        // and a growth takes in every view reserved, so a run allocates once. A run whose
+        // views all need far less than an earlier run's (half the pixels) gets a
+        // buffer of its own size: every query pays for the buffer's tiles.
+        const int run_width = std::max(width, std::min(reserved_width_, int(max_size_)));
+        const int run_height = std::max(height, std::min(reserved_height_, int(max_size_)));
+        const bool shrink = reserved_width_ > 0 && 2ll * run_width * run_height < 1ll * width_ * height_;
+        if (width <= width_ && height <= height_ && !shrink) return;
+        width = shrink ? run_width : std::max(run_width, width_);
+        height = shrink ? run_height : std::max(run_height, height_);
         if (!fbo_) {
             glGenFramebuffers(1, &fbo_);
             glGenRenderbuffers(1, &depth_);
@@ -987,7 +997,8 @@ private:
     GpuMesh far_plane_;  // the triangle that clears depth (begin_far_plane)
     GLint max_size_ = 0;
     int width_ = 0, height_ = 0;
-    int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view reserved
+    int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view the run reserved
+    bool prepared_since_reserve_ = false;  // the next reserve() starts another run
     std::optional<View> view_;  // of the latest prepare()
     PixelRect drawn_;           // inside its region, every pixel drawn into since, cleared before (empty: none)
     Clip clip_;
