@@ -26,7 +26,8 @@ Counter passes_counter("analysis.environment_passes"), queries_counter("analysis
 class TimedOracle {
 public:
     TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove)
-        : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance), prove_(prove && batches()) {}
+        : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance),
+          prove_(prove && options.prove_free && batches()) {}
 
     // The next queries run on `view` over `env`, with `joined` drawn in when given (the
     // target, for the gripper tests). Views are told apart by address: forget() before a

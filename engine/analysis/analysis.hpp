@@ -91,6 +91,11 @@ using QueryObserver = std::function<void(const QueryId&, const View&, std::uint6
 struct AnalysisOptions {
     bool pictures = false;   // every query also fills a QueryPicture (a few extra passes)
     QueryObserver observer;  // optional
+    // Fast counts (plain counting) may report a query proved free on the CPU without asking
+    // the oracle (oracle/free_space_proof.hpp); off where every query must reach the oracle
+    // (`visaccess compare`, which pairs each with the ray caster's answer). Pictures too ask
+    // the oracle for every query.
+    bool prove_free = true;
 };
 
 // Access instances of the target in the order they are tried: priority, highest first;

@@ -4,21 +4,31 @@
 
 namespace visaccess {
 
+void PairedOracle::reserve(const View& view) {
+    if (prepared_since_reserve_) {  // another run: its views are not the last run's
+        pairs_.clear();
+        prepared_since_reserve_ = false;
+    }
+    primary_.reserve(view);
+    secondary_.reserve(view);
+}
+
 void PairedOracle::prepare(const View& view, const Environment& env, double contact_tolerance) {
-    pairs_.clear();
+    view_ = nullptr;  // until both hold it
+    prepared_since_reserve_ = true;
     primary_.prepare(view, env, contact_tolerance);
     secondary_.prepare(view, env, contact_tolerance);
+    view_ = &view;
 }
 
 void PairedOracle::add_to_environment(const TriangleMesh& mesh_world) {
-    pairs_.clear();
     primary_.add_to_environment(mesh_world);
     secondary_.add_to_environment(mesh_world);
 }
 
-PairedOracle::Key PairedOracle::key(const BodyQuery& query) {
+PairedOracle::Key PairedOracle::key(const View* view, const BodyQuery& query) const {
     const auto& m = query.pose.matrix();
-    return {fingerprint(*query.body), std::vector<double>(m.data(), m.data() + m.size())};
+    return {view, fingerprint(*query.body), std::vector<double>(m.data(), m.data() + m.size())};
 }
 
 QueryPair PairedOracle::compare(const BodyQuery& query, std::uint64_t primary, std::uint64_t secondary) {
@@ -33,7 +43,7 @@ QueryPair PairedOracle::compare(const BodyQuery& query, std::uint64_t primary, s
         primary_.occluded_samples(*query.body, query.pose, &*p.primary_picture);
         secondary_.occluded_samples(*query.body, query.pose, &*p.secondary_picture);
     }
-    pairs_[key(query)] = p;
+    pairs_[key(view_, query)] = p;
     return p;
 }
 
@@ -50,9 +60,11 @@ std::vector<std::uint64_t> PairedOracle::batch_occluded_samples(std::span<const 
     return primary;
 }
 
-const QueryPair& PairedOracle::pair(const BodyQuery& query) const {
-    const auto it = pairs_.find(key(query));
-    if (it == pairs_.end()) throw OracleFailure("no paired answer for this query since the environment changed");
+const QueryPair& PairedOracle::pair(const View& view, const BodyQuery& query) const { return pair_on(&view, query); }
+
+const QueryPair& PairedOracle::pair_on(const View* view, const BodyQuery& query) const {
+    const auto it = pairs_.find(key(view, query));
+    if (it == pairs_.end()) throw OracleFailure("no paired answer for this query on this view in this run");
     return it->second;
 }
 

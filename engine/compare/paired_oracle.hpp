@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -30,26 +31,30 @@ public:
         primary_.set_conservative(on);
         secondary_.set_conservative(on);
     }
-    void reserve(const View& view) override {
-        primary_.reserve(view);
-        secondary_.reserve(view);
-    }
+    void reserve(const View& view) override;
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;
     std::vector<std::uint64_t> batch_occluded_samples(std::span<const BodyQuery> queries) override;
-    // The comparison of a query asked since the environment last changed (the analysis
-    // may use a query after others asked later: QueryId::query names it).
-    const QueryPair& pair(const BodyQuery& query) const;
+    // The comparison of a query asked on `view` (the analysis may use a query after others
+    // asked later, on other views: QueryId::query and the observer's view name it), the
+    // latest asked there in this run; or on the view prepared last.
+    const QueryPair& pair(const View& view, const BodyQuery& query) const;
+    const QueryPair& pair(const BodyQuery& query) const { return pair_on(view_, query); }
 
 private:
-    using Key = std::pair<std::uint64_t, std::vector<double>>;  // the body's fingerprint, the pose
-    static Key key(const BodyQuery& query);
+    // The view's address, the body's fingerprint, the pose: the analysis keeps its views in
+    // place for a run, and asks each query of a view against one environment.
+    using Key = std::tuple<const View*, std::uint64_t, std::vector<double>>;
+    Key key(const View* view, const BodyQuery& query) const;
+    const QueryPair& pair_on(const View* view, const BodyQuery& query) const;
     QueryPair compare(const BodyQuery& query, std::uint64_t primary, std::uint64_t secondary);
     Oracle& primary_;
     Oracle& secondary_;
     CountTolerance tolerance_;
-    std::map<Key, QueryPair> pairs_;  // of the prepared environment
+    std::map<Key, QueryPair> pairs_;  // of this run
+    const View* view_ = nullptr;      // prepared last
+    bool prepared_since_reserve_ = false;  // the next reserve() starts another run
 };
 
 }  // namespace visaccess

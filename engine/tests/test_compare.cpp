@@ -157,7 +157,7 @@ TEST_CASE(paired_oracle_follows_the_primary_and_pictures_disagreements) {
     CHECK_EQ(zero.calls, 2);
 }
 
-TEST_CASE(paired_oracle_keeps_every_pair_of_a_batch_until_the_environment_changes) {
+TEST_CASE(paired_oracle_keeps_every_pair_of_a_batch_on_its_view) {
     FixedOracle gl(5), zero(0);
     const TriangleMesh box = make_box({1, 1, 1});
     const BodyQuery here{&box, Pose::Identity()};
@@ -171,8 +171,16 @@ TEST_CASE(paired_oracle_keeps_every_pair_of_a_batch_until_the_environment_change
     CHECK(!differ.pair(there).verdicts_agree);
     CHECK(differ.pair(here).primary_picture.has_value());
     CHECK_EQ(zero.calls, 4);  // two in the batch, two again with pictures
-    differ.prepare(View({0, 0, 1}, make_box({1, 1, 1}).bounds(), 0.1, 0.1), Environment{}, 0.001);
-    CHECK_THROWS(OracleFailure, differ.pair(here));
+    // Asked again on another view: each view keeps its own pairs until another run starts.
+    const View first({0, 0, 1}, make_box({1, 1, 1}).bounds(), 0.1, 0.1), second({1, 0, 0}, make_box({1, 1, 1}).bounds(), 0.1, 0.1);
+    differ.prepare(first, Environment{}, 0.001);
+    CHECK_THROWS(OracleFailure, differ.pair(here));  // not asked on it yet
+    differ.batch_occluded_samples(batch);
+    differ.prepare(second, Environment{}, 0.001);
+    CHECK_THROWS(OracleFailure, differ.pair(second, here));
+    CHECK(!differ.pair(first, here).verdicts_agree);  // asked on the first view, before the second was prepared
+    differ.reserve(first);  // another run
+    CHECK_THROWS(OracleFailure, differ.pair(first, here));
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

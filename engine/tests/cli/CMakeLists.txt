@@ -87,6 +87,10 @@ cli_test(diff_refuses_a_result_with_a_misspelt_member RC 2
 cli_test(compare_agrees_on_the_paper RC 0
   COMMAND $<TARGET_FILE:visaccess> compare ${paper} --resolution 0.001
   STDOUT "paper_cereal_box: 13 queries, all agree")
+# With fast counts too every query reaches both oracles: none is left to the free-space proof.
+cli_test(compare_asks_both_oracles_with_fast_counts RC 0
+  COMMAND $<TARGET_FILE:visaccess> compare ${paper} --counts fast
+  STDOUT "paper_cereal_box: 14 queries, all agree")
 # Silhouette edges exactly on pixel centres: GL's fill rule and the ray caster differ by
 # one column (600 against 630); compare must say so, picture it, and fail.
 cli_test(compare_pictures_a_disagreement RC 1
