@@ -27,7 +27,8 @@ namespace {
 
 const char* description = R"(Times each scene (default: every bundled fixture) with full counts and with fast counts
 (analysis.counts: fast: each object and contact query asked first on a 3x coarser grid that
-decides it where it can), on the GL oracle and on the Embree ray caster, interleaved, after
+decides it where it can, and each fine one proved free on the CPU counted 0 without the
+oracle), on the GL oracle and on the Embree ray caster, interleaved, after
 one warm-up run each; medians of N runs (default 9). Prints per scene the medians, fast / full
 and the passes and queries of each, then the geometric mean of the ratios; the paper
 fixture's fast GL analysis is issue 7's goal (at most 1.5 ms on 2 cores). Exit 1 when fast and

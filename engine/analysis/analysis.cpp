@@ -80,11 +80,9 @@ public:
     // GL draws those views' environments before it waits.
     void submit(std::span<const BodyQuery> queries) {
         const Unproved rest = unproved(queries);
-        for (std::size_t i = 0, n = 0; i < queries.size(); ++i) {
-            const bool asked = n < rest.positions.size() && rest.positions[n] == i;
-            submitted_to_oracle_.push_back(asked);
-            n += asked;
-        }
+        const std::size_t first = submitted_to_oracle_.size();
+        submitted_to_oracle_.resize(first + queries.size(), false);
+        for (const std::size_t i : rest.positions) submitted_to_oracle_[first + i] = true;
         if (rest.queries.empty()) return;
         hold_wanted();
         Stage::Scope t(query_stage);

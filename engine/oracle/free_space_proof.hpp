@@ -6,13 +6,13 @@
 // thousand rays, would (the free direction of a scene, every sample of it).
 //
 // The bound is the conservative rule's (conservative_rule.hpp) on squares as large as the
-// body's footprint and halves of them down to single pixels: over a square, every back face of the body lies no
-// deeper than the far bound of the body's triangles there, and every environment surface
-// no nearer than the least near bound of the environment's triangles there. A sample at a
-// pixel centre is occluded only where its back face lies deeper than the environment there
-// by more than the tolerance; a square whose bounds leave no such room holds no occluded
-// sample. Squares are split until the room is shown everywhere (proved) or a single pixel
-// lacks it (not proved: the oracle is asked). It errs only one way:
+// body's footprint and halves of them down to single pixels: over a square, every back face
+// of the body lies no deeper than the far bound of the body's triangles there, and every
+// environment surface no nearer than the least near bound of the environment's triangles
+// there. A sample at a pixel centre is occluded only where its back face lies deeper than
+// the environment there by more than the tolerance; a square whose bounds leave no such
+// room holds no occluded sample. Squares are split until the room is shown everywhere
+// (proved) or a single pixel lacks it (not proved: the oracle is asked). It errs one way:
 // - every triangle of the body counts, front faces and edge-on ones too, and every
 //   environment triangle that reaches the clip region (the GL oracle's chunks, shared):
 //   more triangles can only hide room, never make it; the environment lies no nearer
@@ -41,12 +41,14 @@ namespace visaccess {
 class FreeSpaceProof {
 public:
     // A body whose footprint has more environment triangles near it (before the cut-off)
-    // is left to the oracle untried: there a proof costs more than the query it may save,
-    // and clutter that close mostly blocks (bench/speed_bench.cpp measures both).
+    // is left to the oracle untried: clutter that close mostly blocks, and finding the
+    // blocked pixel cost 0.07-0.16 ms a query against 600-1900 triangles (the report's
+    // 1000 boxes in the sweeps and clutter clouds), more than the query it would save.
     static constexpr std::uint64_t max_environment_triangles = 512;
 
     // The environment the next proofs are against: `env`, and `joined` when given (the
-    // target, for the gripper), on `view`'s grid. Each must outlive the proofs made on it.
+    // target, for the gripper), on `view`'s grid; before the first proof. Each must outlive
+    // the proofs made on it.
     void use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance);
     // True only where the query counts 0 on the plain pixel rule; false proves nothing.
     // The footprint is checked as the oracles check it (View::query_footprint throws).

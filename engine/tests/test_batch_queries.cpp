@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "mm_scene.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
@@ -20,16 +21,10 @@ using namespace visaccess;
 
 namespace {
 
-constexpr double mm = 0.001;
+using test::at_mm;
+using test::box_mm;
+using test::mm;
 using Factory = std::function<std::unique_ptr<Oracle>()>;
-
-TriangleMesh box_mm(const Vec3& lo, const Vec3& hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
-
-Pose at_mm(double x, double y, double z) {
-    Pose p = Pose::Identity();
-    p.translation() = Vec3(x, y, z) * mm;
-    return p;
-}
 
 struct Scene {
     AlignedBox workspace;

@@ -19,6 +19,7 @@
 
 #include "both_oracles.hpp"
 #include "check.hpp"
+#include "mm_scene.hpp"
 #include "visaccess/core/splitmix64.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/cell_selection.hpp"
@@ -30,22 +31,10 @@ using namespace visaccess;
 
 namespace {
 
-constexpr double mm = 0.001;
-
-TriangleMesh box_mm(const Vec3& lo, const Vec3& hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
-
-Pose at_mm(double x, double y, double z) {
-    Pose p = Pose::Identity();
-    p.translation() = Vec3(x, y, z) * mm;
-    return p;
-}
-
-AlignedBox workspace() {
-    AlignedBox b;
-    b.min = Vec3::Zero();
-    b.max = Vec3(0.1, 0.1, 0.1);
-    return b;
-}
+using test::at_mm;
+using test::box_mm;
+using test::mm;
+AlignedBox workspace() { return test::workspace_100mm(); }
 
 Clip clip_of(const AlignedBox& box) {
     Clip c;

@@ -12,6 +12,7 @@
 
 #include "both_oracles.hpp"
 #include "check.hpp"
+#include "mm_scene.hpp"
 #include "visaccess/analysis/analysis.hpp"
 #include "visaccess/compare/result_diff.hpp"
 #include "visaccess/core/splitmix64.hpp"
@@ -24,23 +25,11 @@ using namespace visaccess;
 
 namespace {
 
-constexpr double mm = 0.001;
+using test::at_mm;
+using test::box_mm;
+using test::mm;
+AlignedBox workspace() { return test::workspace_100mm(); }
 constexpr double tolerance = 0.5 * mm;
-
-TriangleMesh box_mm(const Vec3& lo, const Vec3& hi) { return make_box((hi - lo) * mm, 0.5 * (lo + hi) * mm); }
-
-Pose at_mm(double x, double y, double z) {
-    Pose p = Pose::Identity();
-    p.translation() = Vec3(x, y, z) * mm;
-    return p;
-}
-
-AlignedBox workspace() {
-    AlignedBox b;
-    b.min = Vec3::Zero();
-    b.max = Vec3(0.1, 0.1, 0.1);
-    return b;
-}
 
 // What each oracle counts for `queries` on `env` (and `joined`) in `view`.
 std::vector<std::vector<std::uint64_t>> oracle_counts(std::vector<std::unique_ptr<Oracle>>& oracles, const View& view,
