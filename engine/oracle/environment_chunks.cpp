@@ -92,6 +92,10 @@ std::uint64_t ChunkedEnvironment::key(std::span<const TriangleMesh* const> meshe
 ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> meshes, const CellSet* cells, const Clip& clip)
     : key_(key(meshes, cells, clip)) {
     std::vector<Triangle> triangles;
+    std::size_t most = cells ? 12 * cells->cells.size() : 0, vertices = cells ? 8 * cells->cells.size() : 0;
+    for (const TriangleMesh* m : meshes) most += m->triangles.size(), vertices += m->vertices.size();
+    triangles.reserve(most);  // records of 88 bytes: growing by copies cost as much as the rest
+    positions.reserve(3 * vertices);
     for (const TriangleMesh* m : meshes) {
         const auto base = static_cast<std::uint32_t>(positions.size() / 3);
         for (const Vec3& v : m->vertices)
@@ -124,21 +128,32 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
         t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
                    spread_bits(std::uint64_t(q.z())) << 2;
     }
-    // Group by group, then by code; stable, so equal codes keep the input's order.
-    std::stable_sort(triangles.begin(), triangles.end(), [](const Triangle& a, const Triangle& b) {
-        return a.group() != b.group() ? a.group() < b.group() : a.morton < b.morton;
-    });
+    // Group by group, then by code, equal codes in the input's order: sorted as small keys
+    // (sorting the records themselves moved 88 bytes a step).
+    struct Order {
+        int group;
+        std::uint64_t morton;
+        std::uint32_t index;
+        bool operator<(const Order& o) const {
+            return group != o.group ? group < o.group : morton != o.morton ? morton < o.morton : index < o.index;
+        }
+    };
+    std::vector<Order> order(triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+        order[i] = {triangles[i].group(), triangles[i].morton, static_cast<std::uint32_t>(i)};
+    std::sort(order.begin(), order.end());
 
     indices.reserve(triangles.size() * 3);
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
-        const Triangle& t = triangles[i];
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const Triangle& t = triangles[order[i].index];
+        const Triangle* previous = i ? &triangles[order[i - 1].index] : nullptr;
         // A chunk also ends where the codes leave a cell of a 16^3 grid over the environment,
         // so that one chunk never spans far-apart meshes (a plate and a floor below it), and a
         // triangle wider than two cells (a plane, a wall) lies alone: its bounds would keep the
         // small triangles beside it in every view that sees it, and its depth in every one
         // that does not (a table behind the target).
-        const bool new_cell = i == 0 || (t.morton >> cell_shift) != (triangles[i - 1].morton >> cell_shift) || t.large ||
-                              triangles[i - 1].large;
+        const bool new_cell = !previous || (t.morton >> cell_shift) != (previous->morton >> cell_shift) || t.large ||
+                              previous->large;
         if (chunks.empty() || chunks.back().inside_clip != t.inside_clip || chunks.back().closed != t.closed ||
             new_cell || chunks.back().count == 3 * triangles_per_chunk)
             chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip, t.closed});
