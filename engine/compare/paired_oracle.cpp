@@ -5,7 +5,7 @@
 namespace visaccess {
 
 void PairedOracle::reserve(const View& view) {
-    if (prepared_since_reserve_) {  // another run: its views are not the last run's
+    if (prepared_since_reserve_) {  // another run (Oracle::reserve): its views are not the last run's
         pairs_.clear();
         prepared_since_reserve_ = false;
     }

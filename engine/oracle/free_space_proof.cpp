@@ -34,6 +34,14 @@ Clip grown(const Clip& clip, double by) {
     return g;
 }
 
+// Every chunk of a selection, whatever its kind.
+std::vector<std::uint32_t> all_chunks(const ChunkSelection& s) {
+    std::vector<std::uint32_t> all = s.closed;
+    all.insert(all.end(), s.inside_clip.begin(), s.inside_clip.end());
+    all.insert(all.end(), s.straddling.begin(), s.straddling.end());
+    return all;
+}
+
 }  // namespace
 
 void FreeSpaceProof::use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance) {
@@ -74,11 +82,17 @@ FreeSpaceProof::Part& FreeSpaceProof::part_of(const void* source, const Environm
     return part;
 }
 
+// What the part holds of another view goes: its projections, and the chunks it saw.
+void FreeSpaceProof::refresh(Part& part) {
+    if (part.generation == generation_) return;
+    part.generation = generation_;
+    part.triangles.clear();
+    const std::vector<std::uint32_t> seen = all_chunks(part.chunks->select(*view_, tolerance_));
+    part.seen.reset();
+    if (seen.size() <= max_listed_chunks) part.seen = seen;
+}
+
 const FreeSpaceProof::GridTriangle* FreeSpaceProof::project(Part& part, std::uint32_t chunk) {
-    if (part.generation != generation_) {  // the triangles on an older view's grid go
-        part.triangles.clear();
-        part.generation = generation_;
-    }
     if (part.projected[chunk] != generation_) {
         const ChunkedEnvironment& ce = *part.chunks;
         const EnvironmentChunk& c = ce.chunks[chunk];
@@ -100,29 +114,21 @@ const FreeSpaceProof::GridTriangle* FreeSpaceProof::project(Part& part, std::uin
     return part.triangles.data() + part.first[chunk];
 }
 
-// The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass.
-ChunkSelection FreeSpaceProof::near_footprint(Part& part, const View& near) {
+// The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass,
+// into `chunks`; returns their triangles.
+std::uint64_t FreeSpaceProof::near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const {
     const ChunkedEnvironment& ce = *part.chunks;
-    if (part.seen_generation != generation_) {
-        part.seen_generation = generation_;
-        part.seen.reset();
-        const ChunkSelection s = ce.select(*view_, tolerance_);
-        if (s.closed.size() + s.inside_clip.size() + s.straddling.size() <= max_listed_chunks) {
-            part.seen.emplace(s.closed);
-            part.seen->insert(part.seen->end(), s.inside_clip.begin(), s.inside_clip.end());
-            part.seen->insert(part.seen->end(), s.straddling.begin(), s.straddling.end());
-        }
+    if (part.seen) {  // as select() tests its chunks, over the few the view's region sees
+        chunks.clear();
+        const double cutoff = near.environment_cutoff(tolerance_);
+        for (const std::uint32_t k : *part.seen)
+            if (may_reach_region_before(near, ce.chunks[k].bounds, cutoff)) chunks.push_back(k);
+    } else {
+        chunks = all_chunks(ce.select(near, tolerance_));
     }
-    if (!part.seen) return ce.select(near, tolerance_);
-    ChunkSelection s;  // as select() makes it, from the chunks listed
-    const double cutoff = near.environment_cutoff(tolerance_);
-    for (const std::uint32_t k : *part.seen) {
-        const EnvironmentChunk& c = ce.chunks[k];
-        if (!may_reach_region_before(near, c.bounds, cutoff)) continue;
-        (c.closed ? s.closed : c.inside_clip ? s.inside_clip : s.straddling).push_back(k);
-        s.triangles += c.count / 3;
-    }
-    return s;
+    std::uint64_t triangles = 0;
+    for (const std::uint32_t k : chunks) triangles += ce.chunks[k].count / 3;
+    return triangles;
 }
 
 bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
@@ -148,28 +154,25 @@ bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     near.narrow_depth(deepest + room_lost_);
     Part* parts[2] = {&part_of(env_, *env_, nullptr), joined_ ? &part_of(joined_, *env_, joined_) : nullptr};
     const std::size_t used = joined_ ? 2 : 1;
-    near_chunks_.resize(used);
     std::uint64_t triangles = 0;
     for (std::size_t p = 0; p < used; ++p) {
-        near_chunks_[p] = near_footprint(*parts[p], near);
-        triangles += near_chunks_[p].triangles;
+        refresh(*parts[p]);
+        triangles += near_footprint(*parts[p], near, near_chunks_[p]);
     }
     if (triangles > max_environment_triangles) {
         dense_counter.add();
         return false;
     }
-    const auto each_chunk = [&](auto&& f) {
-        for (std::size_t p = 0; p < used; ++p)
-            for (const auto* list : {&near_chunks_[p].closed, &near_chunks_[p].inside_clip, &near_chunks_[p].straddling})
-                for (const std::uint32_t k : *list) f(*parts[p], k);
-    };
-    each_chunk([&](Part& part, std::uint32_t k) { project(part, k); });  // every one before any is pointed to
+    for (std::size_t p = 0; p < used; ++p)  // every projection made before any triangle is pointed to
+        for (const std::uint32_t k : near_chunks_[p]) project(*parts[p], k);
     near_.clear();
-    each_chunk([&](Part& part, std::uint32_t k) {
-        const GridTriangle* t = project(part, k);
-        for (std::uint32_t n = 0; n < part.chunks->chunks[k].count / 3; ++n, ++t)
-            if (t->x1 >= around.x0 && t->x0 <= around.x1 && t->y1 >= around.y0 && t->y0 <= around.y1) near_.push_back(t);
-    });
+    for (std::size_t p = 0; p < used; ++p)
+        for (const std::uint32_t k : near_chunks_[p]) {
+            const GridTriangle* t = project(*parts[p], k);
+            for (std::uint32_t n = 0; n < parts[p]->chunks->chunks[k].count / 3; ++n, ++t)
+                if (t->x1 >= around.x0 && t->x0 <= around.x1 && t->y1 >= around.y0 && t->y0 <= around.y1)
+                    near_.push_back(t);
+        }
 
     // Squares from one as large as the footprint, aligned to their size (at most 2 x 2 of
     // them cover it), halved where they do not show the room.

@@ -61,25 +61,25 @@ private:
         conservative::GridTriangle g;
         double x0, y0, x1, y1, zmin;  // its bounds on the grid, and its nearest depth
     };
-    // One chunked part of the environment (an Environment, or the joined mesh) and the
-    // triangles of its chunks on the grid of the view in use, projected when a proof first
-    // needs them.
+    // One chunked part of the environment (an Environment, or the joined mesh) and, for the
+    // view in use, the chunks its region may see and their triangles on the grid, projected
+    // when a proof first needs them.
     struct Part {
         const void* source = nullptr;  // what it was made of
         std::shared_ptr<const ChunkedEnvironment> chunks;  // made at its first proof
-        std::uint32_t generation = 0;          // of the view `triangles` are on
+        std::uint32_t generation = 0;          // of the view the rest is for
         std::vector<std::uint32_t> projected;  // per chunk: the generation it was projected in
         std::vector<std::uint32_t> first;      // per chunk: its first triangle in `triangles`
         std::vector<GridTriangle> triangles;
         // The chunks the view's region may see, when few: a proof tests those instead of the tree.
-        std::uint32_t seen_generation = 0;
         std::optional<std::vector<std::uint32_t>> seen;
     };
     // Beyond this many chunks in a view's region, a proof searches the chunks' tree.
     static constexpr std::size_t max_listed_chunks = 256;
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
+    void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
-    ChunkSelection near_footprint(Part& part, const View& near);
+    std::uint64_t near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const;
     bool free_over(int i, int j, int size, std::size_t depth);
     double clip_entry(int i, int j, int size) const;
 
@@ -98,7 +98,7 @@ private:
     std::vector<GridTriangle> body_;
     std::vector<const GridTriangle*> near_;
     std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
-    std::vector<ChunkSelection> near_chunks_;  // per part: the chunks near a footprint
+    std::vector<std::uint32_t> near_chunks_[2];  // per part used: the chunks near a footprint
 };
 
 }  // namespace visaccess

@@ -48,7 +48,9 @@ public:
     }
     // A view the oracle is about to be asked to prepare (the analysis tells every view of a
     // run before the first): it may size its buffers once for all of them (GL: its
-    // framebuffer, which llvmpipe zeroes whenever it is allocated). No count depends on it.
+    // framebuffer, which llvmpipe zeroes whenever it is allocated). A reserve() after a
+    // prepare() starts another run: the views reserved before were the last run's. No count
+    // depends on it.
     virtual void reserve(const View& view) { (void)view; }
     // Fixes the view and draws the environment (one pass, reused by the queries after it).
     virtual void prepare(const View& view, const Environment& env, double contact_tolerance) = 0;

@@ -388,7 +388,7 @@ public:
     const GlContext& context() const { return *context_; }
     void set_conservative(bool on) override { conservative_next_ = on; }
     void reserve(const View& view) override {
-        if (prepared_since_reserve_) {  // a new run: the views reserved before were another's
+        if (prepared_since_reserve_) {  // another run (Oracle::reserve)
             reserved_width_ = reserved_height_ = 0;
             prepared_since_reserve_ = false;
         }
