@@ -80,7 +80,7 @@ std::vector<RecordedQuery> record_queries(const World& world, Oracle& oracle) {
         q.direction = view.forward();
         q.occluded = occluded;
         if (id.body == "object") {
-            q.body = target.local;
+            q.body = *id.query.body;  // the target as the analysis tests it (side_tolerance)
             q.pose = target.pose;
         } else {
             const AccessInstance* access = nullptr;
@@ -89,7 +89,7 @@ std::vector<RecordedQuery> record_queries(const World& world, Oracle& oracle) {
             if (!access || !id.sample) throw std::logic_error("a gripper query of no access sample");
             const ContactSample& s = access->samples.at(*id.sample);
             // As the analysis places it: moved back by a quality step's stand-off, grown by a clearance step.
-            q.body = id.grown > 0 ? world.gripper.grown(id.grown) : world.gripper.mesh;
+            q.body = *id.query.body;
             q.pose = gripper_pose(s.point - id.stand_off * access->direction, access->direction, s.closing);
             q.gripper_test = true;
         }

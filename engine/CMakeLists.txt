@@ -46,7 +46,7 @@ visaccess_layer(core core
   PRIVATE ${CMAKE_DL_LIBS})
 visaccess_layer(world world
   SOURCES world/world.cpp world/polygon.cpp world/clip_geometry.cpp world/contact_curve.cpp
-          world/octree.cpp world/capture.cpp
+          world/octree.cpp world/capture.cpp world/side_erosion.cpp world/query_bodies.cpp
   PUBLIC visaccess_core
   PRIVATE octomap octomath)
 target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -6,6 +6,7 @@
 
 #include "visaccess/analysis/coarse_cells.hpp"
 #include "visaccess/analysis/contact_order.hpp"
+#include "visaccess/world/query_bodies.hpp"
 #include "visaccess/analysis/quality.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/free_space_proof.hpp"
@@ -272,12 +273,13 @@ struct ContactCount {
 // target drawn in, at the analysis resolution.
 class SampleTester {
 public:
-    SampleTester(const World& world, TimedOracle& timed, const View& view, const Environment& env, const DirectionResult& d)
-        : world_(world), s_(world.settings), timed_(timed), view_(view), env_(env), d_(d) {}
+    SampleTester(const World& world, QueryBodies& bodies, TimedOracle& timed, const View& view, const Environment& env,
+                 const DirectionResult& d)
+        : world_(world), s_(world.settings), bodies_(bodies), timed_(timed), view_(view), env_(env), d_(d) {}
 
     // The gripper at the contact point, the first query of every sample.
     BodyQuery contact_query(const ContactSample& sample) const {
-        return {&world_.gripper.mesh, gripper_pose(sample.point, d_.direction, sample.closing)};
+        return {&bodies_.gripper(0), gripper_pose(sample.point, d_.direction, sample.closing)};
     }
 
     // `contact`: the count of contact_query(sample), already reported.
@@ -296,10 +298,10 @@ public:
         if (s_.quality) {
             // Blocked at the contact point: the smallest free stand-off, if a finger length back is free.
             const double length = world_.gripper.finger_length;
-            if (!free && query(k, world_.gripper.mesh, pose_at(length), length, 0) == 0) {
+            if (!free && query(k, bodies_.gripper(0), pose_at(length), length, 0) == 0) {
                 free = true;
                 stand_off = bisect_to_step(0, length, s_.resolution, [&](double so) {
-                    return query(k, world_.gripper.mesh, pose_at(so), so, 0) == 0;
+                    return query(k, bodies_.gripper(0), pose_at(so), so, 0) == 0;
                 });
             }
             if (free) trial.stand_off = stand_off;
@@ -315,7 +317,7 @@ public:
             // well below it (and a gripper grown past half its opening overlaps itself, whose
             // coincident faces the two oracles count differently).
             const Pose pose = pose_at(stand_off);
-            const auto free_grown = [&](double c) { return query(k, world_.gripper.grown(c), pose, stand_off, c) == 0; };
+            const auto free_grown = [&](double c) { return query(k, bodies_.gripper(c), pose, stand_off, c) == 0; };
             double c = bisect_to_step(max_clearance, 0, s_.resolution, free_grown);
             if (max_clearance - c <= s_.resolution && free_grown(max_clearance)) c = max_clearance;
             trial.clearance = c;
@@ -331,6 +333,7 @@ private:
     }
     const World& world_;
     const AnalysisSettings& s_;
+    QueryBodies& bodies_;
     TimedOracle& timed_;
     const View& view_;
     const Environment& env_;
@@ -490,7 +493,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);
-    const BodyQuery object{&target.local, target.pose};
+    QueryBodies bodies(world);  // the target and the gripper as tested (side_tolerance)
     // Every direction's grids, made before any is used: the oracle tells views apart by address.
     struct Grids {
         View fine;
@@ -500,6 +503,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         std::unique_ptr<CellSet> coarse_cells;       // plain counting: the cells its pass draws, when not all
         Environment coarse_env;                      // the coarse object query's environment
         View object;                                 // the fine grid narrowed to the target (object_access_view)
+        BodyQuery object_query;                      // the target as this direction tests it
     };
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
@@ -509,7 +513,8 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     for (const AccessInstance* access : order) {
         View fine = access_view(world, *access);
         View target_only = object_access_view(world, *access, fine);
-        Grids g{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only)};
+        Grids g{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only),
+                BodyQuery{&bodies.object(*access), target.pose}};
         if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
             g.coarse = coarse_access_view(world, *access, g.fine);
             if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
@@ -530,7 +535,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         for (Grids& g : grids)
             if (g.coarse) {
                 timed.use_coarse(*g.coarse, g.coarse_env);
-                timed.submit({&object, 1});
+                timed.submit({&g.object_query, 1});
             }
         const std::vector<std::uint64_t> counts = timed.collect();
         std::size_t n = 0;
@@ -560,6 +565,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         d.grid_height = view.height();
 
         // Object visibility (paper V): zero occluded back-face samples means retrievable.
+        const BodyQuery& object = grids[a].object_query;
         const QueryId object_query{d.name, "object", std::nullopt, 0, 0, object};
         if (coarse) {
             QueryId coarse_query = object_query;
@@ -569,7 +575,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 timed.report(*coarse, coarse_query, d.object_occluded_samples);
             } else {
                 timed.use_coarse(*coarse, grids[a].coarse_env);
-                d.object_occluded_samples = timed.query(target.local, target.pose, coarse_query);
+                d.object_occluded_samples = timed.query(*object.body, object.pose, coarse_query);
             }
             d.object_coarse = coarse_count_decides(d.object_occluded_samples, s.conservative);
         }
@@ -578,7 +584,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         // contacts try the coarse grid where it decided the object: it proves the same
         // verdict (conservative counting: free) and is still prepared. (Plain counting's
         // coarse grid proves blockage; a blocked object ends the direction.)
-        SampleTester tester(world, timed, view, object_env, d);
+        SampleTester tester(world, bodies, timed, view, object_env, d);
         ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
                                target.world, view, d.object_coarse ? &*coarse : nullptr, s);
         if (!d.object_coarse) {
@@ -600,7 +606,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
                 // direction draws no environment only the gripper could reach. Pictures keep
                 // the whole view, for the surroundings they show.
                 timed.use(timed.batches() ? grids[a].object : view, object_env);
-                d.object_occluded_samples = timed.query(target.local, target.pose, object_query);
+                d.object_occluded_samples = timed.query(*object.body, object.pose, object_query);
             }
         }
         d.retrievable = d.object_occluded_samples == 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "visaccess/core/error.hpp"
+#include "visaccess/world/query_bodies.hpp"
 
 namespace visaccess {
 
@@ -184,11 +185,15 @@ void to_json(Json& j, const AnalysisSettings& s) {
          {"conservative", s.conservative}};
     // Written only where it is not the default, so results of full counts read as before.
     if (s.counts != Counts::full) j["counts"] = name_of(s.counts, counts_names);
+    // The side tolerance in force (its default follows the mode), written where it erodes:
+    // results of the paper's test read as before.
+    if (const double side = side_tolerance(s); side > 0) j["side_tolerance"] = side;
 }
 
 void from_json(const Json& j, AnalysisSettings& s) {
     const Members m(j, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                        "min_overlap", "priorities", "clearance", "min_clearance", "conservative", "counts"});
+                        "min_overlap", "priorities", "clearance", "min_clearance", "conservative", "counts",
+                        "side_tolerance"});
     s.resolution = m("resolution", number);
     s.contact_tolerance = m("contact_tolerance", number);
     s.locality_radius = m("locality_radius", measured);
@@ -212,6 +217,10 @@ void from_json(const Json& j, AnalysisSettings& s) {
     s.min_clearance = m("min_clearance", number);
     s.conservative = m("conservative", boolean);
     if (m.has("counts")) s.counts = m("counts", [](const Json& v) { return named(v, counts_names); });
+    if (m.has("side_tolerance")) {
+        s.side_tolerance = m("side_tolerance", number);
+        if (!(*s.side_tolerance > 0)) throw ResultFormatError("side_tolerance", "is not above 0 (it is written only where it erodes)", false);
+    }
 }
 
 void to_json(Json& j, const CaptureSummary& c) {

@@ -22,6 +22,7 @@
 #include "visaccess/analysis/expectation.hpp"
 #include "visaccess/analysis/result_json.hpp"
 #include "visaccess/analysis/work_bound.hpp"
+#include "visaccess/world/query_bodies.hpp"
 #include "cli/world_commands.hpp"
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
@@ -313,6 +314,9 @@ void apply_overrides(const Options& o, World& world) {
             throw UsageError("--priority " + p + ": the target '" + world.target_object().id + "' has no access '" + name + "'");
     }
     if (o.conservative) world.settings.conservative = true;
+    // The side tolerance's default follows the mode: a scene fine in plain mode may erode a
+    // thin body inside out in conservative mode.
+    if (auto defect = side_erosion_defect(world)) throw UsageError(world.source + ": " + *defect);
 }
 
 // Refused before any rendering (and before a GL context is made): a scene that asks for
@@ -475,18 +479,21 @@ int cmd_compare_exact(const Options& o, char**) {
     World world;
     load(o, world);
     const bool own_mode = world.settings.conservative;
-    QueryJudge judge(world, SweepMethod::continuous);
     std::printf("%-8s %-13s %8s %14s %14s\n", "oracle", "mode", "queries", "false accepts", "false rejects");
     std::vector<std::string> findings;
     std::size_t failures = 0;
     for (const bool conservative : {false, true}) {
+        World w = world;
+        seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
+        w.settings.conservative = conservative;
+        // The mode's own side tolerance (its default follows the mode): the judge erodes the
+        // bodies as the oracles of that mode do.
+        if (auto defect = side_erosion_defect(w)) throw UsageError(w.source + ": " + (conservative ? "conservative" : "plain") + " mode: " + *defect);
+        QueryJudge judge(w, SweepMethod::continuous);
         for (const std::string oracle : {"gl", "raycast"}) {
             Options run = o;
             run.oracle = oracle;
             const std::unique_ptr<Oracle> oracle_of_run = make_oracle(run);
-            World w = world;
-            seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
-            w.settings.conservative = conservative;
             std::size_t queries = 0, accepts = 0, rejects = 0;
             const std::string mode = conservative ? "conservative" : "plain";
             AnalysisOptions options;

@@ -5,7 +5,7 @@
 namespace visaccess {
 
 QueryJudge::QueryJudge(const World& world, SweepMethod method)
-    : world_(world), method_(method), object_env_(exact_object_environment(world)),
+    : world_(world), method_(method), bodies_(world), object_env_(exact_object_environment(world)),
       gripper_env_(exact_gripper_environment(world)) {}
 
 const SweepVerdict& QueryJudge::verdict(const QueryId& id) {
@@ -19,14 +19,12 @@ const SweepVerdict& QueryJudge::verdict(const QueryId& id) {
     const double step = world_.settings.resolution, tolerance = world_.settings.contact_tolerance;
     SweepVerdict v;
     if (id.body == "object") {
-        v = object_env_->sweep(target.local, target.pose, access->direction, tolerance, method_, step);
+        v = object_env_->sweep(bodies_.object(*access), target.pose, access->direction, tolerance, method_, step);
     } else {
         if (!id.sample || *id.sample >= access->samples.size()) throw std::logic_error("a gripper query without its sample");
         const ContactSample& s = access->samples[*id.sample];
         const Pose pose = gripper_pose(s.point - id.stand_off * access->direction, access->direction, s.closing);
-        const TriangleMesh& body = id.grown > 0 ? grown_.try_emplace(id.grown, world_.gripper.grown(id.grown)).first->second
-                                                : world_.gripper.mesh;
-        v = gripper_env_->sweep(body, pose, access->direction, tolerance, method_, step);
+        v = gripper_env_->sweep(bodies_.gripper(id.grown), pose, access->direction, tolerance, method_, step);
     }
     return verdicts_.emplace(key, v).first->second;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Decides the analysis's queries on the exact geometry (exact_sweep.hpp): the query's body,
 // pose and environment rebuilt from its QueryId as the analysis made them (the gripper
-// grown by its clearance step and backed off by its stand-off). Verdicts are
+// grown by its clearance step and backed off by its stand-off; both bodies eroded by the side
+// tolerance, as world/query_bodies.hpp makes them for the oracles). Verdicts are
 // kept by query, so any number of oracles and modes ask for each once.
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <tuple>
 
 #include "visaccess/analysis/analysis.hpp"
+#include "visaccess/world/query_bodies.hpp"
 #include "visaccess/exact/exact_sweep.hpp"
 
 namespace visaccess {
@@ -22,8 +24,8 @@ public:
 private:
     const World& world_;
     SweepMethod method_;
+    QueryBodies bodies_;
     std::unique_ptr<ExactEnvironment> object_env_, gripper_env_;
-    std::map<double, TriangleMesh> grown_;  // the gripper by clearance step
     std::map<std::tuple<std::string, std::string, std::optional<std::size_t>, double, double>, SweepVerdict> verdicts_;
 };
 

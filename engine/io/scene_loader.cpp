@@ -10,6 +10,7 @@
 #include "visaccess/io/yaml_doc.hpp"
 #include "visaccess/world/contact_curve.hpp"
 #include "visaccess/world/polygon.hpp"
+#include "visaccess/world/query_bodies.hpp"
 
 namespace visaccess {
 namespace {
@@ -176,29 +177,49 @@ void check_grid_size(const AlignedBox& workspace, double resolution, const Field
 }
 
 // What the conservative rule blocks that exact geometry lets pass (README, Conservative
-// mode), said once, at the key that asks for it. A contact along the view stays free while
-// the rule's depth bounds spread less than the tolerance: a surface tilted by theta spreads
-// them by up to resolution * sqrt(2) * tan(theta) (tilted toward a pixel's diagonal).
+// mode), said once, at the key that asks for it. Sideways: a pixel counts where its square
+// (grown by 1/256 pixel on each side) holds both the environment and the body eroded by the
+// side tolerance s, so a gap of more than the square's diagonal between the two is always
+// free: an object resting on a table slides along it when s exceeds that diagonal. Along the
+// view: a contact stays free while the rule's depth bounds spread less than the tolerance; a
+// surface tilted by theta spreads them by up to resolution * sqrt(2) * tan(theta).
 void warn_conservative_blocking(const AnalysisSettings& s, const SourceLocation& where) {
     const double tilt = std::atan(s.contact_tolerance / (std::sqrt(2.0) * s.resolution)) * 180.0 / M_PI;
+    const double diagonal = std::sqrt(2.0) * (1.0 + 2.0 / 256.0) * s.resolution;
+    const double side = side_tolerance(s);
+    std::string sideways;
+    if (side <= diagonal) {
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "side_tolerance %g m is not above a pixel's diagonal (%g m): a body resting on or sliding "
+                      "along a surface may be blocked (set side_tolerance above it); and ",
+                      side, diagonal);
+        sideways = text;
+    }
     std::fprintf(stderr,
-                 "%s:%zu:%zu: warning: conservative: a body passing within one pixel (%g m) sideways of the "
-                 "environment is blocked (an object resting on a table no longer slides along it), and so is "
-                 "a resting contact on a surface tilted more than %.1f degrees to the view (the pixel's "
-                 "half-diagonal %g m against contact_tolerance %g m)\n",
-                 where.file.c_str(), where.line, where.column, s.resolution, tilt, s.resolution / std::sqrt(2.0),
+                 "%s:%zu:%zu: warning: conservative: %sa resting contact on a surface tilted more than %.1f degrees "
+                 "to the view is blocked (the pixel's half-diagonal %g m against contact_tolerance %g m)\n",
+                 where.file.c_str(), where.line, where.column, sideways.c_str(), tilt, s.resolution / std::sqrt(2.0),
                  s.contact_tolerance);
 }
 
-AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities) {
-    const MapReader a(f, {"resolution", "contact_tolerance", "locality_radius", "mode", "contact_order", "quality",
-                          "min_overlap", "priorities", "clearance", "min_clearance", "conservative", "counts"});
+// `side_where`: the key the side tolerance comes from (its own, or `conservative` whose
+// default it takes), for the erosion's check once the bodies are read.
+AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std::vector<NamedField>* priorities,
+                               SourceLocation* side_where) {
+    const MapReader a(f, {"resolution", "contact_tolerance", "side_tolerance", "locality_radius", "mode",
+                          "contact_order", "quality", "min_overlap", "priorities", "clearance", "min_clearance",
+                          "conservative", "counts"});
     AnalysisSettings s;
     if (auto v = a.optional("resolution")) {
         s.resolution = read_positive(*v);
         check_grid_size(workspace, s.resolution, *v);
     }
     if (auto v = a.optional("contact_tolerance")) s.contact_tolerance = read_non_negative(*v);
+    if (auto v = a.optional("side_tolerance")) {
+        s.side_tolerance = read_non_negative(*v);
+        *side_where = v->where;
+    }
     if (auto v = a.optional("locality_radius")) {
         if (!(v->node.IsScalar() && v->node.Scalar() == "global")) s.locality_radius = read_positive(*v);
     }
@@ -219,11 +240,15 @@ AnalysisSettings read_analysis(const Field& f, const AlignedBox& workspace, std:
         s.min_clearance = read_non_negative(*v);
         if (s.min_clearance > max_clearance) v->fail("min_clearance must be at most 0.05 m (the largest clearance measured)");
     }
+    if (auto v = a.optional("counts")) s.counts = read_choice(*v, {"full", "fast"}) == "full" ? Counts::full : Counts::fast;
+    // Last: its warning and the side tolerance's default depend on the keys above.
     if (auto v = a.optional("conservative")) {
         s.conservative = read_bool(*v);
-        if (s.conservative) warn_conservative_blocking(s, v->where);
+        if (s.conservative) {
+            warn_conservative_blocking(s, v->where);
+            if (!s.side_tolerance) *side_where = v->where;
+        }
     }
-    if (auto v = a.optional("counts")) s.counts = read_choice(*v, {"full", "fast"}) == "full" ? Counts::full : Counts::fast;
     return s;
 }
 
@@ -290,6 +315,7 @@ std::vector<Vec3> read_capture(const Field& f, World& world) {
         settings.max = static_cast<int>(read_integer(p.required("max"), 0, 64));
         settings.distance = read_positive(p.required("distance"));
         settings.min_points = static_cast<std::size_t>(read_integer(p.required("min_points"), 3, 1LL << 40));
+        settings.sensor = pose.translation();
         const Stopwatch t;
         summary.planes = extract_planes(points, settings);
         world.build_timing.planes_ms = t.elapsed_ms();
@@ -381,7 +407,8 @@ World load_scene(const std::filesystem::path& scene_file) {
     world.name = scene.has("name") ? read_string(scene.required("name")) : scene_file.stem().string();
     world.workspace = read_workspace(scene.required("workspace"));
     std::vector<NamedField> priorities;
-    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace, &priorities);
+    SourceLocation side_where;
+    if (auto a = scene.optional("analysis")) world.settings = read_analysis(*a, world.workspace, &priorities, &side_where);
     check_grid_size(world.workspace, world.settings.resolution, scene.required("workspace"));
     world.gripper = read_gripper(scene.required("gripper"));
 
@@ -415,6 +442,7 @@ World load_scene(const std::filesystem::path& scene_file) {
         if (world.objects[i].id == target_id) world.target = i, found = true;
     if (!found) target.fail("target '" + target_id + "' is not the id of any entry of 'objects'");
     apply_priorities(priorities, world);
+    if (auto defect = side_erosion_defect(world)) throw InputError(side_where, *defect);
     // The grid and its depth range are the workspace's: a target reaching outside would be
     // cut by them, and its answer would be wrong.
     Clip workspace_only;

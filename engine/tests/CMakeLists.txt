@@ -8,6 +8,7 @@ function(visaccess_unit_test name)
 endfunction()
 
 visaccess_unit_test(test_geometry)
+visaccess_unit_test(test_side_erosion visaccess_gl visaccess_raycast)
 visaccess_unit_test(test_timers)
 visaccess_unit_test(test_pictures)
 visaccess_unit_test(test_raycast visaccess_raycast)

@@ -69,6 +69,7 @@ PlaneExtractionSettings settings(int max = 3, std::size_t min_points = 1000) {
     s.max = max;
     s.distance = distance;
     s.min_points = min_points;
+    s.sensor = Vec3(0, 0, 0.5);  // above the table, in front of the wall (x = 0.5)
     return s;
 }
 
@@ -143,14 +144,13 @@ TEST_CASE(table_and_wall_are_found_largest_first_and_clutter_remains) {
     const ExtractedPlane& wall = planes[1];
     CHECK_EQ(table.inliers, 20004u);
     CHECK_EQ(wall.inliers, 8000u);
-    // Table: normal +z (z non-negative), through z = 0.
+    // Each normal toward the sensor's side (formats.md). Table: +z, through z = 0.
     CHECK_MATRIX_NEAR(table.normal, Vec3::UnitZ(), 1e-3);
     CHECK_NEAR(table.normal.norm(), 1.0, 1e-12);
     CHECK_NEAR(table.offset, 0.0, 2e-4);
-    // Wall: normal +-x (its sign follows the fitted z, then y, as formats.md says).
-    CHECK_NEAR(std::abs(wall.normal.x()), 1.0, 1e-6);
-    CHECK_NEAR(wall.offset, 0.5 * wall.normal.x(), 2e-4);
-    CHECK(wall.normal.z() > 0 || (wall.normal.z() == 0 && wall.normal.y() >= 0));
+    // Wall x = 0.5, the sensor at x = 0: -x, offset -0.5, whatever sign its fit's tiny z has.
+    CHECK_NEAR(wall.normal.x(), -1.0, 1e-6);
+    CHECK_NEAR(wall.offset, -0.5, 2e-4);
     // The table's hull is its 4 corners, projected on the fitted plane (tens of micrometres
     // off z = 0 at 0.5 m from the centre, within the noise of the fit).
     REQUIRE(table.polygon.size() == 4);
@@ -168,6 +168,19 @@ TEST_CASE(table_and_wall_are_found_largest_first_and_clutter_remains) {
     CHECK_NEAR(area, 0.48, 1e-5);
     // What is left is exactly the clutter, in its order.
     CHECK(points == scene.clutter);
+}
+
+TEST_CASE(a_plane_seen_from_below_points_down) {
+    // The table's points seen by a sensor under it (a glass table, a ceiling): -z.
+    const Scene scene = make_scene(20000, 8000, 2000);
+    std::vector<Vec3> points = scene.points;
+    PlaneExtractionSettings below = settings();
+    below.sensor = Vec3(0, 0, -0.5);
+    const auto planes = extract_planes(points, below);
+    REQUIRE(!planes.empty());
+    CHECK_MATRIX_NEAR(planes[0].normal, Vec3(-Vec3::UnitZ()), 1e-3);
+    CHECK_NEAR(planes[0].offset, 0.0, 2e-4);
+    CHECK(planes[0].normal.dot(below.sensor) > planes[0].offset);
 }
 
 TEST_CASE(min_points_stops_the_extraction) {

@@ -22,6 +22,7 @@
 #include "check.hpp"
 #include "scratch_dir.hpp"
 #include "visaccess/io/scene_loader.hpp"
+#include "visaccess/world/query_bodies.hpp"
 
 using namespace visaccess;
 using namespace std::string_literals;
@@ -242,6 +243,20 @@ std::vector<ErrorCase> error_cases() {
          .scene = {.gripper = "gripper:\n  id: g\n  parallel_jaw:\n    opening: 0.0\n"
                               "    finger: {length: 0.04, width: 0.01, thickness: 0.01}\n    palm: {size: [0.06, 0.02, 0.02]}\n"},
          .line = 6, .column = 5, .message = "above zero"},
+        {.name = "negative_side_tolerance", .scene = {.analysis = "analysis:\n  side_tolerance: -0.0001\n"}, .line = 4,
+         .column = 3, .message = "zero or more"},
+        // The side tolerance erodes the bodies: past half a thickness it turns them inside
+        // out, named at its key, or at `conservative` whose default (contact_tolerance) it is.
+        {.name = "side_tolerance_past_the_gripper", .scene = {.analysis = "analysis:\n  side_tolerance: 0.006\n"},
+         .line = 4, .column = 3, .message = "side_tolerance 0.006 m erodes the gripper 'small' inside out"},
+        {.name = "side_tolerance_past_the_target",
+         .scene = {.analysis = "analysis:\n  side_tolerance: 0.05\n", .gripper = "gripper:\n  format: visaccess/gripper-1\n"
+                   "  id: big\n  parallel_jaw: {opening: 0.2, finger: {length: 0.04, width: 0.2, thickness: 0.2}, "
+                   "palm: {size: [0.6, 0.2, 0.02]}}\n"},
+         .line = 4, .column = 3, .message = "erodes the target 'box' across access '-x' inside out"},
+        {.name = "conservative_default_side_tolerance_past_the_gripper",
+         .scene = {.analysis = "analysis:\n  contact_tolerance: 0.006\n  conservative: true\n"},
+         .line = 5, .column = 3, .message = "side_tolerance 0.006 m erodes the gripper 'small' inside out"},
         {.name = "negative_contact_tolerance", .scene = {.analysis = "analysis:\n  contact_tolerance: -0.0001\n"}, .line = 4,
          .column = 3, .message = "zero or more"},
         {.name = "samples_zero", .scene = naming_object("bad_samples_zero.yaml"), .file = "objects/bad_samples_zero.yaml",
@@ -532,6 +547,17 @@ TEST_CASE(quality_clearance_and_priorities_are_read) {
     CHECK_EQ(w.settings.priorities[0].first, std::string("-x"));
     CHECK_NEAR(w.target_object().access[0].priority, 7.5, 0.0);  // replaced, stored 1
     CHECK_EQ(w.gripper.sideways.size(), w.gripper.mesh.vertices.size());
+}
+
+TEST_CASE(side_tolerance_is_read_and_defaults_by_mode) {
+    const World plain = load_scene(write_scene("side_default", {}));
+    CHECK(!plain.settings.side_tolerance);
+    CHECK_EQ(side_tolerance(plain.settings), 0.0);
+    const World given = load_scene(write_scene("side_given", {.analysis = "analysis:\n  side_tolerance: 0.002\n"}));
+    CHECK_EQ(side_tolerance(given.settings), 0.002);
+    const World cons = load_scene(write_scene("side_conservative", {.analysis = "analysis:\n  contact_tolerance: 0.001\n"
+                                                                              "  conservative: true\n"}));
+    CHECK_EQ(side_tolerance(cons.settings), 0.001);
 }
 
 TEST_CASE(conservative_is_read) {

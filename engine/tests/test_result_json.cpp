@@ -93,6 +93,22 @@ TEST_CASE(a_result_of_fast_counts_reads_and_writes_back_with_its_coarse_marks) {
     CHECK(!back.directions[2].object_coarse);
 }
 
+TEST_CASE(a_side_tolerance_in_force_is_written_and_read_back) {
+    // Plain mode at 0: not written (every result of the paper's test reads as before);
+    // conservative mode's default and a given value: written as the value in force.
+    World world = load_scene(source_dir() / "scenes" / "paper_cereal_box.yaml");
+    const auto oracle = make_raycast_oracle(1);
+    CHECK(written(analyse(world, *oracle)).find("side_tolerance") == std::string::npos);
+    world.settings.conservative = true;
+    const std::string conservative = written(analyse(world, *oracle));
+    CHECK(conservative.find("\"side_tolerance\": 0.0005") != std::string::npos);
+    world.settings.side_tolerance = 0.002;
+    const std::string text = written(analyse(world, *oracle));
+    const AnalysisResult back = Json::parse(text).get<AnalysisResult>();
+    CHECK(back.settings.side_tolerance && *back.settings.side_tolerance == 0.002);
+    CHECK(written(back) == text);
+}
+
 TEST_CASE(the_analysis_fills_the_whole_result) {
     const World world = load_scene(source_dir() / "scenes" / "captured_shelf.yaml");
     const auto oracle = make_raycast_oracle(1);
@@ -129,6 +145,8 @@ TEST_CASE(a_document_that_is_no_result_is_refused_where_it_is_wrong) {
          "its 'settings.colour' is not a member of a visaccess/result-1 result", false},
         {"another format", [](Json& j) { j["format"] = "visaccess/result-2"; },
          "its 'format' is \"visaccess/result-2\", expected \"visaccess/result-1\"", false},
+        {"a side tolerance of 0 written", [](Json& j) { j["settings"]["side_tolerance"] = 0; },
+         "its 'settings.side_tolerance' is not above 0 (it is written only where it erodes)", false},
         {"an unknown mode", [](Json& j) { j["settings"]["mode"] = "sideways"; },
          "its 'settings.mode' is \"sideways\", expected one of near, far", false},
         {"a point of two coordinates", [](Json& j) { j["directions"][2]["gripper"][1]["point"] = {0, 1}; },

@@ -452,7 +452,12 @@ std::vector<ExtractedPlane> extract_planes(std::vector<Vec3>& points, const Plan
         const Eigen::Matrix3d cov = second - static_cast<double>(count) * mean * mean.transpose();
         const Vec3 centroid = best_anchor + mean;
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
-        const Vec3 normal = canonical_sign(eigen.eigenvectors().col(0).normalized());
+        // Toward the sensor (formats.md): a plane seen from above points up, a wall seen from
+        // its front points at the sensor, however its fit tilts. A plane through the sensor's
+        // origin (it sees the plane edge-on: no real capture) keeps the old fixed sign.
+        Vec3 normal = canonical_sign(eigen.eigenvectors().col(0).normalized());
+        const double side = normal.dot(settings.sensor - centroid);
+        if (std::abs(side) > 1e-9) normal = side > 0 ? normal : Vec3(-normal);
         const double offset = normal.dot(centroid);
 
         // The refined plane's inliers, exact over every point, and their hull.

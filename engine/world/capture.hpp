@@ -18,10 +18,12 @@ struct PlaneExtractionSettings {
     std::size_t min_points = 0;      // a plane is kept when it has at least this many inliers
     std::uint64_t seed = 0x5eed'0f'9a9e'11ULL;  // documented in the README; the same for every scene
     int iterations = 0;              // RANSAC hypotheses per plane; 0: the documented default
+    Vec3 sensor = Vec3::Zero();      // the sensor's origin (world): each normal points to its side
 };
 
 struct ExtractedPlane {
-    Vec3 normal;                     // unit; z non-negative, or y where z is 0 (then x)
+    Vec3 normal;                     // unit, toward the sensor's side (formats.md); for a plane
+                                     // through the sensor: z non-negative, or y where z is 0 (then x)
     double offset = 0.0;             // the plane n.x = offset
     std::size_t inliers = 0;
     std::vector<Vec3> polygon;       // convex hull of the inliers projected on the plane, counter-clockwise about normal

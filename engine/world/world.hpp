@@ -24,6 +24,9 @@ enum class Counts { full, fast };
 struct AnalysisSettings {
     double resolution = 0.0005;           // pixel edge, metres
     double contact_tolerance = 0.0005;    // metres
+    // Bodies eroded by this much across the view (formats.md); nullopt: the default, which
+    // depends on the mode (world/query_bodies.hpp, side_tolerance()).
+    std::optional<double> side_tolerance;
     std::optional<double> locality_radius;  // nullopt: global
     Mode mode = Mode::near;
     ContactOrder contact_order = ContactOrder::center;

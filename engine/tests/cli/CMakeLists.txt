@@ -144,7 +144,7 @@ cli_test(conservative_flag_sees_the_subpixel_rod RC 1
   STDOUT "FAIL  result.accessible: expected true, got false")
 cli_test(conservative_key_warns_at_its_position RC 0
   COMMAND $<TARGET_FILE:visaccess> analyze ${PROJECT_SOURCE_DIR}/scenes/thin_rod_subpixel_conservative.yaml
-  STDERR "thin_rod_subpixel_conservative.yaml:15:3: warning: conservative: a body passing within one pixel")
+  STDERR "thin_rod_subpixel_conservative.yaml:15:3: warning: conservative: side_tolerance 0.0005 m is not above a pixel's diagonal \\(0.00142526 m\\)")
 cli_test(compare_exact_names_the_false_accepts RC 1
   COMMAND $<TARGET_FILE:visaccess> compare ${thin_rod} --exact
   STDOUT "FALSE ACCEPT  gl plain q00 -z object: 0 samples; exact: meets obstacles\\[0\\] 150 mm in front of a back face")

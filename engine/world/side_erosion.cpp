@@ -1,0 +1,71 @@
+#include "visaccess/world/side_erosion.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+
+namespace visaccess {
+
+std::vector<Vec3> side_erosion_offsets(const TriangleMesh& mesh, const Vec3& axis) {
+    const Vec3 a = axis.normalized();
+    // Normal equations per vertex, each face weighted by its area (a sliver's normal says
+    // little): sum w n n^T o = sum w n b, with b = -|n_perp| the face's inward shift.
+    std::vector<Eigen::Matrix3d> lhs(mesh.vertices.size(), Eigen::Matrix3d::Zero());
+    std::vector<Vec3> rhs(mesh.vertices.size(), Vec3::Zero());
+    for (const auto& t : mesh.triangles) {
+        const Vec3 cross = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+        const double area2 = cross.norm();
+        if (!(area2 > 0)) continue;
+        const Vec3 n = cross / area2;
+        const double shift = -(n - n.dot(a) * a).norm();
+        for (const std::uint32_t v : t) {
+            lhs[v] += area2 * n * n.transpose();
+            rhs[v] += area2 * shift * n;
+        }
+    }
+    std::vector<Vec3> out(mesh.vertices.size(), Vec3::Zero());
+    for (std::size_t v = 0; v < out.size(); ++v) {
+        if (lhs[v].isZero()) continue;
+        // Minimum-norm solution: directions no face around the vertex constrains (along a
+        // flat side, along a crease) do not move it; nearly unconstrained ones (a smooth
+        // scanned surface's faces differ by a degree or two) are dropped too, since noise
+        // in their tiny eigenvalues would send the vertex far along them.
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(lhs[v]);
+        const double largest = eig.eigenvalues().maxCoeff();
+        Vec3 o = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) {
+            const double lambda = eig.eigenvalues()[k];
+            if (lambda > 1e-3 * largest) {
+                const Vec3 e = eig.eigenvectors().col(k);
+                o += (e.dot(rhs[v]) / lambda) * e;
+            }
+        }
+        out[v] = o;
+    }
+    return out;
+}
+
+TriangleMesh moved_vertices(const TriangleMesh& mesh, const std::vector<Vec3>& offsets, double amount) {
+    if (offsets.size() != mesh.vertices.size()) throw std::logic_error("moved_vertices: one offset per vertex expected");
+    TriangleMesh moved = mesh;
+    for (std::size_t i = 0; i < moved.vertices.size(); ++i) moved.vertices[i] += amount * offsets[i];
+    return moved;
+}
+
+TriangleMesh eroded_sideways(const TriangleMesh& mesh, const Vec3& axis, double s) {
+    return moved_vertices(mesh, side_erosion_offsets(mesh, axis), s);
+}
+
+std::optional<std::string> erosion_defect(const TriangleMesh& original, const TriangleMesh& eroded) {
+    for (std::size_t i = 0; i < original.triangles.size(); ++i) {
+        const auto& t = original.triangles[i];
+        const Vec3 before = (original.vertices[t[1]] - original.vertices[t[0]]).cross(original.vertices[t[2]] - original.vertices[t[0]]);
+        const Vec3 after = (eroded.vertices[t[1]] - eroded.vertices[t[0]]).cross(eroded.vertices[t[2]] - eroded.vertices[t[0]]);
+        if (before.norm() > 0 && !(after.dot(before) > 0))
+            return "triangle " + std::to_string(i) + " turns over";
+    }
+    if (!(eroded.signed_volume() > 0)) return "no volume is left";
+    return std::nullopt;
+}
+
+}  // namespace visaccess

@@ -1,0 +1,37 @@
+#pragma once
+// analysis.side_tolerance (formats.md): a tested body is eroded by s sideways, perpendicular
+// to the view, so that environment reaching less than s into its sweep from the side (a box
+// resting on a table and slid along it, a fitted table plane tilted by a fraction of a
+// milliradian) is contact, not collision. Both oracles and the exact check are handed the
+// same eroded mesh (world/query_bodies.hpp), so they decide the same body.
+//
+// The erosion moves every face plane n.x = h of a closed mesh inward to n.x = h - s |n_perp|,
+// n_perp the part of the unit normal perpendicular to the view: each face shifted sideways
+// by exactly s, a face facing along the view not at all. Each vertex moves by the least-
+// squares (minimum-norm) solution o of n_f . o = -|n_f,perp| over the faces around it, times s:
+// exact where at most three face planes meet at a vertex (boxes, prisms, cylinders: the
+// eroded mesh is then the body's Minkowski erosion by a disc of radius s across the view),
+// a least-squares approximation where more meet (a cone's apex, a scanned mesh's vertices).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "visaccess/core/mesh.hpp"
+
+namespace visaccess {
+
+// Per vertex of `mesh`: its move per metre of erosion across `axis` (unit, the view in the
+// mesh's frame).
+std::vector<Vec3> side_erosion_offsets(const TriangleMesh& mesh, const Vec3& axis);
+
+// `mesh` with each vertex moved by `amount` times its offset (offsets.size() == vertices).
+TriangleMesh moved_vertices(const TriangleMesh& mesh, const std::vector<Vec3>& offsets, double amount);
+
+// `mesh` eroded by `s` metres across `axis`.
+TriangleMesh eroded_sideways(const TriangleMesh& mesh, const Vec3& axis, double s);
+
+// Why `eroded` is no erosion of `original` (a face turned over or collapsed, the volume gone:
+// s is more than the body's half thickness across the view somewhere); nullopt when it is.
+std::optional<std::string> erosion_defect(const TriangleMesh& original, const TriangleMesh& eroded);
+
+}  // namespace visaccess
