@@ -4,7 +4,8 @@
 // the exact geometry too (engine/exact). Reports false accepts and false rejects per mode,
 // resolution and oracle, and the plain mode's miss rate against the obstacle's thickness
 // (a table and an SVG plot). Exit 1 when conservative mode accepts anything the exact
-// geometry blocks, or blocks a resting contact its documented rule keeps free.
+// geometry blocks, or either mode blocks a resting or sliding contact (mat, wall, slot) that
+// the exact geometry and the documented rule keep free.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -44,6 +47,12 @@ to 2 pixels thick at random sub-pixel offsets and angles, at resolutions 0.5, 1 
   mat      a thin mat under the block, its top within the contact tolerance of the block's
            bottom (a resting contact: must stay free in both modes)
   side     a rod on the table beside the block, 0.2 to 3 pixels from it (exact: free)
+  wall     a wall the block slides along as it is lifted: its face from s/4 outside the
+           block's side to s/3 inside it, at a random sub-pixel offset, tilted by up to
+           1 mrad, with side_tolerance s = 3 pixels (exact, eroded by s: free)
+  slot     two such walls, on opposite sides of the block (exact: free)
+(wall and slot must stay free in both modes: the conservative rule keeps a gap of more than a
+pixel square's diagonal between the eroded block and the environment free.)
 Each scene is analysed by the GL oracle and the ray caster, plain and conservative, and every
 query they make is decided on the exact geometry. Writes thin_stress.svg (the plain mode's
 miss rate against thickness) and thin_stress.txt into DIR (default build/stress-thin).
@@ -55,8 +64,11 @@ struct Rng {
     double uniform(double lo, double hi) { return lo + (hi - lo) * double(engine() >> 11) * 0x1.0p-53; }
 };
 
-enum class Kind { rod, plate, needle, finger, mat, side };
-constexpr std::array<Kind, 6> kinds{Kind::rod, Kind::plate, Kind::needle, Kind::finger, Kind::mat, Kind::side};
+enum class Kind { rod, plate, needle, finger, mat, side, wall, slot };
+constexpr std::array<Kind, 8> kinds{Kind::rod, Kind::plate,  Kind::needle, Kind::finger,
+                                    Kind::mat, Kind::side, Kind::wall,   Kind::slot};
+// The kinds the exact geometry keeps free that the conservative rule must keep free too.
+bool contact_kind(Kind k) { return k == Kind::mat || k == Kind::wall || k == Kind::slot; }
 const char* kind_name(Kind k) {
     switch (k) {
     case Kind::rod: return "rod";
@@ -65,6 +77,8 @@ const char* kind_name(Kind k) {
     case Kind::finger: return "finger";
     case Kind::mat: return "mat";
     case Kind::side: return "side";
+    case Kind::wall: return "wall";
+    case Kind::slot: return "slot";
     }
     return "?";
 }
@@ -73,7 +87,8 @@ struct Case {
     Kind kind;
     double thickness_px;  // obstacle thickness in pixels
     bool aligned;         // its long side along a grid axis
-    TriangleMesh obstacle;
+    std::vector<TriangleMesh> obstacles;
+    std::optional<double> side_tolerance;  // the scene's, where the kind sets one
 };
 
 // A box of `size` turned by `yaw` about z and centred on `centre`.
@@ -87,28 +102,52 @@ Case make_case(Kind kind, double res, Rng& rng) {
     const double offset = rng.uniform(-3.0, 3.0) * res;  // sub-pixel offset from the block's centre line
     const double yaw = rng.uniform(0, 1) < 0.5 ? 0.0 : rng.uniform(0, M_PI);
     const double tol = 0.0005;
-    Case c{kind, px, yaw == 0.0, {}};
+    Case c{kind, px, yaw == 0.0, {}, std::nullopt};
+    // A wall of the block's height and more, along a side (axis 0: x, 1: y; sign: which),
+    // its inner face `intrusion` metres inside the block's face (negative: outside), tilted
+    // about the side's long axis by up to 1 mrad either way.
+    const auto wall_along = [&](int axis, double sign, double s) {
+        const double intrusion = rng.uniform(-0.25, 1.0 / 3.0) * s, tilt = rng.uniform(-0.001, 0.001);
+        const double t = 0.01, face = 0.03 - intrusion;  // the block's half width is 0.03
+        const Vec3 size = axis == 0 ? Vec3(t, 0.12, 0.16) : Vec3(0.12, t, 0.16);
+        Vec3 centre = Vec3(0, 0, 0.08);
+        centre[axis] = sign * (face + t / 2);
+        const Eigen::Quaterniond q = axis == 0 ? quaternion_from_rpy(0, tilt, 0) : quaternion_from_rpy(tilt, 0, 0);
+        // Turned about the wall's inner face's centre line at mid-height: the face leans by at
+        // most 1 mrad * 8 cm = 0.08 mm at the block's top and bottom.
+        Vec3 pivot = Vec3(0, 0, 0.04);
+        pivot[axis] = sign * face;
+        return make_box(size).transformed(make_pose(pivot + q * (centre - pivot), q));
+    };
     switch (kind) {
     case Kind::rod:
-        c.obstacle = placed_box({th, 0.20, th}, yaw, {offset, rng.uniform(-0.01, 0.01), rng.uniform(0.10, 0.20)});
+        c.obstacles = {placed_box({th, 0.20, th}, yaw, {offset, rng.uniform(-0.01, 0.01), rng.uniform(0.10, 0.20)})};
         break;
     case Kind::plate:
-        c.obstacle = placed_box({th, 0.20, 0.03}, yaw, {offset, rng.uniform(-0.01, 0.01), rng.uniform(0.11, 0.20)});
+        c.obstacles = {placed_box({th, 0.20, 0.03}, yaw, {offset, rng.uniform(-0.01, 0.01), rng.uniform(0.11, 0.20)})};
         break;
     case Kind::needle:
-        c.obstacle = placed_box({th, rng.uniform(0.01, 0.03), th}, yaw,
-                                {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(0.10, 0.20)});
+        c.obstacles = {placed_box({th, rng.uniform(0.01, 0.03), th}, yaw,
+                                  {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(0.10, 0.20)})};
         break;
     case Kind::finger:  // along x, under the +y finger's path, clear of the block
         c.aligned = true;
-        c.obstacle = placed_box({0.10, th, th}, 0.0, {rng.uniform(-0.005, 0.005), 0.05 + rng.uniform(-0.003, 0.003),
-                                                      rng.uniform(0.03, 0.07)});
+        c.obstacles = {placed_box({0.10, th, th}, 0.0, {rng.uniform(-0.005, 0.005), 0.05 + rng.uniform(-0.003, 0.003),
+                                                        rng.uniform(0.03, 0.07)})};
         break;
     case Kind::mat:  // top at z = e, |e| <= 0.3 tolerance: into the block's bottom or below it
-        c.obstacle = make_box({0.20, 0.20, th}, {0, 0, rng.uniform(-0.3, 0.3) * tol - th / 2});
+        c.obstacles = {make_box({0.20, 0.20, th}, {0, 0, rng.uniform(-0.3, 0.3) * tol - th / 2})};
         break;
     case Kind::side:  // resting on the table, parallel to the block's +x side, 0.2 to 3 pixels away
-        c.obstacle = make_box({th, 0.10, th}, {0.03 + rng.uniform(0.2, 3.0) * res + th / 2, 0, th / 2});
+        c.obstacles = {make_box({th, 0.10, th}, {0.03 + rng.uniform(0.2, 3.0) * res + th / 2, 0, th / 2})};
+        break;
+    case Kind::wall:  // x sides only: the fingers come down along y (at |y| in [0.045, 0.055])
+        c.side_tolerance = 3 * res;
+        c.obstacles = {wall_along(0, rng.uniform(0, 1) < 0.5 ? 1.0 : -1.0, *c.side_tolerance)};
+        break;
+    case Kind::slot:
+        c.side_tolerance = 3 * res;
+        c.obstacles = {wall_along(0, 1.0, *c.side_tolerance), wall_along(0, -1.0, *c.side_tolerance)};
         break;
     }
     return c;
@@ -201,20 +240,29 @@ int run(int argc, char** argv) {
 
     std::map<std::tuple<double, bool, std::string, Kind>, Tally> tallies;
     MissCurves misses;
-    std::size_t conservative_accepts = 0, conservative_mat_rejects = 0;
+    std::size_t conservative_accepts = 0, conservative_contact_rejects = 0, plain_contact_rejects = 0;
     std::size_t fast_runs = 0, fast_coarse = 0, fast_differences = 0;
     Rng rng{std::mt19937_64(seed)};
     for (const double res : resolutions) {
         for (const Kind kind : kinds) {
             for (int n = 0; n < per_kind; ++n) {
                 const Case c = make_case(kind, res, rng);
-                World world = base;
-                world.settings.resolution = res;
-                world.obstacles.push_back(c.obstacle);
-                seal_meshes(world);  // a copied world's meshes start unsealed (world.hpp)
-                QueryJudge judge(world, SweepMethod::continuous);
+                World scene = base;
+                scene.settings.resolution = res;
+                scene.settings.side_tolerance = c.side_tolerance;
+                scene.obstacles.insert(scene.obstacles.end(), c.obstacles.begin(), c.obstacles.end());
+                // One judge per mode: the side tolerance's default follows the mode.
+                std::map<bool, World> worlds;
+                std::map<bool, std::unique_ptr<QueryJudge>> judges;
+                for (const bool conservative : {false, true}) {
+                    World& w = worlds[conservative] = scene;
+                    w.settings.conservative = conservative;
+                    seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
+                    judges[conservative] = std::make_unique<QueryJudge>(w, SweepMethod::continuous);
+                }
                 for (const Run& r : runs) {
-                    world.settings.conservative = r.conservative;
+                    World& world = worlds[r.conservative];
+                    QueryJudge& judge = *judges[r.conservative];
                     Tally& t = tallies[{res, r.conservative, r.oracle, kind}];
                     ++t.scenes;
                     AnalysisOptions options;
@@ -231,7 +279,14 @@ int run(int argc, char** argv) {
                                          id.sample ? (" sample " + std::to_string(*id.sample)).c_str() : "",
                                          exact.obstacle.c_str());
                         }
-                        if (r.conservative && kind == Kind::mat && occluded > 0) ++conservative_mat_rejects;
+                        if (contact_kind(kind) && occluded > 0) {
+                            ++(r.conservative ? conservative_contact_rejects : plain_contact_rejects);
+                            std::fprintf(stderr, "%s rejected a contact: %s %g mm, %s %s%s (%llu samples)\n",
+                                         r.conservative ? "conservative" : "plain", kind_name(kind), res * 1e3,
+                                         r.oracle.c_str(), id.body.c_str(),
+                                         id.sample ? (" sample " + std::to_string(*id.sample)).c_str() : "",
+                                         static_cast<unsigned long long>(occluded));
+                        }
                         if (!r.conservative && id.body == "object" && exact.collides) {
                             auto& bin = misses[{res, r.oracle, c.aligned}][std::min(kBins - 1, static_cast<int>(c.thickness_px / 0.2))];
                             ++bin.first;
@@ -308,8 +363,9 @@ int run(int argc, char** argv) {
         }
         table << "\n";
     }
-    std::snprintf(line, sizeof line, "\nconservative: %zu false accepts, %zu rejected resting contacts (mat)\n",
-                  conservative_accepts, conservative_mat_rejects);
+    std::snprintf(line, sizeof line,
+                  "\nconservative: %zu false accepts; rejected contacts (mat, wall, slot): %zu conservative, %zu plain\n",
+                  conservative_accepts, conservative_contact_rejects, plain_contact_rejects);
     table << line;
     std::snprintf(line, sizeof line,
                   "fast counts (at a third of each resolution): %zu analyses, full and fast, %zu counts decided on "
@@ -321,7 +377,7 @@ int run(int argc, char** argv) {
     std::ofstream(out / "thin_stress.txt") << table.str();
     std::ofstream(out / "thin_stress.svg") << svg_plot(misses);
     std::printf("wrote %s and %s\n", (out / "thin_stress.txt").c_str(), (out / "thin_stress.svg").c_str());
-    return conservative_accepts || conservative_mat_rejects || fast_differences ? 1 : 0;
+    return conservative_accepts || conservative_contact_rejects || plain_contact_rejects || fast_differences ? 1 : 0;
 }
 
 }  // namespace
