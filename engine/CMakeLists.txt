@@ -53,6 +53,8 @@ target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 # assimp is opened at run time (io/mesh_file.cpp): only its headers are used here.
 visaccess_layer(io io
   SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
+          io/clouds/cloud_common.cpp io/clouds/ply_reader.cpp io/clouds/pcd_reader.cpp io/clouds/xyz_reader.cpp
+          io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp
   PUBLIC visaccess_world yaml-cpp)
 target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 visaccess_layer(oracle oracle
