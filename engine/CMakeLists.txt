@@ -54,8 +54,18 @@ target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 visaccess_layer(io io
   SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
           io/clouds/cloud_common.cpp io/clouds/ply_reader.cpp io/clouds/pcd_reader.cpp io/clouds/xyz_reader.cpp
-          io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp
+          io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp
   PUBLIC visaccess_world yaml-cpp)
+# PCD's DATA binary_compressed is LZF: Debian's liblzf-dev (scripts/setup), its header in
+# include/liblzf/. Linked by path: the installed package's link line names the same file.
+find_path(VISACCESS_LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf)
+find_library(VISACCESS_LZF_LIBRARY lzf)
+if(NOT VISACCESS_LZF_INCLUDE_DIR OR NOT VISACCESS_LZF_LIBRARY)
+  message(FATAL_ERROR "visaccess needs liblzf (lzf.h and liblzf, for PCD DATA binary_compressed): "
+                      "apt-get install liblzf-dev, or run scripts/setup")
+endif()
+target_include_directories(visaccess_io SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
+target_link_libraries(visaccess_io PRIVATE ${VISACCESS_LZF_LIBRARY})
 target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp

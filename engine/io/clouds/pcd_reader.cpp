@@ -1,219 +1,199 @@
 #include "cloud_formats.hpp"
 
-// PCD (ascii, binary), as PCL writes it: x y z picked by name among fields of any SIZE,
-// TYPE and COUNT; in an organised cloud (HEIGHT > 1) a non-finite point is skipped.
+// PCD bodies (ascii, binary, binary_compressed), as PCL writes them, after the header that
+// pcd_header.cpp has checked: x y z picked by name among fields of any SIZE, TYPE and
+// COUNT; in an organised cloud (HEIGHT > 1) a non-finite point is skipped.
+
+#include <lzf.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <unordered_set>
-#include <utility>
 #include <vector>
 
 #include "cloud_binary.hpp"
 #include "cloud_common.hpp"
 #include "cloud_text.hpp"
+#include "pcd_header.hpp"
 
 namespace visaccess::detail {
 namespace {
 
-struct PcdField {
-    std::string name;
-    std::uint64_t size = 0;
-    char type = 0;  // F, I or U
-    std::uint64_t count = 1;
+constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
+
+// Where each coordinate of point i lies: x at start[0] + i * stride[0], and so on.
+struct Columns {
+    std::array<const unsigned char*, 3> start{};
+    std::array<std::size_t, 3> stride{};
+    std::array<Scalar, 3> type{};
 };
 
-struct PcdKeyLine {
-    std::vector<Token> values;
-    std::size_t line = 0;  // 0: absent
-};
-
-}  // namespace
-
-PointCloud read_pcd(const std::string& name, std::string_view bytes) {
-    LineReader lines(bytes, 0, 1);
-    PcdKeyLine version, fields, sizes, types, counts, width, height, points_line, viewpoint, data;
-    const std::array<std::pair<std::string_view, PcdKeyLine*>, 10> keys{{{"VERSION", &version},
-                                                                         {"FIELDS", &fields},
-                                                                         {"SIZE", &sizes},
-                                                                         {"TYPE", &types},
-                                                                         {"COUNT", &counts},
-                                                                         {"WIDTH", &width},
-                                                                         {"HEIGHT", &height},
-                                                                         {"POINTS", &points_line},
-                                                                         {"VIEWPOINT", &viewpoint},
-                                                                         {"DATA", &data}}};
-    std::size_t last_line = 1;
-    for (Line line; !data.line && lines.next(line);) {
-        last_line = line.number;
-        Tokens tokens(line.text);
-        Token keyword;
-        if (!tokens.next(keyword) || keyword.text.front() == '#') continue;
-        const auto key = std::find_if(keys.begin(), keys.end(), [&](const auto& k) { return k.first == keyword.text; });
-        if (key == keys.end()) fail_at(name, line.number, keyword.column, "unknown PCD header line " + shown(keyword.text));
-        PcdKeyLine& entry = *key->second;
-        if (entry.line) fail_at(name, line.number, keyword.column, "a second " + std::string(key->first) + " line");
-        entry.line = line.number;
-        for (Token t; tokens.next(t);) entry.values.push_back(t);
-        if (entry.values.empty()) fail_at(name, line.number, keyword.column, std::string(key->first) + " has no value");
-    }
-    if (!data.line) fail_at(name, last_line, 1, "the PCD header has no DATA line");
-    for (const auto& [key, entry] : keys)
-        if (!entry->line && key != "VERSION" && key != "COUNT" && key != "VIEWPOINT")
-            fail_at(name, data.line, 1, "the PCD header has no " + std::string(key) + " line");
-
-    const auto unsigned_value = [&](const PcdKeyLine& entry, const Token& token, const char* what) {
-        std::uint64_t v = 0;
-        if (!parse_unsigned(token.text, v))
-            fail_at(name, entry.line, token.column,
-                    std::string("bad ") + what + " " + shown(token.text) + " (expected a non-negative integer)");
-        return v;
-    };
-    const auto single_value = [&](const PcdKeyLine& entry, const char* key) {
-        if (entry.values.size() != 1)
-            fail_at(name, entry.line, entry.values[1].column, std::string(key) + " takes one value");
-        return unsigned_value(entry, entry.values[0], key);
-    };
-
-    // Fields: SIZE, TYPE and COUNT give one value per field.
-    std::vector<PcdField> layout(fields.values.size());
-    const auto check_arity = [&](const PcdKeyLine& entry, const char* key) {
-        if (entry.values.size() != layout.size())
-            fail_at(name, entry.line, 1,
-                    std::string(key) + " has " + std::to_string(entry.values.size()) + " values for " +
-                        std::to_string(layout.size()) + " FIELDS");
-    };
-    check_arity(sizes, "SIZE");
-    check_arity(types, "TYPE");
-    if (counts.line) check_arity(counts, "COUNT");
-    std::uint64_t point_size = 0;
-    std::uint64_t values_per_point = 0;
-    std::unordered_set<std::string> field_names;
-    for (std::size_t f = 0; f < layout.size(); ++f) {
-        PcdField& field = layout[f];
-        field.name = std::string(fields.values[f].text);
-        field.size = unsigned_value(sizes, sizes.values[f], "SIZE");
-        const Token& type = types.values[f];
-        if (type.text != "F" && type.text != "I" && type.text != "U")
-            fail_at(name, types.line, type.column, "bad TYPE " + shown(type.text) + " (expected F, I or U)");
-        field.type = type.text[0];
-        const bool size_ok = field.type == 'F' ? (field.size == 4 || field.size == 8)
-                                               : (field.size == 1 || field.size == 2 || field.size == 4 || field.size == 8);
-        if (!size_ok)
-            fail_at(name, sizes.line, sizes.values[f].column,
-                    "field " + shown(field.name) + " of TYPE " + field.type + " cannot have SIZE " +
-                        std::to_string(field.size));
-        if (counts.line) {
-            field.count = unsigned_value(counts, counts.values[f], "COUNT");
-            // The cap keeps every sum below in 64 bits; no real field comes near it.
-            if (field.count == 0 || field.count > (std::uint64_t{1} << 32))
-                fail_at(name, counts.line, counts.values[f].column,
-                        "field " + shown(field.name) + " has COUNT " + std::to_string(field.count) +
-                            " (expected 1 to 2^32)");
+// Decodes `count` points, skipping the non-finite ones of an organised cloud; in an
+// unorganised cloud `refuse(i, axis)` is called for the first non-finite coordinate.
+template <typename Refuse>
+void decode_points(const Columns& c, std::size_t count, bool organised, std::vector<Vec3>& points,
+                   const Refuse& refuse) {
+    // PCL writes binary PCDs in the host's order, which is little endian everywhere it runs.
+    const bool swap = host_is_big_endian();
+    reserve_points(points, count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const Vec3 p(load_as_double(c.start[0] + i * c.stride[0], c.type[0], swap),
+                     load_as_double(c.start[1] + i * c.stride[1], c.type[1], swap),
+                     load_as_double(c.start[2] + i * c.stride[2], c.type[2], swap));
+        if (p.allFinite()) points.push_back(p);
+        else if (!organised) {
+            std::size_t axis = 0;
+            while (std::isfinite(p[static_cast<Eigen::Index>(axis)])) ++axis;
+            refuse(i, axis);
         }
-        if (field.name != "_" && !field_names.insert(field.name).second)  // PCL's padding fields may repeat
-            fail_at(name, fields.line, fields.values[f].column, "a second field " + shown(field.name));
-        point_size += field.size * field.count;
-        values_per_point += field.count;
-        if (point_size > (std::uint64_t{1} << 40))
-            fail_at(name, counts.line ? counts.line : sizes.line, 1, "the fields add up to an absurd point size");
     }
-    std::array<std::size_t, 3> xyz_field{};
-    std::array<std::uint64_t, 3> xyz_byte{};   // offset within a binary point
-    std::array<std::uint64_t, 3> xyz_value{};  // index among an ascii line's values
-    constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
+}
+
+Scalar coordinate_type(const PcdHeader& header, std::size_t axis) {
+    return header.fields[header.xyz_field[axis]].size == 4 ? Scalar::f32 : Scalar::f64;
+}
+
+const char* const kUnorganised = " has a non-finite coordinate (in an unorganised cloud, HEIGHT 1)";
+
+// DATA binary: POINTS records of point_size bytes, the fields one after the other, and
+// nothing after the last.
+void read_binary_body(const std::string& name, std::string_view bytes, const PcdHeader& header,
+                      std::vector<Vec3>& points) {
+    const std::uint64_t n = header.points;
+    const std::uint64_t point_size = header.point_size;
+    const std::size_t body = header.body_offset;
+    const std::size_t size = bytes.size();
+    if (n > (size - body) / point_size)
+        fail_in_body(name, "truncated: expected " + std::to_string(n) + " points of " + std::to_string(point_size) +
+                               " bytes from byte offset " + std::to_string(body) + ", file ends at byte offset " +
+                               std::to_string(size));
+    const auto count = static_cast<std::size_t>(n);
+    const std::size_t end = body + count * static_cast<std::size_t>(point_size);
+    if (end != size)
+        fail_in_body(name, std::to_string(size - end) + " unexpected bytes after the last point, from byte offset " +
+                               std::to_string(end));
+    const auto* base = reinterpret_cast<const unsigned char*>(bytes.data()) + body;
+    Columns columns;
     for (std::size_t axis = 0; axis < 3; ++axis) {
-        std::uint64_t byte = 0, value = 0;
-        std::size_t f = 0;
-        for (; f < layout.size() && layout[f].name != kAxes[axis]; ++f) {
-            byte += layout[f].size * layout[f].count;
-            value += layout[f].count;
-        }
-        if (f == layout.size()) fail_at(name, fields.line, 1, std::string("the PCD has no field ") + kAxes[axis]);
-        if (layout[f].type != 'F' || layout[f].count != 1)
-            fail_at(name, types.line, types.values[f].column,
-                    std::string("field ") + kAxes[axis] + " must be TYPE F with COUNT 1");
-        xyz_field[axis] = f;
-        xyz_byte[axis] = byte;
-        xyz_value[axis] = value;
+        columns.start[axis] = base + header.xyz_byte[axis];
+        columns.stride[axis] = static_cast<std::size_t>(point_size);
+        columns.type[axis] = coordinate_type(header, axis);
     }
+    decode_points(columns, count, header.organised, points, [&](std::size_t i, std::size_t) {
+        fail_in_body(name, "point " + std::to_string(i) + " at byte offset " + std::to_string(body + i * point_size) +
+                               kUnorganised);
+    });
+}
 
-    const std::uint64_t w = single_value(width, "WIDTH");
-    const std::uint64_t h = single_value(height, "HEIGHT");
-    const std::uint64_t n = single_value(points_line, "POINTS");
-    if (n > kMaxPoints)
-        fail_at(name, points_line.line, points_line.values[0].column,
-                "POINTS " + std::to_string(n) + " is too many; " + points_limit_text());
-    if ((h != 0 && w > n / h) || w * h != n)  // the first test keeps w * h from overflowing
-        fail_at(name, points_line.line, points_line.values[0].column,
-                "WIDTH " + std::to_string(w) + " * HEIGHT " + std::to_string(h) + " does not match POINTS " +
-                    std::to_string(n));
-    const bool organised = h > 1;
+// LZF output is at most 88 times its input: a back-reference of 3 bytes copies at most
+// 264 (lzf_d.c), a literal run of k + 1 bytes gives k. A larger uncompressed size cannot be
+// true, and is refused before it is allocated.
+constexpr std::uint64_t kLzfMaxExpansion = 88;
 
-    PointCloud cloud;
-    if (viewpoint.line) {
-        if (viewpoint.values.size() != 7)
-            fail_at(name, viewpoint.line, 1, "VIEWPOINT takes 7 values: tx ty tz qw qx qy qz");
-        std::array<double, 7> v{};
-        for (std::size_t i = 0; i < 7; ++i)
-            if (!parse_double(viewpoint.values[i].text, v[i]) || !std::isfinite(v[i]))
-                fail_at(name, viewpoint.line, viewpoint.values[i].column,
-                        "bad VIEWPOINT value " + shown(viewpoint.values[i].text));
-        Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);  // PCL's order: qw qx qy qz
-        if (!(q.norm() > 1e-9)) fail_at(name, viewpoint.line, 1, "the VIEWPOINT rotation is a zero quaternion");
-        q.normalize();
-        Pose pose = Pose::Identity();
-        pose.linear() = q.toRotationMatrix();
-        pose.translation() = Vec3(v[0], v[1], v[2]);
-        cloud.viewpoint = pose;
+// DATA binary_compressed, as PCL's PCDWriter::writeBinaryCompressed writes it: two
+// little-endian uint32, the LZF stream's size and the size it decompresses to, then the
+// stream. Decompressed, each field is a column of every point's values (all x, then all y,
+// ...: N * SIZE * COUNT bytes), in FIELDS order, padding fields `_` left out (PCL's writer
+// drops them, its reader skips them).
+//
+// Bytes after the stream are ignored, as PCL's reader ignores them (it maps the header, the
+// sizes and the stream, and reads nothing else): PCL's writer leaves zeros there (it
+// stretches the file before mapping it; its scene clouds end with about 3.9 KB of them).
+// For the same reason a cloud of 0 points needs an uncompressed size of 0 and its stream
+// (PCL writes none) is not decoded.
+void read_compressed_body(const std::string& name, std::string_view bytes, const PcdHeader& header,
+                          std::vector<Vec3>& points) {
+    const std::size_t size = bytes.size();
+    const std::size_t sizes_at = header.body_offset;
+    const std::size_t stream_at = sizes_at + 8;
+    if (size - sizes_at < 8)
+        fail_in_body(name, "truncated: DATA binary_compressed needs 8 bytes (the compressed and the uncompressed "
+                           "size) from byte offset " + std::to_string(sizes_at) + ", the file has " +
+                               std::to_string(size - sizes_at));
+    const auto* file = reinterpret_cast<const unsigned char*>(bytes.data());
+    const bool swap = host_is_big_endian();
+    const std::uint32_t compressed = load<std::uint32_t>(file + sizes_at, swap);
+    const std::uint32_t uncompressed = load<std::uint32_t>(file + sizes_at + 4, swap);
+    if (compressed > size - stream_at)
+        fail_in_body(name, "truncated: the compressed size at byte offset " + std::to_string(sizes_at) + " is " +
+                               std::to_string(compressed) + " bytes, but the file has " +
+                               std::to_string(size - stream_at) + " bytes from byte offset " +
+                               std::to_string(stream_at));
+
+    // The columns' bytes: the fields but `_`. x y z are among them, so it is at least 12,
+    // and with POINTS at most kMaxPoints the size below is bounded before anything is allocated.
+    std::uint64_t record = 0;
+    for (const PcdField& field : header.fields)
+        if (field.name != "_") record += field.size * field.count;
+    const std::uint64_t n = header.points;
+    const std::string uncompressed_at = "the uncompressed size at byte offset " + std::to_string(sizes_at + 4);
+    const std::string records = std::to_string(n) + " points of " + std::to_string(record) +
+                                " bytes (the fields but '_')";
+    constexpr std::uint64_t kMaxUncompressed = std::numeric_limits<std::uint32_t>::max();
+    if (n > 0 && record > kMaxUncompressed / n)
+        fail_in_body(name, uncompressed_at + " is " + std::to_string(uncompressed) + " bytes, but " + records +
+                               " take more than the " + std::to_string(kMaxUncompressed) +
+                               " bytes it can hold");
+    if (uncompressed != n * record)
+        fail_in_body(name, uncompressed_at + " is " + std::to_string(uncompressed) + " bytes, but " + records +
+                               " take " + std::to_string(n * record));
+    if (n == 0) return;
+    if (uncompressed > kLzfMaxExpansion * compressed)
+        fail_in_body(name, "the LZF stream of " + std::to_string(compressed) + " bytes at byte offset " +
+                               std::to_string(stream_at) + " cannot decompress to the " +
+                               std::to_string(uncompressed) + " bytes of " + uncompressed_at +
+                               " (LZF expands at most " + std::to_string(kLzfMaxExpansion) + "-fold)");
+
+    const auto data = std::make_unique_for_overwrite<unsigned char[]>(uncompressed);
+    errno = 0;
+    const unsigned int decoded = lzf_decompress(file + stream_at, compressed, data.get(), uncompressed);
+    if (decoded != uncompressed) {
+        const std::string stream = "the LZF stream of " + std::to_string(compressed) + " bytes at byte offset " +
+                                   std::to_string(stream_at);
+        // lzf_decompress returns 0 on failure: E2BIG, more output than room for it; EINVAL, corrupt.
+        if (decoded == 0 && errno != E2BIG) fail_in_body(name, stream + " is corrupt: it does not decompress");
+        fail_in_body(name, stream + " decompresses to " +
+                               (decoded == 0 ? "more than " : std::to_string(decoded) + " bytes, not ") + "the " +
+                               std::to_string(uncompressed) + " bytes of " + uncompressed_at);
     }
-
-    const std::string_view encoding = data.values[0].text;
-    if (data.values.size() != 1) fail_at(name, data.line, data.values[1].column, "DATA takes one value");
-    if (encoding == "binary_compressed")
-        fail_at(name, data.line, data.values[0].column,
-                "DATA binary_compressed is not supported; save the cloud as DATA binary or ascii");
-    if (encoding != "ascii" && encoding != "binary")
-        fail_at(name, data.line, data.values[0].column, "unknown DATA " + shown(encoding) + " (expected ascii or binary)");
 
     const auto count = static_cast<std::size_t>(n);
-    const std::size_t body = lines.offset();
-    if (encoding == "binary") {
-        const std::size_t size = bytes.size();
-        if (n > (size - body) / point_size)
-            fail_in_body(name, "truncated: expected " + std::to_string(n) + " points of " + std::to_string(point_size) +
-                                   " bytes from byte offset " + std::to_string(body) + ", file ends at byte offset " +
-                                   std::to_string(size));
-        const std::size_t end = body + count * static_cast<std::size_t>(point_size);
-        if (end != size)
-            fail_in_body(name, std::to_string(size - end) + " unexpected bytes after the last point, from byte offset " +
-                                   std::to_string(end));
-        // PCL writes binary PCDs in the host's order, which is little endian everywhere it runs.
-        const bool swap = host_is_big_endian();
-        const auto* base = reinterpret_cast<const unsigned char*>(bytes.data()) + body;
-        std::array<Scalar, 3> type{};
+    std::array<std::size_t, 3> column_at{};  // where x's, y's and z's column starts in `data`
+    std::size_t at = 0;
+    for (std::size_t f = 0; f < header.fields.size(); ++f) {
+        const PcdField& field = header.fields[f];
+        if (field.name == "_") continue;
         for (std::size_t axis = 0; axis < 3; ++axis)
-            type[axis] = layout[xyz_field[axis]].size == 4 ? Scalar::f32 : Scalar::f64;
-        reserve_points(cloud.points, count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const unsigned char* point = base + i * point_size;
-            const Vec3 p(load_as_double(point + xyz_byte[0], type[0], swap),
-                         load_as_double(point + xyz_byte[1], type[1], swap),
-                         load_as_double(point + xyz_byte[2], type[2], swap));
-            if (p.allFinite()) cloud.points.push_back(p);
-            else if (!organised)
-                fail_in_body(name, "point " + std::to_string(i) + " at byte offset " +
-                                       std::to_string(body + i * point_size) +
-                                       " has a non-finite coordinate (in an unorganised cloud, HEIGHT 1)");
-        }
-        return cloud;
+            if (header.xyz_field[axis] == f) column_at[axis] = at;
+        at += count * static_cast<std::size_t>(field.size * field.count);
     }
+    Columns columns;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        columns.start[axis] = data.get() + column_at[axis];
+        columns.stride[axis] = static_cast<std::size_t>(header.fields[header.xyz_field[axis]].size);
+        columns.type[axis] = coordinate_type(header, axis);
+    }
+    decode_points(columns, count, header.organised, points, [&](std::size_t i, std::size_t axis) {
+        fail_in_body(name, "point " + std::to_string(i) + kUnorganised + ": its " + kAxes[axis] +
+                               " is at byte offset " + std::to_string(column_at[axis] + i * columns.stride[axis]) +
+                               " of the data decompressed from byte offset " + std::to_string(stream_at));
+    });
+}
 
-    // ascii: one point per line; every value must be a number, x y z are kept.
-    const std::uint64_t fits = (bytes.size() - body) / 2 + 1;
-    reserve_points(cloud.points, static_cast<std::size_t>(std::min<std::uint64_t>(n, fits)));
+// DATA ascii: one point per line; every value must be a number, x y z are kept.
+void read_ascii_body(const std::string& name, std::string_view bytes, const PcdHeader& header,
+                     std::vector<Vec3>& points) {
+    const std::uint64_t n = header.points;
+    const auto count = static_cast<std::size_t>(n);
+    LineReader lines(bytes, header.body_offset, header.body_line);
+    const std::uint64_t fits = (bytes.size() - header.body_offset) / 2 + 1;
+    reserve_points(points, static_cast<std::size_t>(std::min<std::uint64_t>(n, fits)));
     for (std::size_t i = 0; i < count; ++i) {
         Line line;
         do {
@@ -225,18 +205,18 @@ PointCloud read_pcd(const std::string& name, std::string_view bytes) {
         Vec3 p = Vec3::Zero();
         bool finite = true;
         std::size_t first_bad_column = 0;
-        for (std::uint64_t v = 0; v < values_per_point; ++v) {
+        for (std::uint64_t v = 0; v < header.values_per_point; ++v) {
             Token token;
             if (!tokens.next(token))
                 fail_at(name, line.number, tokens.end_column(),
                         "point " + std::to_string(i) + " has " + std::to_string(v) + " values, expected " +
-                            std::to_string(values_per_point));
+                            std::to_string(header.values_per_point));
             double value = 0;
             if (!parse_double(token.text, value))
                 fail_at(name, line.number, token.column, "bad number " + shown(token.text));
             for (std::size_t axis = 0; axis < 3; ++axis) {
-                if (xyz_value[axis] != v) continue;
-                value = as_stored(value, layout[xyz_field[axis]].size == 4);
+                if (header.xyz_value[axis] != v) continue;
+                value = as_stored(value, coordinate_type(header, axis) == Scalar::f32);
                 if (!std::isfinite(value) && finite) {
                     finite = false;
                     first_bad_column = token.column;
@@ -246,14 +226,27 @@ PointCloud read_pcd(const std::string& name, std::string_view bytes) {
         }
         if (Token extra; tokens.next(extra))
             fail_at(name, line.number, extra.column,
-                    "point " + std::to_string(i) + " has more than " + std::to_string(values_per_point) + " values");
-        if (finite) cloud.points.push_back(p);
-        else if (!organised)
-            fail_at(name, line.number, first_bad_column,
-                    "point " + std::to_string(i) + " has a non-finite coordinate (in an unorganised cloud, HEIGHT 1)");
+                    "point " + std::to_string(i) + " has more than " + std::to_string(header.values_per_point) +
+                        " values");
+        if (finite) points.push_back(p);
+        else if (!header.organised)
+            fail_at(name, line.number, first_bad_column, "point " + std::to_string(i) + kUnorganised);
     }
     for (Line line; lines.next(line);)
         if (!is_blank(line.text)) fail_at(name, line.number, 1, "unexpected data after the last point");
+}
+
+}  // namespace
+
+PointCloud read_pcd(const std::string& name, std::string_view bytes) {
+    const PcdHeader header = parse_pcd_header(name, bytes);
+    PointCloud cloud;
+    cloud.viewpoint = header.viewpoint;
+    switch (header.data) {
+        case PcdData::ascii: read_ascii_body(name, bytes, header, cloud.points); break;
+        case PcdData::binary: read_binary_body(name, bytes, header, cloud.points); break;
+        case PcdData::binary_compressed: read_compressed_body(name, bytes, header, cloud.points); break;
+    }
     return cloud;
 }
 
