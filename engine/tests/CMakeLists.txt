@@ -15,7 +15,6 @@ visaccess_unit_test(test_loading)
 visaccess_unit_test(test_compare)
 visaccess_unit_test(test_analysis)
 visaccess_unit_test(test_quality)
-visaccess_unit_test(test_point_cloud)
 visaccess_unit_test(test_octree)
 visaccess_unit_test(test_capture)
 visaccess_unit_test(test_range_sensor visaccess_raycast)
@@ -23,6 +22,15 @@ visaccess_unit_test(test_world_loading)
 visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
 visaccess_unit_test(test_result_json)
+
+# The cloud readers' cases compress their own PCDs with liblzf (lzf_compress, as PCL's writer);
+# the case of PCL's scene clouds skips (77) where scenes/real/clouds/ does not hold them yet.
+add_executable(test_point_cloud test_point_cloud.cpp)
+target_include_directories(test_point_cloud SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
+target_link_libraries(test_point_cloud PRIVATE visaccess_engine visaccess_warnings ${VISACCESS_LZF_LIBRARY})
+target_compile_definitions(test_point_cloud PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+visaccess_check_cases(test_point_cloud PREFIX unit.test_point_cloud LABELS unit SKIP_RETURN_CODE 77
+  ENVIRONMENT "VISACCESS_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Every oracle on one table of hand-counted cases. Each case is its own process (GL entry
 # points are global: OSMesa and EGL never share one); a case runs the whole table on its

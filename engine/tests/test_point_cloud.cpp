@@ -2,9 +2,14 @@
 // variant gives back known points exactly, and every class of bad file is an InputError at
 // the right file and line (or byte offset, in a binary body) saying what is wrong.
 //
-// Every cloud is written from here into a scratch folder, byte by byte, so each case shows
-// the exact file it reads. Text files are raw strings whose first line is line 1.
+// Every cloud but PCL's own (data/real/, and its scene clouds) is written from here into a
+// scratch folder, byte by byte, so each case shows the exact file it reads. Text files are
+// raw strings whose first line is line 1.
 
+#include <lzf.h>
+
+#include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +19,7 @@
 #include <limits>
 #include <source_location>
 #include <string>
+#include <vector>
 
 #include "check.hpp"
 #include "scratch_dir.hpp"
@@ -330,6 +336,410 @@ nan nan nan
 }
 
 // ---------------------------------------------------------------------------------------
+// PCD DATA binary_compressed, as PCL's PCDWriter::writeBinaryCompressed writes it. Each test
+// cloud is written here both ways: as DATA binary (point by point) and compressed with
+// liblzf's own lzf_compress (field by field, padding `_` left out, as PCL's writer does);
+// the two must read the same points, bit for bit.
+
+namespace {
+
+// A field of a test cloud: its header entries and each point's bytes for it.
+struct TestField {
+    std::string name;
+    std::size_t size = 4;
+    char type = 'F';
+    std::size_t count = 1;
+    std::vector<std::string> values;  // one entry per point, size * count bytes
+};
+
+// A field of `points` values of type T: `value(i, k)` is point i's k-th value.
+template <typename T, typename Value>
+TestField field(const std::string& name, char type, std::size_t count, std::size_t points, Value value) {
+    TestField f{name, sizeof(T), type, count, {}};
+    for (std::size_t i = 0; i < points; ++i) {
+        Bytes b;
+        for (std::size_t k = 0; k < count; ++k) b.put(static_cast<T>(value(i, k)));
+        f.values.push_back(b.data);
+    }
+    return f;
+}
+
+template <typename T>
+TestField axis_field(const char* name, Eigen::Index axis, const std::vector<Vec3>& points) {
+    return field<T>(name, 'F', 1, points.size(), [&](std::size_t i, std::size_t) { return points[i][axis]; });
+}
+
+std::string lzf_compressed(const std::string& raw) {
+    // Room for lzf_compress's worst case, a little more than its input.
+    std::string out(raw.size() + raw.size() / 16 + 64, '\0');
+    const unsigned int n = lzf_compress(raw.data(), static_cast<unsigned int>(raw.size()), out.data(),
+                                        static_cast<unsigned int>(out.size()));
+    if (n == 0 && !raw.empty()) throw std::runtime_error("lzf_compress failed");
+    out.resize(n);
+    return out;
+}
+
+// PCL's compressed body: the stream's size and the uncompressed size (little-endian uint32),
+// then the stream.
+std::string compressed_body(const std::string& raw) {
+    const std::string stream = lzf_compressed(raw);
+    Bytes b;
+    b.put(static_cast<std::uint32_t>(stream.size())).put(static_cast<std::uint32_t>(raw.size()));
+    return b.data + stream;
+}
+
+struct TestCloud {
+    std::vector<TestField> fields;
+    std::size_t width = 0;
+    std::size_t height = 1;
+
+    std::string header(const std::string& data) const {
+        std::string names, sizes, types, counts;
+        // Appended piece by piece, not " " + ...: GCC 12 warns falsely (-Wrestrict) on that.
+        for (const TestField& f : fields) {
+            names += ' ';
+            names += f.name;
+            sizes += ' ';
+            sizes += std::to_string(f.size);
+            types += ' ';
+            types += f.type;
+            counts += ' ';
+            counts += std::to_string(f.count);
+        }
+        return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" + names + "\nSIZE" + sizes +
+               "\nTYPE" + types + "\nCOUNT" + counts + "\nWIDTH " + std::to_string(width) + "\nHEIGHT " +
+               std::to_string(height) + "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(width * height) +
+               "\nDATA " + data + "\n";
+    }
+    std::string binary() const {
+        std::string out = header("binary");
+        for (std::size_t i = 0; i < width * height; ++i)
+            for (const TestField& f : fields) out += f.values[i];
+        return out;
+    }
+    // What binary_compressed compresses: each field's column in turn, `_` left out.
+    std::string columns() const {
+        std::string out;
+        for (const TestField& f : fields)
+            if (f.name != "_")
+                for (const std::string& v : f.values) out += v;
+        return out;
+    }
+    std::string compressed() const { return header("binary_compressed") + compressed_body(columns()); }
+};
+
+TestCloud float_cloud(const std::vector<Vec3>& points) {
+    return {{axis_field<float>("x", 0, points), axis_field<float>("y", 1, points), axis_field<float>("z", 2, points)},
+            points.size(), 1};
+}
+
+// x double, y float, z double, among fields of every other type, size and count; 3 points.
+TestCloud mixed_cloud() {
+    const std::size_t n = kPoints.size();
+    TestCloud c;
+    c.width = n;
+    c.fields = {field<std::uint32_t>("rgb", 'U', 1, n, [](std::size_t i, std::size_t) { return 0xff000000u + i; }),
+                axis_field<double>("x", 0, kPoints),
+                field<std::int16_t>("label", 'I', 1, n, [](std::size_t i, std::size_t) { return -42 + int(i); }),
+                axis_field<float>("y", 1, kPoints),
+                field<float>("normal", 'F', 3, n, [](std::size_t i, std::size_t k) { return 0.5 * double(i + k); }),
+                axis_field<double>("z", 2, kPoints),
+                field<std::uint8_t>("histogram", 'U', 33, n, [](std::size_t i, std::size_t k) { return (i * 33 + k) % 256; }),
+                field<std::int64_t>("id", 'I', 1, n, [](std::size_t i, std::size_t) { return -(std::int64_t{1} << 40) + std::int64_t(i); }),
+                field<std::uint64_t>("stamp", 'U', 1, n, [](std::size_t i, std::size_t) { return (std::uint64_t{1} << 63) + i; }),
+                field<std::int8_t>("tag", 'I', 2, n, [](std::size_t i, std::size_t k) { return int(i) - int(k); })};
+    return c;
+}
+
+// Bit for bit: -0.0 is not 0.0 here.
+void check_same_bits(const std::string& what, const std::vector<Vec3>& got, const std::vector<Vec3>& want,
+                     std::source_location where = std::source_location::current()) {
+    const auto fail = [&](const std::string& message) {
+        test::fail(where.file_name(), static_cast<int>(where.line()), what + ": " + message);
+    };
+    if (got.size() != want.size()) {
+        fail("got " + std::to_string(got.size()) + " points, want " + std::to_string(want.size()));
+        return;
+    }
+    for (std::size_t i = 0; i < got.size(); ++i)
+        for (Eigen::Index axis = 0; axis < 3; ++axis)
+            if (std::bit_cast<std::uint64_t>(got[i][axis]) != std::bit_cast<std::uint64_t>(want[i][axis])) {
+                std::ostringstream s;
+                s << "point " << i << ": got " << got[i].transpose() << ", want " << want[i].transpose();
+                fail(s.str());
+                return;
+            }
+}
+
+// A compressed PCL cloud whose fields are all 4 bytes with COUNT 1, x y z first (milk.pcd,
+// the scene clouds), decoded by the test itself: its twin as DATA binary, and its finite points.
+struct BinaryTwin {
+    std::string file;
+    std::size_t finite_points = 0;
+};
+
+BinaryTwin binary_twin(const std::string& compressed) {
+    const std::string data_line = "DATA binary_compressed\n";
+    const std::size_t body = compressed.find(data_line) + data_line.size();
+    REQUIRE(body > data_line.size());
+    const std::size_t fields_at = compressed.find("\nFIELDS x y z") + 1;
+    REQUIRE(fields_at > 1);
+    const std::string fields_line = compressed.substr(fields_at, compressed.find('\n', fields_at) - fields_at);
+    const std::size_t fields = static_cast<std::size_t>(std::count(fields_line.begin(), fields_line.end(), ' '));
+    std::uint32_t stream_size = 0, raw_size = 0;
+    std::memcpy(&stream_size, compressed.data() + body, 4);
+    std::memcpy(&raw_size, compressed.data() + body + 4, 4);
+    REQUIRE(raw_size % (4 * fields) == 0);
+    const std::size_t n = raw_size / (4 * fields);
+    std::string raw(raw_size, '\0');
+    REQUIRE(lzf_decompress(compressed.data() + body + 8, stream_size, raw.data(), raw_size) == raw_size);
+    BinaryTwin twin;
+    twin.file = compressed.substr(0, body - data_line.size()) + "DATA binary\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        bool finite = true;
+        for (std::size_t f = 0; f < fields; ++f) {
+            const char* value = raw.data() + (f * n + i) * 4;
+            twin.file.append(value, 4);
+            float v = 0;
+            std::memcpy(&v, value, 4);
+            if (f < 3 && !std::isfinite(v)) finite = false;
+        }
+        if (finite) ++twin.finite_points;
+    }
+    return twin;
+}
+
+fs::path test_data() {
+    // ctest sets VISACCESS_TEST_DATA; run by hand, the data lies beside this source file.
+    if (const char* d = std::getenv("VISACCESS_TEST_DATA")) return d;
+    return fs::path(__FILE__).parent_path() / "data";
+}
+
+Vec3 float_point(float x, float y, float z) { return {double(x), double(y), double(z)}; }
+
+}  // namespace
+
+TEST_CASE(pcd_binary_compressed_reads_the_points_of_its_binary_twin_bit_for_bit) {
+    const auto both_ways = [&](const std::string& what, const TestCloud& cloud, const std::vector<Vec3>& want) {
+        const PointCloud binary = read_point_cloud(write(what + "_binary.pcd", cloud.binary()), kNamedAt);
+        const PointCloud compressed = read_point_cloud(write(what + "_compressed.pcd", cloud.compressed()), kNamedAt);
+        check_same_bits(what + " (binary)", binary.points, want);
+        check_same_bits(what + " (compressed)", compressed.points, binary.points);
+        CHECK(compressed.viewpoint && compressed.viewpoint->isApprox(Pose::Identity()));
+    };
+    both_ways("float", float_cloud(kPoints), kPoints);
+
+    const std::vector<Vec3> precise{{0.1, -2.7, 1.0 / 3.0}, {1e-300, 6.02214076e23, -0.0}};
+    both_ways("double",
+              {{axis_field<double>("x", 0, precise), axis_field<double>("y", 1, precise),
+                axis_field<double>("z", 2, precise)},
+               precise.size(), 1},
+              precise);
+
+    both_ways("mixed", mixed_cloud(), kPoints);
+
+    // PCL's padding: in a binary point, not in a compressed column (its header still names it).
+    TestCloud padded = float_cloud(kPoints);
+    padded.fields.insert(padded.fields.begin() + 1,
+                         field<std::uint8_t>("_", 'U', 3, 3, [](std::size_t, std::size_t) { return 0xab; }));
+    padded.fields.push_back(field<std::uint8_t>("_", 'U', 4, 3, [](std::size_t, std::size_t) { return 0xcd; }));
+    both_ways("padded", padded, kPoints);
+    CHECK_EQ(padded.columns().size(), 3u * 12u);
+
+    // Organised, 3 x 2, with pixels without a return (all NaN, one NaN, an infinity) and rgba.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<Vec3> pixels{{nan, nan, nan}, kPoints[0], {1, nan, 2}, kPoints[1], {inf, 0, 0}, kPoints[2]};
+    TestCloud organised = float_cloud(pixels);
+    organised.width = 3;
+    organised.height = 2;
+    organised.fields.push_back(field<std::uint32_t>("rgba", 'U', 1, 6, [](std::size_t i, std::size_t) { return 0xff102030u + i; }));
+    both_ways("organised", organised, kPoints);
+
+    // Large enough for LZF's back-references to matter: 64 x 40, every seventh pixel empty.
+    std::vector<Vec3> grid, finite;
+    for (std::size_t i = 0; i < 64 * 40; ++i) {
+        const Vec3 p = i % 7 == 3 ? Vec3(nan, nan, nan)
+                                  : Vec3(double(i % 64) * 0.125, double(i / 64) * 0.25, 1.5 + double(i % 5) * 0.0625);
+        grid.push_back(p);
+        if (p.allFinite()) finite.push_back(p);
+    }
+    TestCloud scan = float_cloud(grid);
+    scan.width = 64;
+    scan.height = 40;
+    const std::string scan_bytes = scan.compressed();
+    CHECK(scan_bytes.size() - scan.header("binary_compressed").size() < scan.columns().size() / 2);  // it compressed
+    both_ways("grid", scan, finite);
+}
+
+TEST_CASE(pcd_binary_compressed_milk_from_pcl_reads_13704_points) {
+    // engine/tests/data/real/README.md: PCL's test/milk.pcd, unorganised, x y z.
+    const fs::path file = test_data() / "real" / "milk.pcd";
+    const PointCloud cloud = read_point_cloud(file, kNamedAt);
+    REQUIRE(cloud.points.size() == 13704u);
+    CHECK(cloud.points[0] == float_point(-0.131607607f, -0.2095429f, 0.772000015f));
+    CHECK(cloud.points[6852] == float_point(-0.0532142892f, -0.251881003f, 0.745000124f));
+    CHECK(cloud.points[13703] == float_point(0.01380667f, -0.188206702f, 0.763000011f));
+    REQUIRE(cloud.viewpoint.has_value());
+    CHECK(cloud.viewpoint->isApprox(Pose::Identity()));
+    const BinaryTwin twin = binary_twin(read_bytes(file));
+    CHECK_EQ(twin.finite_points, 13704u);
+    check_same_bits("milk.pcd", cloud.points, read_point_cloud(write("milk_binary.pcd", twin.file), kNamedAt).points);
+}
+
+TEST_CASE(pcd_binary_compressed_pcl_scene_clouds_read_their_finite_points) {
+    // PCL's two organised 640 x 480 scenes (x y z rgba), to be shipped in scenes/real/clouds/;
+    // VISACCESS_REAL_CLOUDS names another folder that holds them.
+    const char* env = std::getenv("VISACCESS_REAL_CLOUDS");
+    const fs::path folder = env ? fs::path(env) : fs::path(VISACCESS_SCENES) / "real" / "clouds";
+    struct Scene {
+        const char* file;
+        std::size_t finite;
+        Vec3 first, last;
+    };
+    const Scene scenes[] = {
+        {"milk_cartoon_all_small_clorox.pcd", 241407, float_point(0.965645671f, -0.848022878f, 1.99199998f),
+         float_point(0.273725688f, 0.219668597f, 0.515999973f)},
+        {"table_scene_mug_stereo_textured.pcd", 209280, float_point(-0.381909996f, -0.448199987f, 2.02579999f),
+         float_point(0.225370005f, 0.17904f, 0.70292002f)}};
+    for (const Scene& scene : scenes)
+        if (!fs::exists(folder / scene.file)) SKIP((folder / scene.file).string() + " is not there");
+    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    for (const Scene& scene : scenes) {
+        const fs::path file = folder / scene.file;
+        const PointCloud cloud = read_point_cloud(file, kNamedAt);
+        const BinaryTwin twin = binary_twin(read_bytes(file));
+        CHECK_EQ(twin.finite_points, scene.finite);
+        REQUIRE(cloud.points.size() == scene.finite);
+        CHECK(cloud.points.front() == scene.first);
+        CHECK(cloud.points.back() == scene.last);
+        const fs::path binary = write(std::string("binary_") + scene.file, twin.file);
+        check_same_bits(scene.file, cloud.points, read_point_cloud(binary, kNamedAt).points);
+
+        // Load times, printed, not asserted (machines differ): the median of 15 loads of each.
+        const auto median_ms = [&](const fs::path& path) {
+            std::vector<double> times;
+            for (int run = 0; run < 15; ++run) {
+                const auto t0 = std::chrono::steady_clock::now();
+                CHECK_EQ(read_point_cloud(path, kNamedAt).points.size(), scene.finite);
+                times.push_back(ms(std::chrono::steady_clock::now() - t0));
+            }
+            std::sort(times.begin(), times.end());
+            return times[7];
+        };
+        const double compressed_ms = median_ms(file);
+        const double binary_ms = median_ms(binary);
+        std::printf("  %s: binary_compressed (%zu bytes) read in %.2f ms, as binary (%zu bytes) in %.2f ms "
+                    "(medians of 15)\n",
+                    scene.file, static_cast<std::size_t>(fs::file_size(file)), compressed_ms, twin.file.size(),
+                    binary_ms);
+    }
+}
+
+TEST_CASE(pcd_binary_compressed_bad_bodies_are_errors_at_their_byte_offset) {
+    const TestCloud cloud = float_cloud(kPoints);  // 3 points of 12 bytes: 36 uncompressed
+    const std::string header = cloud.header("binary_compressed");
+    const std::string sizes_at = std::to_string(header.size());
+    const std::string uncompressed_at = std::to_string(header.size() + 4);
+    const std::string stream_at = std::to_string(header.size() + 8);
+    const std::string stream = lzf_compressed(cloud.columns());
+    const auto body = [](std::uint32_t compressed, std::uint32_t uncompressed, const std::string& bytes) {
+        Bytes b;
+        b.put(compressed).put(uncompressed);
+        return b.data + bytes;
+    };
+
+    expect_error(write("no_sizes.pcd", header), 0,
+                 {"truncated", "needs 8 bytes", "from byte offset " + sizes_at + ", the file has 0"});
+    expect_error(write("short_sizes.pcd", header + std::string("\x05\0\0\0\x24", 5)), 0,
+                 {"from byte offset " + sizes_at + ", the file has 5"});
+    expect_error(write("long_stream.pcd", header + body(1000, 36, stream)), 0,
+                 {"truncated", "the compressed size at byte offset " + sizes_at + " is 1000 bytes",
+                  "the file has " + std::to_string(stream.size()) + " bytes from byte offset " + stream_at});
+    expect_error(write("wrong_size.pcd", header + body(std::uint32_t(stream.size()), 35, stream)), 0,
+                 {"the uncompressed size at byte offset " + uncompressed_at + " is 35 bytes",
+                  "3 points of 12 bytes (the fields but '_') take 36"});
+    expect_error(write("zero_size.pcd", header + body(std::uint32_t(stream.size()), 0, stream)), 0,
+                 {"uncompressed size at byte offset " + uncompressed_at + " is 0 bytes", "take 36"});
+    expect_error(write("empty_stream.pcd", header + body(0, 36, "")), 0,
+                 {"the LZF stream of 0 bytes at byte offset " + stream_at + " cannot decompress to the 36 bytes",
+                  "88-fold"});
+    // A back-reference before the first byte: lzf_decompress returns 0 (EINVAL).
+    expect_error(write("corrupt_stream.pcd", header + body(2, 36, std::string("\x20\x00", 2))), 0,
+                 {"the LZF stream of 2 bytes at byte offset " + stream_at + " is corrupt"});
+    // Valid streams of the wrong length: two points' columns, and four points'.
+    const std::string short_stream = lzf_compressed(cloud.columns().substr(0, 24));
+    expect_error(write("short_stream.pcd", header + body(std::uint32_t(short_stream.size()), 36, short_stream)), 0,
+                 {"byte offset " + stream_at + " decompresses to 24 bytes, not the 36 bytes of the uncompressed size"});
+    const std::string long_stream = lzf_compressed(cloud.columns() + cloud.columns().substr(0, 12));
+    expect_error(write("longer_stream.pcd", header + body(std::uint32_t(long_stream.size()), 36, long_stream)), 0,
+                 {"byte offset " + stream_at + " decompresses to more than the 36 bytes"});
+
+    // y of point 1 is NaN: y's column starts after 3 x values, point 1's y 4 bytes into it.
+    const std::vector<Vec3> nan_y{kPoints[0], {1, std::numeric_limits<double>::quiet_NaN(), 3}, kPoints[2]};
+    expect_error(write("unorganised_nan.pcd", float_cloud(nan_y).compressed()), 0,
+                 {"point 1 has a non-finite coordinate (in an unorganised cloud, HEIGHT 1): its y is at byte "
+                  "offset 16 of the data decompressed from byte offset " + stream_at});
+
+    // Sizes no file can back: refused before anything of that size is allocated.
+    const std::string forty_million = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 40000000\nHEIGHT 1\n"
+                                      "POINTS 40000000\nDATA binary_compressed\n";
+    expect_error(write("forty_million_compressed.pcd", forty_million + body(100, 480000000, std::string(100, '\0'))),
+                 0, {"the LZF stream of 100 bytes", "cannot decompress to the 480000000 bytes"});
+    expect_error(write("beyond_uint32.pcd", "FIELDS x y z h\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 4294967296\n"
+                                            "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary_compressed\n" +
+                                                body(0, 0, "")),
+                 0, {"2 points of 4294967308 bytes", "take more than the 4294967295 bytes it can hold"});
+
+    // No points: PCL writes sizes 0 and 0, and no stream.
+    TestCloud none = float_cloud({});
+    const std::string none_header = none.header("binary_compressed");
+    CHECK(read_point_cloud(write("none.pcd", none_header + body(0, 0, "")), kNamedAt).points.empty());
+    expect_error(write("none_sized.pcd", none_header + body(0, 12, "")), 0,
+                 {"is 12 bytes, but 0 points of 12 bytes (the fields but '_') take 0"});
+    expect_error(write("none_no_sizes.pcd", none_header), 0, {"needs 8 bytes"});
+}
+
+TEST_CASE(pcd_binary_compressed_every_prefix_is_refused_and_bytes_after_the_stream_are_ignored) {
+    TestCloud organised = mixed_cloud();
+    const std::string bytes = organised.compressed();
+    const std::size_t body = organised.header("binary_compressed").size();
+    std::size_t refused = 0;
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+        try {
+            read_point_cloud(write("prefix.pcd", bytes.substr(0, n)), kNamedAt);
+            test::fail(__FILE__, __LINE__, "the prefix of " + std::to_string(n) + " bytes was read");
+        } catch (const InputError&) {
+            ++refused;
+        }
+    }
+    CHECK_EQ(refused, bytes.size());
+
+    // As PCL's reader, ours reads nothing after the stream: PCL's writer leaves zeros there.
+    const std::vector<Vec3> want = read_point_cloud(write("whole.pcd", bytes), kNamedAt).points;
+    check_points(want, kPoints);
+    check_same_bits("zeros after", read_point_cloud(write("zeros_after.pcd", bytes + std::string(3901, '\0')), kNamedAt).points,
+                    want);
+    check_same_bits("text after", read_point_cloud(write("text_after.pcd", bytes + "\nanything\n"), kNamedAt).points, want);
+
+    // Any byte of the body changed: read or refused with an InputError, nothing else.
+    int read = 0, bad = 0;
+    for (std::size_t i = body; i < bytes.size(); ++i)
+        for (const char c : {'\0', '\xff', '\x20', '\x1f', '\x80'}) {
+            std::string corrupt = bytes;
+            corrupt[i] = c;
+            try {
+                read_point_cloud(write("corrupt.pcd", corrupt), kNamedAt);
+                ++read;
+            } catch (const InputError&) {
+                ++bad;
+            }
+        }
+    CHECK(read > 0);
+    CHECK(bad > 0);
+}
+
+// ---------------------------------------------------------------------------------------
 // XYZ
 
 TEST_CASE(xyz_skips_comments_blank_lines_and_extra_columns) {
@@ -563,10 +973,10 @@ TEST_CASE(absurd_counts_are_refused_before_allocating) {
 
 TEST_CASE(pcd_errors_name_the_line) {
     const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
-    const InputError compressed = expect_error(
-        write("compressed.pcd", fields + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n" + std::string(20, 'x')),
-        7, {"binary_compressed"});
-    CHECK_EQ(compressed.where().column, 6u);
+    const InputError data = expect_error(
+        write("unknown_data.pcd", fields + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_lzma\n" + std::string(20, 'x')),
+        7, {"unknown DATA 'binary_lzma'", "binary_compressed"});
+    CHECK_EQ(data.where().column, 6u);
     expect_error(write("mismatch.pcd", fields + "WIDTH 3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n"), 6,
                  {"WIDTH 3 * HEIGHT 2 does not match POINTS 5"});
     expect_error(write("no_z.pcd", "FIELDS x y rgb\nSIZE 4 4 4\nTYPE F F U\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n"),
