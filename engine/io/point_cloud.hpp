@@ -1,7 +1,8 @@
 #pragma once
-// Point-cloud files: PLY (ascii, binary little/big endian), PCD (ascii, binary) and XYZ text,
-// read strictly (a bad or truncated file is an InputError naming the file and the line, or
-// the byte offset in a binary body), and a binary PLY writer for clouds and octree cells.
+// Point-cloud files: PLY (ascii, binary little/big endian), PCD (ascii, binary and
+// binary_compressed, as PCL writes them) and XYZ text, read strictly (a bad or truncated file
+// is an InputError naming the file and the line, or the byte offset in a binary body), and a
+// binary PLY writer for clouds and octree cells.
 #include <array>
 #include <cstdint>
 #include <filesystem>
