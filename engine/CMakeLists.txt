@@ -54,7 +54,8 @@ target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS
 visaccess_layer(io io
   SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
           io/clouds/cloud_common.cpp io/clouds/ply_reader.cpp io/clouds/pcd_reader.cpp io/clouds/xyz_reader.cpp
-          io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp
+          io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp io/clouds/pcd_writer.cpp
+          io/clouds/xyz_writer.cpp
   PUBLIC visaccess_world yaml-cpp)
 # PCD's DATA binary_compressed is LZF: Debian's liblzf-dev (scripts/setup), its header in
 # include/liblzf/. Linked by path: the installed package's link line names the same file.

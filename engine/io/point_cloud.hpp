@@ -1,8 +1,8 @@
 #pragma once
 // Point-cloud files: PLY (ascii, binary little/big endian), PCD (ascii, binary and
 // binary_compressed, as PCL writes them) and XYZ text, read strictly (a bad or truncated file
-// is an InputError naming the file and the line, or the byte offset in a binary body), and a
-// binary PLY writer for clouds and octree cells.
+// is an InputError naming the file and the line, or the byte offset in a binary body), and
+// writers: a binary PLY for clouds and octree cells, PCD in any of its encodings, XYZ.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -40,5 +40,19 @@ struct PlyVertexProperties {
 // on an I/O failure.
 void write_ply_points(const std::filesystem::path& file, const std::vector<Vec3>& points,
                       const PlyVertexProperties& extras = {});
+
+// PCL's three DATA encodings of a PCD body.
+enum class PcdEncoding { ascii, binary, binary_compressed };
+
+// A PCD as PCL writes one: FIELDS x y z, WIDTH N HEIGHT 1, the cloud's VIEWPOINT (identity
+// when it has none), the points in `encoding` (binary_compressed: LZF of the x, y and z
+// columns). x y z are F 4 when every coordinate is exactly a float (a cloud read from a
+// float file), else F 8: reading the file gives back the same points. Written atomically;
+// throws std::invalid_argument for a non-finite point, std::runtime_error on an I/O failure.
+void write_pcd_points(const std::filesystem::path& file, const PointCloud& cloud, PcdEncoding encoding);
+
+// XYZ text, "x y z" a line, each the shortest decimal that reads back the same double;
+// written atomically, with write_pcd_points' errors.
+void write_xyz_points(const std::filesystem::path& file, const std::vector<Vec3>& points);
 
 }  // namespace visaccess
