@@ -104,7 +104,7 @@ add_subdirectory(exact)
 # FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
 # command needs them.
 foreach(cli visaccess visaccess-exact)
-  add_executable(${cli} cli/main.cpp cli/world_commands.cpp)
+  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp)
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -22,6 +22,7 @@
 #include "visaccess/analysis/expectation.hpp"
 #include "visaccess/analysis/result_json.hpp"
 #include "visaccess/analysis/work_bound.hpp"
+#include "cli/cloud_commands.hpp"
 #include "cli/world_commands.hpp"
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
@@ -168,9 +169,10 @@ Options parse(int argc, char** argv, int& help_exit) {
     CLI::App* check = app.add_subcommand("check", "analyse a scene (or read a result) and check its expect: block");
     CLI::App* compare = app.add_subcommand("compare", "run the GL oracle and the ray caster query by query; pictures of disagreements");
     CLI::App* diff = app.add_subcommand("diff", "compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance");
-    // Parsed by their own code (cli/world_commands.cpp); listed here for the help.
+    // Parsed by their own code (cli/world_commands.cpp, cli/cloud_commands.cpp); listed here for the help.
     app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
     app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
+    app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
     help->add_option("COMMAND", help_topic);
@@ -240,6 +242,7 @@ Options parse(int argc, char** argv, int& help_exit) {
         for (const CLI::App* c : app.get_subcommands({})) if (c->get_name() == help_topic) topic = c;
         if (help_topic == "octree") std::cout << octree_help;
         else if (help_topic == "capture") std::cout << capture_help;
+        else if (help_topic == "convert-cloud") std::cout << convert_cloud_help;
         else std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
     }
@@ -609,13 +612,15 @@ int cmd_diff(const Options& o) {
 int main(int argc, char** argv) {
     prefer_huge_pages_for_the_heap();
     try {
-        // The world-model commands take their own options.
+        // The world-model and cloud commands take their own options.
         const std::vector<std::string> rest(argc > 2 ? argv + 2 : argv + argc, argv + argc);
         const std::string command = argc > 1 ? argv[1] : "";
         const bool wants_help = std::find(rest.begin(), rest.end(), "--help") != rest.end() ||
                                 std::find(rest.begin(), rest.end(), "-h") != rest.end();
         if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
         if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
+        if (command == "convert-cloud")
+            return wants_help ? (std::cout << convert_cloud_help, 0) : cmd_convert_cloud(rest);
         int help_exit = -1;
         const Options o = parse(argc, argv, help_exit);
         if (help_exit >= 0) return help_exit;

@@ -171,3 +171,25 @@ cli_test(analyze_json_takes_one_scene RC 2
   STDERR "visaccess: error: --json names one file, for one scene; with 2 scenes use --json-dir DIR")
 cli_test(help_of_a_command RC 0 COMMAND $<TARGET_FILE:visaccess> help diff
   STDOUT "Usage: visaccess diff \\[OPTIONS\\] RESULTS")
+
+# convert-cloud: PCL's compressed milk.pcd to binary, that to binary_compressed, and back to
+# binary: the two binary files are the same bytes (the same points and viewpoint).
+set(milk ${data}/real/milk.pcd)
+set(convert_dir ${out}/convert)
+cli_test(convert_cloud_round_trips_a_compressed_pcd RC 0
+  COMMAND sh -c "rm -rf ${convert_dir} && mkdir -p ${convert_dir} && cd ${convert_dir} && \
+$<TARGET_FILE:visaccess> convert-cloud ${milk} binary.pcd && \
+$<TARGET_FILE:visaccess> convert-cloud binary.pcd compressed.pcd --data binary_compressed && \
+$<TARGET_FILE:visaccess> convert-cloud compressed.pcd again.pcd && cmp binary.pcd again.pcd"
+  STDOUT "milk.pcd: 13704 points; wrote binary.pcd \\(PCD binary\\)\nbinary.pcd: 13704 points; wrote compressed.pcd \\(PCD binary_compressed\\)\ncompressed.pcd: 13704 points; wrote again.pcd \\(PCD binary\\)\n$")
+cli_test(convert_cloud_data_only_for_a_pcd RC 2
+  COMMAND $<TARGET_FILE:visaccess> convert-cloud ${milk} ${out}/milk.ply --data ascii
+  STDERR "visaccess: error: --data is for a .pcd OUT, not '[^']*milk.ply'")
+cli_test(convert_cloud_unknown_output_format RC 2
+  COMMAND $<TARGET_FILE:visaccess> convert-cloud ${milk} ${out}/milk.obj
+  STDERR "visaccess: error: convert-cloud writes .pcd, .ply or .xyz, not '[^']*milk.obj'")
+# milk.pcd cut to 1000 bytes: its 88836-byte stream starts at byte offset 191.
+cli_test(convert_cloud_truncated_input_names_the_byte_offset RC 2
+  COMMAND sh -c "mkdir -p ${out} && head -c 1000 ${milk} > ${out}/truncated_milk.pcd && \
+exec $<TARGET_FILE:visaccess> convert-cloud ${out}/truncated_milk.pcd ${out}/never.pcd"
+  STDERR "truncated_milk.pcd:0:0: error: truncated: the compressed size at byte offset 183 is 88836 bytes, but the file has 809 bytes from byte offset 191")
