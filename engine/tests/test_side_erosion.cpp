@@ -67,9 +67,23 @@ TEST_CASE(erosion_past_half_a_thickness_is_a_defect) {
     CHECK(!erosion_defect(plate, eroded_sideways(plate, Vec3::UnitX(), 0.0019)));
     const auto defect = erosion_defect(plate, eroded_sideways(plate, Vec3::UnitX(), 0.0021));
     REQUIRE(defect.has_value());
-    CHECK(defect->find("turns over") != std::string::npos);
+    CHECK(defect->find("no volume is left") != std::string::npos);
     // Along the thin side's normal nothing moves it: no defect whatever s.
     CHECK(!erosion_defect(plate, eroded_sideways(plate, Vec3::UnitY(), 0.03)));
+}
+
+TEST_CASE(a_part_turned_inside_out_is_a_defect_while_the_volume_stays) {
+    // Two parts: a 10 cm box and a 2 cm one (3.8 % of the area). The small one mirrored in x is
+    // inside out (its y and z faces turn over: 2.6 % of the area), the whole still has volume.
+    TriangleMesh two = make_box({0.1, 0.1, 0.1});
+    two.append(make_box({0.02, 0.02, 0.02}, Vec3(0.2, 0, 0)));
+    TriangleMesh turned = two;
+    for (std::size_t v = 8; v < turned.vertices.size(); ++v) turned.vertices[v].x() = 0.4 - turned.vertices[v].x();
+    REQUIRE(turned.signed_volume() > 0);
+    const auto defect = erosion_defect(two, turned);
+    REQUIRE(defect.has_value());
+    CHECK(defect->find("2.6 % of its surface turns over") != std::string::npos);
+    CHECK(!erosion_defect(two, eroded_sideways(two, Vec3::UnitX(), 0.002)));
 }
 
 TEST_CASE(query_bodies_are_the_worlds_own_meshes_without_side_tolerance) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace visaccess {
@@ -57,14 +58,22 @@ TriangleMesh eroded_sideways(const TriangleMesh& mesh, const Vec3& axis, double 
 }
 
 std::optional<std::string> erosion_defect(const TriangleMesh& original, const TriangleMesh& eroded) {
-    for (std::size_t i = 0; i < original.triangles.size(); ++i) {
-        const auto& t = original.triangles[i];
+    // A scanned mesh's rounded corners fold a little (a few of its small triangles turn over:
+    // 0.08 % of the YCB cracker box's area at 1 mm); that is not the body turned inside out,
+    // which turns whole faces over and takes the volume with it.
+    double area = 0, turned = 0;
+    for (const auto& t : original.triangles) {
         const Vec3 before = (original.vertices[t[1]] - original.vertices[t[0]]).cross(original.vertices[t[2]] - original.vertices[t[0]]);
         const Vec3 after = (eroded.vertices[t[1]] - eroded.vertices[t[0]]).cross(eroded.vertices[t[2]] - eroded.vertices[t[0]]);
-        if (before.norm() > 0 && !(after.dot(before) > 0))
-            return "triangle " + std::to_string(i) + " turns over";
+        area += before.norm();
+        if (before.norm() > 0 && !(after.dot(before) > 0)) turned += before.norm();
     }
     if (!(eroded.signed_volume() > 0)) return "no volume is left";
+    if (turned > max_turned_area_share * area) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%.1f %% of its surface turns over", 100.0 * turned / area);
+        return std::string(text);
+    }
     return std::nullopt;
 }
 

@@ -30,8 +30,12 @@ TriangleMesh moved_vertices(const TriangleMesh& mesh, const std::vector<Vec3>& o
 // `mesh` eroded by `s` metres across `axis`.
 TriangleMesh eroded_sideways(const TriangleMesh& mesh, const Vec3& axis, double s);
 
-// Why `eroded` is no erosion of `original` (a face turned over or collapsed, the volume gone:
-// s is more than the body's half thickness across the view somewhere); nullopt when it is.
+// Why `eroded` is no erosion of `original`: its volume gone, or more than
+// max_turned_area_share of its surface turned over (s is more than the body's half thickness
+// across the view somewhere); nullopt when it is. Fewer turned triangles are the folds a
+// scanned mesh's small, rounded features make: kept, and seen alike by both oracles and the
+// exact check, which all test this same mesh.
+inline constexpr double max_turned_area_share = 0.01;
 std::optional<std::string> erosion_defect(const TriangleMesh& original, const TriangleMesh& eroded);
 
 }  // namespace visaccess
