@@ -35,7 +35,8 @@ add_test(NAME bench.runs_and_oracles_agree COMMAND visaccess-bench --repeat 1 ${
 set_tests_properties(bench.runs_and_oracles_agree PROPERTIES LABELS bench)
 
 # The world model from range data (clouds, octree, planes, cells in and out of the sweeps).
-visaccess_bench(visaccess-bench-world world_bench.cpp LINK visaccess_bench_common)
+visaccess_bench(visaccess-bench-world world_bench.cpp LINK visaccess_bench_common ${VISACCESS_LZF_LIBRARY})
+target_include_directories(visaccess-bench-world SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
 

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -74,6 +75,24 @@ struct Progress {
         ++step;
         std::fprintf(stderr, "[visaccess-report%s %2d/%d] %s\n", part.c_str(), step, total, what.c_str());
     }
+    // At the end: a total that was not the count of steps is a defect of this program.
+    void done() const {
+        if (step != total)
+            throw std::logic_error("visaccess-report counted " + std::to_string(step) + " steps against a total of " +
+                                   std::to_string(total));
+    }
+};
+
+// measure_oracle_rows' steps: one per contender (its context), one per interleaved row.
+constexpr int interleaved_oracle_rows = 10;
+int oracle_row_steps(std::size_t contenders) { return static_cast<int>(contenders) + interleaved_oracle_rows; }
+
+// The capture pipeline's timings of one captured fixture, run by run.
+struct CaptureTimes {
+    std::string scene;
+    std::vector<double> load_ms = {}, planes_ms = {}, objects_ms = {}, octree_ms = {};
+    CaptureSummary summary = {};
+    std::size_t cells = 0;
 };
 
 // An oracle the report times, and how to make one.
@@ -280,12 +299,13 @@ Json fixture_summaries(const fs::path& dir) {
 }
 
 int run_egl_part(const Args& a) {
-    Progress progress{0, 8, " egl"};
+    Progress progress{0, oracle_row_steps(1), " egl"};
     const Worlds w = load_worlds(a);
     const RepeatPlan plan{1, a.repeat};
     Json j;
     j["rows"] = measure_oracle_rows({gl_contender(GlBackend::egl)}, w, plan, progress);
     j["renderer"] = make_gl_oracle(GlBackend::egl)->renderer();
+    progress.done();
     write_file_atomically(a.part_json, j.dump());
     return 0;
 }
@@ -315,31 +335,47 @@ int run_report(const Args& a) {
     const bool quick = a.quick;
     const RepeatPlan plan{1, a.repeat};
     const RepeatPlan sweep_plan{1, quick ? 2 : 5};
-    Progress progress{0, quick ? 28 : 32, ""};
+    // The sweeps' points and the thread counts, fixed here so that the progress knows its total.
+    const std::vector<double> resolutions_cm = {0.2, 0.1, 0.05, 0.025};
+    const std::vector<std::size_t> box_counts = quick ? std::vector<std::size_t>{10, 1000} : std::vector<std::size_t>{10, 100, 1000};
+    const std::vector<std::size_t> cloud_sizes = quick ? std::vector<std::size_t>{1'000, 30'000}
+                                                       : std::vector<std::size_t>{1'000, 10'000, 100'000};
+    const std::vector<unsigned> thread_counts = quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4};
+    const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
+                                               fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete)};
+    // Loading, the capture rows, the oracle rows, the EGL child, the figures, the sweeps'
+    // points, the thread children, the overviews.
+    Progress progress{0, 2 + oracle_row_steps(contenders.size()) + 2 +
+                             static_cast<int>(resolutions_cm.size() + 2 * box_counts.size() + cloud_sizes.size() +
+                                              thread_counts.size()) + 1,
+                      ""};
     progress("loading the scenes");
     const Worlds w = load_worlds(a);
 
-    // CPU rows: no oracle. Plane extraction and the octree as the loader does them, on a
-    // captured fixture (its build timings are parts of loading).
-    progress("scene load, plane extraction, octree construction");
-    std::vector<double> load_ms, planes_ms, octree_ms;
-    std::size_t cloud_points = 0, cloud_cells = 0, planes_found = 0;
+    // CPU rows: no oracle. The capture pipeline as the loader runs it (its build timings are
+    // parts of loading), on the real captures (the paper measured a real stereo capture of a
+    // kitchen) and on the simulated shelf, interleaved run by run.
+    progress("scene load, plane extraction, object removal, octree construction");
+    std::vector<double> load_ms;
+    std::vector<CaptureTimes> captures;
+    for (const char* scene : {"real_milk_carton", "real_mug", "captured_shelf"}) captures.push_back({scene});
     for (int i = 0; i < plan.warmup + plan.repeat; ++i) {
         const Stopwatch t;
         load_scene(w.paper_path);
         const double ms = t.elapsed_ms();
-        const World cloud = load_scene(w.cloud_path);
-        if (i < plan.warmup) continue;
-        load_ms.push_back(ms);
-        planes_ms.push_back(cloud.build_timing.planes_ms);
-        octree_ms.push_back(cloud.build_timing.octree_ms);
-        cloud_points = cloud.capture->points;
-        cloud_cells = cloud.cells ? cloud.cells->cells.size() : 0;
-        planes_found = cloud.capture->planes.size();
+        if (i >= plan.warmup) load_ms.push_back(ms);
+        for (CaptureTimes& c : captures) {
+            const World cloud = load_scene(a.scenes / (c.scene + ".yaml"));
+            if (i < plan.warmup) continue;
+            c.load_ms.push_back(cloud.build_timing.load_ms);
+            c.planes_ms.push_back(cloud.build_timing.planes_ms);
+            c.objects_ms.push_back(cloud.build_timing.objects_ms);
+            c.octree_ms.push_back(cloud.build_timing.octree_ms);
+            c.summary = *cloud.capture;
+            c.cells = cloud.cells ? cloud.cells->cells.size() : 0;
+        }
     }
 
-    const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
-                                               fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete)};
     const Json rows = measure_oracle_rows(contenders, w, plan, progress);
     progress("the EGL column (a child process with its own context)");
     const Json egl = run_part(a, "egl", "");
@@ -417,13 +453,33 @@ int run_report(const Args& a) {
                                 "objects); stereo images, SIFT features and recognition are outside it (README, World model)";
     Json table = Json::array();
     table.push_back(not_applicable("sift", "SIFT feature calculation", 188, outside));
-    table.push_back(cpu_row("planes", "Plane extraction", 19, planes_ms));
-    table.back()["note"] = "RANSAC in the capture pipeline on the captured_shelf fixture's cloud: " +
-                           std::to_string(cloud_points) + " points, " + std::to_string(planes_found) + " planes found";
+    // The paper's rows on the real Kinect capture (captures[0]); each capture's own rows below.
+    const auto capture_note = [](const CaptureTimes& c, const std::string& what) {
+        return c.scene + ": " + std::to_string(c.summary.points) + " finite points; " + what;
+    };
+    const CaptureTimes& kinect = captures[0];
+    table.push_back(cpu_row("planes", "Plane extraction", 19, kinect.planes_ms));
+    table.back()["note"] = capture_note(kinect, "RANSAC in the capture pipeline, " +
+                                                    std::to_string(kinect.summary.planes.size()) + " plane(s) found, " +
+                                                    std::to_string(kinect.summary.planes.at(0).inliers) + " inliers");
     table.push_back(not_applicable("recognition", "Object recognition (3 object models)", 350, outside));
-    table.push_back(cpu_row("octree", "Multi-resolution octree construction", 60, octree_ms));
-    table.back()["note"] = "the captured_shelf fixture's obstacle points into the octree, " + std::to_string(cloud_cells) +
-                           " cells emitted over its levels";
+    table.push_back(cpu_row("octree", "Multi-resolution octree construction", 60, kinect.octree_ms));
+    table.back()["note"] = capture_note(kinect, std::to_string(kinect.summary.octree_points) + " obstacle points into the octree, " +
+                                                    std::to_string(kinect.cells) + " cells emitted over its levels");
+    for (const CaptureTimes& c : captures) {
+        std::size_t inliers = 0;
+        for (const ExtractedPlane& p : c.summary.planes) inliers += p.inliers;
+        const std::string planes = std::to_string(c.summary.planes.size()) + " plane(s), " + std::to_string(inliers) + " inliers";
+        table.push_back(cpu_row("capture_load." + c.scene, "Captured scene loaded: " + c.scene, std::nullopt, c.load_ms));
+        table.back()["note"] = capture_note(c, "the whole load: the cloud file read, the rows below, the rest of the scene");
+        table.push_back(cpu_row("capture_planes." + c.scene, "  plane extraction", std::nullopt, c.planes_ms));
+        table.back()["note"] = capture_note(c, planes);
+        table.push_back(cpu_row("capture_objects." + c.scene, "  object removal", std::nullopt, c.objects_ms));
+        table.back()["note"] = capture_note(c, std::to_string(c.summary.object_points) + " points of recognised objects removed");
+        table.push_back(cpu_row("capture_octree." + c.scene, "  octree construction", std::nullopt, c.octree_ms));
+        table.back()["note"] = capture_note(c, std::to_string(c.summary.octree_points) + " points, " + std::to_string(c.cells) +
+                                                   " cells");
+    }
     table.push_back(oracle_row("analysis", "Accessibility test without quality measuring", "analysis", 13));
     if (quality_built) {
         table.push_back(oracle_row("quality", "Accessibility test with quality measuring", "quality", 20));
@@ -535,7 +591,7 @@ int run_report(const Args& a) {
                                   machine.cpu;
     {
         std::vector<std::pair<double, World>> points;
-        for (const double cm : {0.2, 0.1, 0.05, 0.025}) {
+        for (const double cm : resolutions_cm) {
             World x = w.paper;
             x.settings.resolution = cm / 100;
             points.push_back({cm, std::move(x)});
@@ -547,7 +603,7 @@ int run_report(const Args& a) {
                                    "FCL's discrete poses are one resolution step apart."));
     }
     {
-        const std::vector<std::size_t> counts = quick ? std::vector<std::size_t>{10, 1000} : std::vector<std::size_t>{10, 100, 1000};
+        const std::vector<std::size_t>& counts = box_counts;
         for (const Placement placement : {Placement::in_sweeps, Placement::out_of_sweeps}) {
             const bool in = placement == Placement::in_sweeps;
             std::vector<std::pair<double, World>> points;
@@ -562,10 +618,8 @@ int run_report(const Args& a) {
         }
     }
     {
-        const std::vector<std::size_t> sizes = quick ? std::vector<std::size_t>{1'000, 30'000}
-                                                     : std::vector<std::size_t>{1'000, 10'000, 100'000};
         std::vector<std::pair<double, World>> points;
-        for (const std::size_t n : sizes) {
+        for (const std::size_t n : cloud_sizes) {
             World x = with_points(w.paper, clutter_points(n, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 5), octree_levels(0.004));
             points.push_back({double(x.cells->cells.size()), std::move(x)});
         }
@@ -577,7 +631,7 @@ int run_report(const Args& a) {
     }
     {
         Series g{"GL, OSMesa (LP_NUM_THREADS)", {}}, r{"ray caster (as many threads)", {}};
-        for (const unsigned t : quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4}) {
+        for (const unsigned t : thread_counts) {
             progress("LP_NUM_THREADS=" + std::to_string(t) + " (a child process)");
             const Json j = run_part(a, "threads", "LP_NUM_THREADS=" + std::to_string(t), t);
             g.points.push_back({double(t), j["gl"].get<double>()});
@@ -602,6 +656,7 @@ int run_report(const Args& a) {
     overviews.push_back(write_overview(a.out, w.paper, gl, "paper_cereal_box.png"));
     overviews.push_back(write_overview(a.out, w.cloud, gl, "captured_shelf.png"));
     report["overviews"] = overviews;
+    progress.done();
 
     if (a.fixtures) report["fixtures"] = fixture_summaries(*a.fixtures);
 

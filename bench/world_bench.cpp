@@ -8,7 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,6 +30,8 @@
 #include "visaccess/world/capture.hpp"
 #include "visaccess/world/octree.hpp"
 
+#include <lzf.h>
+
 using namespace visaccess;
 using namespace visaccess::bench;
 namespace fs = std::filesystem;
@@ -38,6 +45,10 @@ const char* description = R"(Measures the world model from range data with gener
   cells     GL analysis of the paper fixture against emitted cells (1k to 1M)
   outside   the same analysis with 3x the points placed where no sweep passes (goal: <= 1.3x)
   raycast   GL against the ray caster on the paper fixture with about 100k points (goal: GL >= 10x faster)
+  real      the real Kinect capture of scenes/real_milk_carton.yaml (PCL's binary_compressed PCD, 241k finite
+            points of 307k): its file read compressed against the same file re-encoded as DATA binary
+            (goal: <= 1.5x), and the capture pipeline's plane extraction and octree against a third of
+            the paper's figures (goals: <= 19 / 3 and <= 60 / 3 ms)
 Medians of N runs (default 5) after a warm-up, interleaved where two things are compared.
 --quick runs fewer sizes and repeats. The paper scene defaults to scenes/paper_cereal_box.yaml.
 )";
@@ -58,6 +69,46 @@ double share_outside(const World& w) {
             for (const std::uint32_t i : *list) drawn[i] = true;
     }
     return 1.0 - double(std::count(drawn.begin(), drawn.end(), true)) / double(drawn.size());
+}
+
+// `compressed` (a binary_compressed PCD) re-encoded as DATA binary: the same header, fields and
+// points (NaNs kept), point by point as PCL's binary writer lays them out.
+void write_binary_twin(const fs::path& compressed, const fs::path& binary) {
+    std::ifstream in(compressed, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string data_line = "DATA binary_compressed\n";
+    const std::size_t at = bytes.find(data_line);
+    if (at == std::string::npos) throw std::runtime_error(compressed.string() + " is no binary_compressed PCD");
+    std::string header = bytes.substr(0, at);
+    // Field sizes, to interleave the columns: the SIZE and COUNT lines.
+    const auto numbers = [&](const std::string& key) {
+        std::vector<std::size_t> v;
+        std::istringstream line(header.substr(header.find("\n" + key + " ") + key.size() + 2));
+        std::string text;
+        std::getline(line, text);
+        std::istringstream words(text);
+        for (std::size_t x; words >> x;) v.push_back(x);
+        return v;
+    };
+    const std::vector<std::size_t> size = numbers("SIZE"), count = numbers("COUNT");
+    const std::size_t n = numbers("POINTS").at(0);
+    std::uint32_t packed = 0, unpacked = 0;
+    std::memcpy(&packed, bytes.data() + at + data_line.size(), 4);
+    std::memcpy(&unpacked, bytes.data() + at + data_line.size() + 4, 4);
+    std::vector<char> columns(unpacked);
+    if (lzf_decompress(bytes.data() + at + data_line.size() + 8, packed, columns.data(), unpacked) != unpacked)
+        throw std::runtime_error(compressed.string() + ": the LZF stream does not decompress");
+    std::size_t record = 0;
+    for (std::size_t f = 0; f < size.size(); ++f) record += size[f] * count[f];
+    std::string out = header + "DATA binary\n";
+    const std::size_t body = out.size();
+    out.resize(body + n * record);
+    for (std::size_t f = 0, column = 0, offset = 0; f < size.size(); ++f) {
+        const std::size_t w = size[f] * count[f];
+        for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[body + i * record + offset], &columns[column + i * w], w);
+        column += n * w, offset += w;
+    }
+    std::ofstream(binary, std::ios::binary) << out;
 }
 
 }  // namespace
@@ -151,6 +202,35 @@ int main(int argc, char** argv) try {
                         o->name().c_str(), a.cells->cells.size(), median(ta), b.cells->cells.size(), 100 * share_outside(b),
                         median(tb), median(tb) / median(ta));
         }
+    }
+    {  // real
+        const fs::path scene_file = fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "real_milk_carton.yaml";
+        const fs::path compressed = fs::path(VISACCESS_SOURCE_DIR) / "scenes" / "real" / "clouds" / "milk_cartoon_all_small_clorox.pcd";
+        const fs::path binary = fs::temp_directory_path() / "visaccess-bench-world-milk-binary.pcd";
+        write_binary_twin(compressed, binary);
+        std::vector<double> tc, tb;
+        std::size_t points = 0;
+        for (int i = 0; i < repeat + 1; ++i) {  // interleaved, the first a warm-up
+            const Stopwatch s1;
+            points = read_point_cloud(compressed, {scene, 0, 0}).points.size();
+            const double c = s1.elapsed_ms();
+            const Stopwatch s2;
+            const std::size_t again = read_point_cloud(binary, {scene, 0, 0}).points.size();
+            const double b = s2.elapsed_ms();
+            if (again != points) throw std::runtime_error("the binary twin of the milk cloud reads other points");
+            if (i > 0) tc.push_back(c), tb.push_back(b);
+        }
+        fs::remove(binary);
+        std::printf("\nreal     %s, %zu finite points: read compressed %.2f ms, as DATA binary %.2f ms: %.1fx (goal <= 1.5x)\n",
+                    compressed.filename().c_str(), points, median(tc), median(tb), median(tc) / median(tb));
+        std::vector<double> planes, octree;
+        for (int i = 0; i < repeat + 1; ++i) {
+            const World w = load_scene(scene_file);
+            if (i > 0) planes.push_back(w.build_timing.planes_ms), octree.push_back(w.build_timing.octree_ms);
+        }
+        std::printf("         its capture: plane extraction %.2f ms (%.2f of a third of the paper's 19 ms: goal <= 1), "
+                    "octree %.2f ms (%.2f of a third of the paper's 60 ms: goal <= 1)\n",
+                    median(planes), median(planes) / (19.0 / 3), median(octree), median(octree) / (60.0 / 3));
     }
     {  // raycast
         const World w = with_points(paper, clutter_points(100'000, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 8), octree_levels(0.004));

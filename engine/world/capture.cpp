@@ -136,12 +136,26 @@ Hull hull_of_inliers(const std::vector<Vec3>& points, const Vec3& n, double offs
     for (const auto& c : extremes) seeds.push_back(snap(c));
     const std::vector<Point2> core = monotone_chain(seeds);
     std::vector<Point2> candidates = core;
+    // The core's edges as (start, direction), so that each point's test is two products an
+    // edge, with no index arithmetic (the test runs on every inlier: 194k on the milk capture).
+    struct Edge {
+        Point2 from, along;
+    };
+    std::vector<Edge> edges;
+    if (core.size() >= 3)
+        for (std::size_t k = 0; k < core.size(); ++k) {
+            const Point2& to = core[(k + 1) % core.size()];
+            edges.push_back({core[k], {to[0] - core[k][0], to[1] - core[k][1]}});
+        }
     for (const Vec3& p : points) {
         if (!inlier(p)) continue;
         const Point2 g = snap({p.dot(u), p.dot(v)});
-        bool inside = core.size() >= 3;
-        for (std::size_t k = 0; k < core.size() && inside; ++k)
-            inside = orient(core[k], core[(k + 1) % core.size()], g) > 0;
+        bool inside = !edges.empty();
+        for (const Edge& e : edges)  // orient(from, from + along, g) > 0, exactly as orient()
+            if (!(e.along[0] * (g[1] - e.from[1]) - e.along[1] * (g[0] - e.from[0]) > 0)) {
+                inside = false;
+                break;
+            }
         if (!inside) candidates.push_back(g);
     }
     std::vector<Point2> hull = monotone_chain(std::move(candidates));
