@@ -1,9 +1,11 @@
-// visaccess-bench-conservative: what the conservative pixel rule costs, as ratios in one run
-// on one machine: each scene analysed plain and conservative by the GL oracle and the ray
-// caster, interleaved, medians after a warm-up. Timings are reported, never asserted.
+// visaccess-bench-conservative: what the conservative pixel rule and the side tolerance cost,
+// as ratios in one run on one machine: each scene analysed plain and conservative, each with
+// its default side tolerance and with --side S, by the GL oracle and the ray caster,
+// interleaved, medians after a warm-up. Timings are reported, never asserted.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +21,19 @@ using namespace visaccess;
 
 namespace {
 
-const char* description = R"(For each scene: the analysis (environment passes and queries, not loading) in plain and in
-conservative mode, by the GL oracle and by the ray caster; medians of N runs (default 7)
-after one warm-up, the four interleaved; and the conservative/plain ratio per oracle.
+const char* description = R"(For each scene: the analysis (environment passes and queries, not loading) in four settings,
+by the GL oracle and by the ray caster: plain (side_tolerance 0), plain with side_tolerance S,
+conservative (its default side_tolerance, the contact tolerance), conservative with S; medians
+of N runs (default 7) after one warm-up, the eight interleaved (rotated run by run); each setting's time over plain's,
+per oracle. S: --side (default 0.001 m). The erosion of the bodies is part of each analysis.
 )";
+
+struct Setting {
+    const char* name;
+    bool conservative;
+    bool side;  // side_tolerance S (else the mode's default)
+};
+constexpr Setting settings[] = {{"plain", false, false}, {"plain+S", false, true}, {"cons", true, false}, {"cons+S", true, true}};
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -31,30 +42,40 @@ double median(std::vector<double> v) {
 
 int run(int argc, char** argv) {
     int repeat = 7;
+    double side = 0.001;
     std::vector<std::string> scenes;
     CLI::App app(description, bench::program_name(argc, argv));
     bench::add_repeat(app, repeat, 1000);
+    app.add_option("--side", side, "the side tolerance S of the +S settings, metres (default 0.001)")
+        ->check(CLI::PositiveNumber)->type_name("S");
     app.add_option("SCENE", scenes, "scene files");
     if (!bench::parse_command_line(app, argc, argv)) return 0;
     if (scenes.empty()) throw UsageError("name at least one SCENE (try --help)");
     auto gl = make_gl_oracle(default_gl_backend());
     auto raycast = make_raycast_oracle(0);
-    std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; analysis ms\n\n", gl->renderer().c_str(),
-                repeat);
-    std::printf("%-28s %10s %10s %7s %10s %10s %7s\n", "scene", "gl plain", "gl cons", "ratio", "rc plain", "rc cons", "ratio");
+    std::printf("GL: %s; ray caster: Embree 3; medians of %d runs after a warm-up; analysis ms; S = %g m\n\n",
+                gl->renderer().c_str(), repeat, side);
+    std::printf("%-30s %-7s %9s %15s %15s %15s\n", "scene", "oracle", "plain", "plain+S", "cons", "cons+S");
     for (const std::string& path : scenes) {
         World world = load_scene(path);
-        std::vector<double> t[4];
+        std::vector<double> t[2][4];
         for (int k = -1; k < repeat; ++k)
-            for (int m = 0; m < 4; ++m) {
-                world.settings.conservative = m % 2 == 1;
-                Oracle& oracle = m < 2 ? *gl : *raycast;
-                const Stopwatch s;
-                analyse(world, oracle);
-                if (k >= 0) t[m].push_back(s.elapsed_ms());
-            }
-        const double gp = median(t[0]), gc = median(t[1]), rp = median(t[2]), rc = median(t[3]);
-        std::printf("%-28s %10.2f %10.2f %6.2fx %10.2f %10.2f %6.2fx\n", world.name.c_str(), gp, gc, gc / gp, rp, rc, rc / rp);
+            for (int o = 0; o < 2; ++o)
+                for (int step = 0; step < 4; ++step) {
+                    const int m = (step + k + 1) % 4;  // each setting in each place of the round, in turn
+                    world.settings.conservative = settings[m].conservative;
+                    world.settings.side_tolerance = settings[m].side ? std::optional(side) : std::nullopt;
+                    Oracle& oracle = o == 0 ? *gl : *raycast;
+                    const Stopwatch s;
+                    analyse(world, oracle);
+                    if (k >= 0) t[o][m].push_back(s.elapsed_ms());
+                }
+        for (int o = 0; o < 2; ++o) {
+            const double plain = median(t[o][0]);
+            std::printf("%-30s %-7s %9.2f", o == 0 ? world.name.c_str() : "", o == 0 ? "gl" : "raycast", plain);
+            for (int m = 1; m < 4; ++m) std::printf(" %8.2f (%.2fx)", median(t[o][m]), median(t[o][m]) / plain);
+            std::printf("\n");
+        }
     }
     return 0;
 }
