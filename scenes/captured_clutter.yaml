@@ -15,10 +15,18 @@ format: visaccess/scene-1
 # - "+y" (the gripper from the front, the block leaves toward the sensor): free, and the
 #   gripper's palm (|x| <= 0.065, y <= -0.03) passes in front of the side boxes (y >= -0.02):
 #   accessible, as in the solid scene.
+#
+# side_tolerance 1 mm: the fitted floor (RANSAC on noisy points, 4 mm inliers) tilts by a
+# fraction of a milliradian and rises up to about 0.5 mm into the block's sideways retreat
+# along it. With side_tolerance 0 the oracles, seeing the plane edge-on, still call that
+# retreat free, and compare --exact (which does not) calls it a collision with the plane:
+# the block eroded by 1 mm across each view is what both decide alike (issue 22).
 name: captured_clutter
 workspace:
   min: [-0.25, -0.25, -0.02]
   max: [ 0.25,  0.25,  0.45]
+analysis:
+  side_tolerance: 0.001
 gripper: grippers/small_parallel.yaml
 target: block
 objects:

@@ -13,10 +13,18 @@ format: visaccess/scene-1
 # - "-z": the ceiling's cells block lifting. "+x": the back wall; "-y", "+y": the side walls.
 # - "-x" (the gripper comes through the opening, the block leaves through it): free, and
 #   the gripper (|y| <= 0.065) clears the side walls: accessible, as in the solid scene.
+#
+# side_tolerance 1 mm: the fitted floor (RANSAC on noisy points, 4 mm inliers) tilts by a
+# fraction of a milliradian and rises up to about 0.5 mm into the block's sideways retreat
+# along it. With side_tolerance 0 the oracles, seeing the plane edge-on, still call that
+# retreat free, and compare --exact (which does not) calls it a collision with the plane:
+# the block eroded by 1 mm across each view is what both decide alike (issue 22).
 name: captured_open_box
 workspace:
   min: [-0.25, -0.25, -0.04]
   max: [ 0.30,  0.25,  0.30]
+analysis:
+  side_tolerance: 0.001
 gripper: grippers/small_parallel.yaml
 target: block
 objects:
