@@ -455,28 +455,28 @@ int run_report(const Args& a) {
     table.push_back(not_applicable("sift", "SIFT feature calculation", 188, outside));
     // The paper's rows on the real Kinect capture (captures[0]); each capture's own rows below.
     const auto capture_note = [](const CaptureTimes& c, const std::string& what) {
-        return c.scene + ": " + std::to_string(c.summary.points) + " finite points; " + what;
+        return std::to_string(c.summary.points) + " finite points; " + what;
     };
     const CaptureTimes& kinect = captures[0];
     table.push_back(cpu_row("planes", "Plane extraction", 19, kinect.planes_ms));
-    table.back()["note"] = capture_note(kinect, "RANSAC in the capture pipeline, " +
+    table.back()["note"] = kinect.scene + ", " + capture_note(kinect, "RANSAC in the capture pipeline, " +
                                                     std::to_string(kinect.summary.planes.size()) + " plane(s) found, " +
                                                     std::to_string(kinect.summary.planes.at(0).inliers) + " inliers");
     table.push_back(not_applicable("recognition", "Object recognition (3 object models)", 350, outside));
     table.push_back(cpu_row("octree", "Multi-resolution octree construction", 60, kinect.octree_ms));
-    table.back()["note"] = capture_note(kinect, std::to_string(kinect.summary.octree_points) + " obstacle points into the octree, " +
+    table.back()["note"] = kinect.scene + ", " + capture_note(kinect, std::to_string(kinect.summary.octree_points) + " obstacle points into the octree, " +
                                                     std::to_string(kinect.cells) + " cells emitted over its levels");
     for (const CaptureTimes& c : captures) {
         std::size_t inliers = 0;
         for (const ExtractedPlane& p : c.summary.planes) inliers += p.inliers;
         const std::string planes = std::to_string(c.summary.planes.size()) + " plane(s), " + std::to_string(inliers) + " inliers";
-        table.push_back(cpu_row("capture_load." + c.scene, "Captured scene loaded: " + c.scene, std::nullopt, c.load_ms));
+        table.push_back(cpu_row("capture_load." + c.scene, c.scene + ": the captured scene loaded", std::nullopt, c.load_ms));
         table.back()["note"] = capture_note(c, "the whole load: the cloud file read, the rows below, the rest of the scene");
-        table.push_back(cpu_row("capture_planes." + c.scene, "  plane extraction", std::nullopt, c.planes_ms));
+        table.push_back(cpu_row("capture_planes." + c.scene, c.scene + ": plane extraction", std::nullopt, c.planes_ms));
         table.back()["note"] = capture_note(c, planes);
-        table.push_back(cpu_row("capture_objects." + c.scene, "  object removal", std::nullopt, c.objects_ms));
+        table.push_back(cpu_row("capture_objects." + c.scene, c.scene + ": object removal", std::nullopt, c.objects_ms));
         table.back()["note"] = capture_note(c, std::to_string(c.summary.object_points) + " points of recognised objects removed");
-        table.push_back(cpu_row("capture_octree." + c.scene, "  octree construction", std::nullopt, c.octree_ms));
+        table.push_back(cpu_row("capture_octree." + c.scene, c.scene + ": octree construction", std::nullopt, c.octree_ms));
         table.back()["note"] = capture_note(c, std::to_string(c.summary.octree_points) + " points, " + std::to_string(c.cells) +
                                                    " cells");
     }
