@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "check.hpp"
+#include "source_dir.hpp"
 #include "visaccess/core/pose.hpp"
 #include "visaccess/io/point_cloud.hpp"
 #include "visaccess/io/scene_loader.hpp"
@@ -17,11 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path source_dir() {
-    // ctest sets VISACCESS_TEST_DATA (engine/tests/data); run by hand, this file's folder.
-    if (const char* d = std::getenv("VISACCESS_TEST_DATA")) return fs::path(d) / ".." / ".." / "..";
-    return fs::path(__FILE__).parent_path() / ".." / "..";
-}
+using visaccess::test::source_dir;
 
 Vec3 vec3(const YAML::Node& n) { return {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()}; }
 

@@ -10,6 +10,7 @@
 
 #include "visaccess/analysis/result_json.hpp"
 #include "check.hpp"
+#include "source_dir.hpp"
 #include "visaccess/core/error.hpp"
 #include "visaccess/io/scene_loader.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path source_dir() {
-    // ctest sets VISACCESS_TEST_DATA (engine/tests/data); run by hand, this file's folder.
-    if (const char* d = std::getenv("VISACCESS_TEST_DATA")) return fs::path(d) / ".." / ".." / "..";
-    return fs::path(__FILE__).parent_path() / ".." / "..";
-}
+using visaccess::test::source_dir;
 
 std::string file_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
