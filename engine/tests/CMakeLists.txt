@@ -59,8 +59,7 @@ target_compile_definitions(test_fast_counts PRIVATE VISACCESS_SCENES="${PROJECT_
 # Batches against the same queries one by one: the ray caster and OSMesa (skipped without it).
 add_executable(test_batch_queries test_batch_queries.cpp)
 target_link_libraries(test_batch_queries PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-add_test(NAME unit.test_batch_queries COMMAND test_batch_queries)
-set_tests_properties(unit.test_batch_queries PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+visaccess_check_cases(test_batch_queries PREFIX unit.test_batch_queries LABELS unit SKIP_RETURN_CODE 77)
 
 # The environment's chunks and the views' depth limit (GL cases on OSMesa, where it runs).
 visaccess_unit_test(test_environment_chunks visaccess_gl visaccess_raycast)

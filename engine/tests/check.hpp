@@ -59,9 +59,10 @@ std::string show(const T& v) {
 // Thrown by REQUIRE to stop a case whose later checks would be meaningless.
 struct Abort {};
 
-// Thrown by SKIP: the case cannot run here (no GL context), which is not a failure. When
-// every case that ran was skipped, the exit code is skip_exit_code (ctest's
-// SKIP_RETURN_CODE: the test shows as skipped, with the reason in its output).
+// Thrown by SKIP: the case cannot run here (no GL context), which is not a failure, unless
+// a check of the case failed before it (then the case fails). When every case that ran was
+// skipped, the exit code is skip_exit_code (ctest's SKIP_RETURN_CODE: the test shows as
+// skipped, with the reason in its output).
 struct Skip {
     std::string reason;
 };
@@ -107,9 +108,13 @@ inline int run_all(int argc, char** argv) {
             c.body();
         } catch (const Abort&) {
         } catch (const Skip& s) {
-            std::cout << "[skip] " << c.name << ": " << s.reason << "\n";
-            ++skipped;
-            continue;
+            // A skip after failed checks is a failure: what was checked before it counts.
+            if (failures_in_case() == 0) {
+                std::cout << "[skip] " << c.name << ": " << s.reason << "\n";
+                ++skipped;
+                continue;
+            }
+            std::cerr << c.name << ": skipped (" << s.reason << ") after " << failures_in_case() << " failed check(s)\n";
         } catch (const std::exception& e) {
             std::cerr << c.name << ": unexpected exception: " << e.what() << "\n";
             ++failures_in_case();

@@ -148,8 +148,13 @@ void run_submitted_across_views(const Factory& make) {
 
 }  // namespace
 
-TEST_CASE(queries_submitted_on_one_view_count_there_after_another_is_prepared) {
+// The ray caster's cases and GL's apart: a machine without OSMesa skips GL's alone, and
+// the ray caster's checks are never hidden behind that skip.
+TEST_CASE(raycast_queries_submitted_on_one_view_count_there_after_another_is_prepared) {
     run_submitted_across_views([] { return make_raycast_oracle(2); });
+}
+
+TEST_CASE(gl_queries_submitted_on_one_view_count_there_after_another_is_prepared) {
     run_submitted_across_views(osmesa_or_skip);
 }
 

@@ -638,6 +638,50 @@ TEST_CASE(mesh_targets_from_obj_and_stl_with_relative_paths) {
     CHECK_EQ(w.gripper.finger_length, 0.05);
 }
 
+TEST_CASE(ply_cubes_load_as_the_cube_they_hold_in_every_encoding) {
+    // The reliability fixtures' PLY cubes (ascii, binary little and big endian: six quads of
+    // a 10 cm cube) as a target: its geometry, not only that it loads. A big-endian cube
+    // read with the wrong byte order, or shrunk, fails here.
+    for (const char* file : {"cube_ascii.ply", "cube_binary_le.ply", "cube_binary_be.ply"}) {
+        const std::string model = std::string("format: visaccess/object-1\nid: cube\nshape:\n  mesh: $DATA/../reliability/data/") +
+                                  file + "\naccessibility:\n  - {name: \"-x\", direction: [-1, 0, 0], contact_curve: {points: [[0.05, 0, 0]], closing: [0, 0, 1]}}\n";
+        write(fs::path("ply_cubes") / (std::string(file) + ".yaml"), model);
+        const World w = load_scene(write_scene(std::string("ply_cubes_") + file,
+                                               {.objects = "objects:\n  - {id: box, model: " +
+                                                           (scratch() / "ply_cubes" / (std::string(file) + ".yaml")).string() +
+                                                           ", pose: {position: [0.1, 0, 0]}}\n"}));
+        const TriangleMesh& m = w.objects[0].local;
+        CHECK_EQ(m.vertices.size(), 8u);
+        CHECK_EQ(m.triangles.size(), 12u);  // each quad split in two
+        CHECK(!closed_mesh_defect(m));
+        CHECK_NEAR(m.signed_volume(), 0.001, 1e-9);
+        CHECK_MATRIX_NEAR(m.bounds().min, Vec3::Constant(-0.05), 1e-8);
+        CHECK_MATRIX_NEAR(m.bounds().max, Vec3::Constant(0.05), 1e-8);
+        CHECK_MATRIX_NEAR(w.objects[0].world.bounds().max, Vec3(0.15, 0.05, 0.05), 1e-8);
+    }
+}
+
+TEST_CASE(a_mesh_at_its_raised_limits_is_the_same_mesh) {
+    // mesh_limit_raised's case (436 bytes, 12 triangles: exactly cube_ascii.ply) read here, and
+    // one byte or one triangle less refused.
+    const std::string model = "format: visaccess/object-1\nid: cube\nshape:\n  mesh: $DATA/../reliability/data/cube_ascii.ply\n"
+                              "accessibility:\n  - {name: \"-x\", direction: [-1, 0, 0], contact_curve: {points: [[0.05, 0, 0]], closing: [0, 0, 1]}}\n";
+    const fs::path object = write(fs::path("limits") / "cube.yaml", model);
+    const fs::path scene = write_scene("limits_scene", {.objects = "objects:\n  - {id: box, model: " + object.string() + "}\n"});
+    ::setenv("VISACCESS_MAX_MESH_BYTES", "436", 1);
+    ::setenv("VISACCESS_MAX_TRIANGLES", "12", 1);
+    const World w = load_scene(scene);
+    CHECK_EQ(w.objects[0].local.triangles.size(), 12u);
+    CHECK_NEAR(w.objects[0].local.signed_volume(), 0.001, 1e-9);
+    ::setenv("VISACCESS_MAX_MESH_BYTES", "435", 1);
+    CHECK_THROWS(InputError, load_scene(scene));
+    ::setenv("VISACCESS_MAX_MESH_BYTES", "436", 1);
+    ::setenv("VISACCESS_MAX_TRIANGLES", "11", 1);
+    CHECK_THROWS(InputError, load_scene(scene));
+    ::unsetenv("VISACCESS_MAX_MESH_BYTES");
+    ::unsetenv("VISACCESS_MAX_TRIANGLES");
+}
+
 TEST_CASE(relative_paths_from_a_scene_in_another_folder) {
     // The scene names `model: sub/thing.yaml`; that object file names `mesh: cube.obj`,
     // which must be found beside it in sub/ (not beside the scene).

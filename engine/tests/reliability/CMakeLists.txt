@@ -106,10 +106,23 @@ reliability_test(mesh.sparse_stl_beyond_the_default_limit RC 2
   COMMAND sh -c "mkdir -p '${out}' && truncate -s 300M '${MESH}' && exec '$<TARGET_FILE:visaccess>' analyze '${scenes}/sparse_stl.yaml' --oracle raycast")
 
 # --- Safe writes (defects 7, 8): core/safe_write ---------------------------------------------
+# --- the check header: a skip after a failed check fails (issue 27) -------------------------
+add_executable(check_header_cases check_header_cases.cpp)
+target_include_directories(check_header_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+reliability_test(check_header_skip_after_a_failure_fails RC 1
+  COMMAND $<TARGET_FILE:check_header_cases> --case skip_after_a_failed_check
+  STDOUT "0 passed, 1 failed, 0 skipped" STDERR "skipped \\(no GL here\\) after 1 failed check")
+reliability_test(check_header_skip_alone_skips RC 77
+  COMMAND $<TARGET_FILE:check_header_cases> --case skip_alone
+  STDOUT "0 passed, 0 failed, 1 skipped")
+reliability_test(check_header_skip_after_passed_checks_skips RC 77
+  COMMAND $<TARGET_FILE:check_header_cases> --case skip_after_passed_checks
+  STDOUT "0 passed, 0 failed, 1 skipped")
+
 add_executable(test_safe_write test_safe_write.cpp)
 target_link_libraries(test_safe_write PRIVATE visaccess_engine visaccess_warnings Threads::Threads)
 target_include_directories(test_safe_write PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-visaccess_check_cases(test_safe_write PREFIX reliability.test_safe_write LABELS reliability TIMEOUT 60)
+visaccess_check_cases(test_safe_write PREFIX reliability.test_safe_write LABELS reliability TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # --- Huge numbers (defect 5): refused on load, the limit in the message ----------------------
 reliability_test(huge_contact_point RC 2
@@ -140,7 +153,8 @@ add_test(NAME reliability.check_result_without_result
 set_tests_properties(reliability.check_result_without_result PROPERTIES LABELS reliability TIMEOUT 120)
 
 # --- compare's folder (defect 7): the scene's name made a safe file name ---------------------
-# Run from a folder two levels down: the old code wrote ${out}/escaped/q00_-z_object_diff.png.
+# Run from a folder two levels down (${out}/compare/cwd/here): the old code wrote through
+# visaccess-compare/../../escaped/, that is ${out}/compare/cwd/escaped/q00_-z_object_diff.png.
 file(MAKE_DIRECTORY ${out}/compare/cwd/here)
 reliability_test(compare_name_cannot_climb_out RC 1
   COMMAND $<TARGET_FILE:visaccess> compare ${data}/compare_name_escapes.yaml
@@ -148,9 +162,10 @@ reliability_test(compare_name_cannot_climb_out RC 1
   GLOB ${out}/compare/cwd/here/visaccess-compare/_.._.._escaped/q00_-z_object_diff.png GLOB_COUNT 1
   STDOUT "COUNTS DIFFER -> visaccess-compare/_.._.._escaped/q00_-z_object_diff.png")
 set_tests_properties(reliability.compare_name_cannot_climb_out PROPERTIES WORKING_DIRECTORY ${out}/compare/cwd/here)
+# Nothing there: not the folder, not a file in it (a file planted there fails this test).
 reliability_test(compare_name_wrote_nothing_outside RC 0
   COMMAND ${CMAKE_COMMAND} -E true
-  GLOB ${out}/compare/escaped GLOB_COUNT 0)
+  GLOB ${out}/compare/cwd/escaped GLOB_COUNT 0)
 set_tests_properties(reliability.compare_name_wrote_nothing_outside PROPERTIES DEPENDS reliability.compare_name_cannot_climb_out)
 
 # --- --json (defect 8): unique temporary, never through a symlink, a folder is bad input -----

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -142,10 +143,39 @@ TEST_CASE(a_failure_midway_keeps_the_old_file_and_removes_the_temporary) {
 }
 
 TEST_CASE(a_read_only_folder_is_bad_input) {
-    if (::geteuid() == 0) return;  // root writes anyway: nothing to test there
     const fs::path d = fresh_folder("read_only");
-    fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
-    CHECK_THROWS(UsageError, write_file_atomically(d / "out.json", "data"));
+    fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read | fs::perms::group_exec |
+                           fs::perms::others_read | fs::perms::others_exec);
+    if (::geteuid() != 0) {
+        CHECK_THROWS(UsageError, write_file_atomically(d / "out.json", "data"));
+    } else {
+        // Root writes into any folder: the write is tried by a child that has given up root
+        // for nobody (65534), to whom the folder (r-x for all) is read-only too. Its exit
+        // code: 0 refused as bad input, 1 written, 2 another exception, 3 no way to drop root.
+        std::fflush(nullptr);
+        const pid_t child = ::fork();
+        REQUIRE(child >= 0);
+        if (child == 0) {
+            if (::setgid(65534) != 0 || ::setuid(65534) != 0 || ::geteuid() == 0) ::_exit(3);
+            try {
+                write_file_atomically(d / "out.json", "data");
+                ::_exit(1);
+            } catch (const UsageError&) {
+                ::_exit(0);
+            } catch (...) {
+                ::_exit(2);
+            }
+        }
+        int status = 0;
+        REQUIRE(::waitpid(child, &status, 0) == child);
+        REQUIRE(WIFEXITED(status));
+        if (WEXITSTATUS(status) == 3) {
+            fs::permissions(d, fs::perms::owner_all);
+            SKIP("running as root, and this process may not change its user to nobody");
+        }
+        CHECK_EQ(WEXITSTATUS(status), 0);
+    }
+    CHECK(!fs::exists(d / "out.json"));
     fs::permissions(d, fs::perms::owner_all);
 }
 
