@@ -8,7 +8,9 @@
 #   fast     fast counts (analysis.counts: fast), on GL (fast/gl) and on the ray caster (fast/raycast)
 # and then, per fixture F:
 #   fixture.F         its expect: block holds                                    (label fixture)
-#   golden.F          the result matches golden/F.json                           (label golden)
+#   golden.F          the result matches golden/F.json: exactly where the result's renderer is
+#                     the one that blessed the goldens (golden/renderer.txt), else within the
+#                     golden tolerance                                           (label golden)
 #   backends.F        OSMesa and EGL give identical counts                       (label agreement)
 #   threads.F         LP_NUM_THREADS=1 gives identical counts                    (label agreement)
 #   agreement.F       GL and the Embree ray caster agree query by query          (label agreement)
@@ -43,7 +45,7 @@ foreach(scene ${visaccess_fixtures})
   add_test(NAME fixture.${fixture} COMMAND visaccess check ${scene} --result ${main_result})
   set_tests_properties(fixture.${fixture} PROPERTIES FIXTURES_REQUIRED results.osmesa LABELS fixture)
 
-  add_test(NAME golden.${fixture} COMMAND visaccess diff ${golden}/${fixture}.json ${main_result})
+  add_test(NAME golden.${fixture} COMMAND visaccess diff ${golden}/${fixture}.json ${main_result} --exact-on ${golden}/renderer.txt)
   set_tests_properties(golden.${fixture} PROPERTIES FIXTURES_REQUIRED results.osmesa LABELS golden)
 
   add_test(NAME backends.${fixture}
@@ -61,7 +63,7 @@ foreach(scene ${visaccess_fixtures})
   add_test(NAME fast.${fixture} COMMAND visaccess diff ${main_result} ${fast_result} --tolerance verdicts)
   set_tests_properties(fast.${fixture} PROPERTIES FIXTURES_REQUIRED "results.osmesa;results.fast.gl" LABELS fast)
 
-  add_test(NAME golden_fast.${fixture} COMMAND visaccess diff ${golden}/fast/${fixture}.json ${fast_result})
+  add_test(NAME golden_fast.${fixture} COMMAND visaccess diff ${golden}/fast/${fixture}.json ${fast_result} --exact-on ${golden}/renderer.txt)
   set_tests_properties(golden_fast.${fixture} PROPERTIES FIXTURES_REQUIRED results.fast.gl LABELS golden)
 
   add_test(NAME agreement_fast.${fixture}

@@ -44,5 +44,5 @@ expect:
   accessible: true
   direction: "-z"
   sample_index: 1
-  clearance: [0.0140, 0.0156]
+  clearance: [0.01484, 0.01485]  # 19 steps of 0.78125 mm, worked out above: to a step
   retrievable: {"-z": true}

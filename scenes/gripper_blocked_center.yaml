@@ -38,3 +38,7 @@ expect:
   direction: "-z"
   sample_index: 3
   retrievable: {"-z": true}
+  occluded_samples: {"-z": 0}
+  # Samples 2 and 1: the +y finger's 10 x 20 mm tip (20 x 10 pixels at 1 mm) wholly over the
+  # post's top; sample 3 clear of it.
+  gripper_occluded_samples: {"-z": {2: 200, 1: 200, 3: 0}}

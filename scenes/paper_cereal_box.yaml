@@ -31,3 +31,7 @@ expect:
   direction: "-y"
   sample_index: 4
   retrievable: {"-x": false, "+x": false, "+y": false, "-y": true}
+  # Worked out by hand at 0.5 mm: seen along x the box's back face is 7 x 30 cm (140 x 600
+  # pixels), wholly behind a neighbour; seen from below its 19 x 7 cm bottom (380 x 140),
+  # wholly behind the table.
+  occluded_samples: {"-x": 84000, "+x": 84000, "+y": 53200, "-y": 0}

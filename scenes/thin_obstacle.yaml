@@ -6,7 +6,7 @@ format: visaccess/scene-1
 # x in [-0.00075, 0.00075], |y| <= 0.10, z in [0.14925, 0.15075]. Looking down, the grid's
 # columns have centres at x = -0.15 + (i + 0.5) 0.001: the rod covers the two at
 # x = -0.0005 and 0.0005 (a quarter pixel inside each of its edges), along the block's
-# whole 6 cm: about 120 occluded samples of the bottom face.
+# whole 6 cm: 2 columns x 60 rows = 120 occluded samples of the bottom face (expect pins it).
 # - "-z" (the only access): not retrievable, so nothing is accessible.
 name: thin_obstacle
 workspace:
@@ -30,3 +30,4 @@ obstacles:
 expect:
   accessible: false
   retrievable: {"-z": false}
+  occluded_samples: {"-z": 120}  # the rod's two pixel columns (above) along the block's 6 cm

@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include "visaccess/analysis/result_json.hpp"
+#include "visaccess/world/query_bodies.hpp"
+
+#include <cstdio>
 
 namespace visaccess {
 
@@ -59,6 +62,33 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const Ana
     for (const auto& e : x.evaluated) {
         const DirectionResult* d = find_direction(result, e.name);
         add("evaluated[" + e.name + "]", e.value, d ? Json(d->evaluated) : Json());
+    }
+    // Counts worked out by hand, within occluded_tolerance samples either way. A count of the
+    // coarse grid (fast counts) or of a query not asked is unmet: there is nothing to compare.
+    const bool same_rule = result.settings.resolution == x.counted_resolution &&
+                           result.settings.conservative == x.counted_conservative &&
+                           side_tolerance(result.settings) == x.counted_side_tolerance;
+    for (const auto& e : x.occluded) {
+        if (!same_rule) {
+            char why[160];
+            std::snprintf(why, sizeof why, "(not compared: worked out at %g m, %s, side_tolerance %g m)", x.counted_resolution,
+                          x.counted_conservative ? "conservative" : "plain", x.counted_side_tolerance);
+            out.push_back({"occluded_samples[" + e.name + (e.sample ? " sample " + std::to_string(*e.sample) : "") + "]",
+                           std::to_string(e.samples), why, true});
+            continue;
+        }
+        const DirectionResult* d = find_direction(result, e.name);
+        std::optional<std::uint64_t> count;
+        bool coarse = false;
+        if (d && d->evaluated && !e.sample) count = d->object_occluded_samples, coarse = d->object_coarse;
+        if (d && e.sample)
+            for (const GripperTrial& t : d->gripper)
+                if (t.index == *e.sample) count = t.occluded_samples, coarse = t.coarse;
+        const std::string what = "occluded_samples[" + e.name + (e.sample ? " sample " + std::to_string(*e.sample) : "") + "]";
+        const std::uint64_t tol = x.occluded_tolerance;
+        const bool met = count && !coarse && *count + tol >= e.samples && *count <= e.samples + tol;
+        out.push_back({what, std::to_string(e.samples) + (tol ? " +- " + std::to_string(tol) : ""),
+                       count ? std::to_string(*count) + (coarse ? " (coarse grid)" : "") : "(absent)", met});
     }
     return out;
 }

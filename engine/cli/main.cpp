@@ -94,7 +94,7 @@ struct Options {
     std::vector<std::string> scenes;  // analyze: every scene asked for, folders expanded
     std::string oracle = "gl";
     std::optional<GlBackend> backend;
-    std::optional<std::string> json_out, json_dir, result_in, mode, counts, resolution, images, tolerance;
+    std::optional<std::string> json_out, json_dir, result_in, mode, counts, resolution, images, tolerance, exact_on;
     std::vector<std::string> files;  // diff's two results
     std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
@@ -206,6 +206,10 @@ Options parse(int argc, char** argv, int& help_exit) {
     diff->add_option("RESULTS", o.files, "EXPECTED ACTUAL: two result files, a golden and a fresh one")->expected(2)->required();
     diff->add_option("--tolerance", o.tolerance, "golden (default), agreement, exact, or verdicts (fast counts against full)")
         ->type_name("golden|agreement|exact|verdicts");
+    diff->add_option("--exact-on", o.exact_on,
+                     "a file naming the renderer the expected result was made on (golden/renderer.txt): where "
+                     "ACTUAL's renderer is that one, counts must be equal (tolerance exact)")
+        ->type_name("FILE");
 
     for (CLI::App* c : {analyze, check, compare, diff}) c->allow_extras();
     if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
@@ -601,12 +605,22 @@ int cmd_diff(const Options& o) {
                   << "'scripts/bless " << fs::path(expected_path).stem().string() << "' and review the diff\n";
         return 1;
     }
-    const std::string t = o.tolerance.value_or("golden");
+    std::string t = o.tolerance.value_or("golden");
+    const AnalysisResult expected = read_result_file(expected_path), actual = read_result_file(o.files[1]);
+    if (o.exact_on) {
+        // Goldens are blessed on one renderer: there a count that moves by one sample is a
+        // change to explain, not noise. Other renderers keep the tolerance asked for.
+        std::ifstream in(*o.exact_on);
+        std::string blessed;
+        if (!in || !std::getline(in, blessed) || blessed.empty())
+            throw UsageError("--exact-on " + *o.exact_on + ": cannot read a renderer's name from it (scripts/bless writes it)");
+        if (actual.renderer == blessed) t = "exact";
+    }
     const CountTolerance* tolerance = t == "golden" ? &golden_counts : t == "agreement" ? &oracle_agreement
                                     : t == "exact" ? &exact_counts : t == "verdicts" ? &verdicts_only : nullptr;
     if (!tolerance) throw UsageError("--tolerance must be golden, agreement, exact or verdicts");
     const BisectionTolerance& lengths = tolerance == &exact_counts || tolerance == &verdicts_only ? exact_bisection : one_pixel;
-    const auto lines = diff_results(read_result_file(expected_path), read_result_file(o.files[1]), *tolerance, lengths);
+    const auto lines = diff_results(expected, actual, *tolerance, lengths);
     for (const auto& l : lines) std::cout << "  " << l << "\n";
     std::cout << expected_path << " vs " << o.files[1] << ": "
               << (lines.empty() ? "same" : std::to_string(lines.size()) + " difference(s)") << " (tolerance "

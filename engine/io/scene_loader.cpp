@@ -1,6 +1,7 @@
 #include "visaccess/io/scene_loader.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "visaccess/core/stopwatch.hpp"
@@ -358,7 +359,8 @@ ValueRange read_range(const Field& f) {
 
 Expectation read_expect(const Field& f) {
     const MapReader e(f, {"accessible", "direction", "sample_index", "overlap", "clearance", "direction_overlap",
-                          "retrievable", "direction_accessible", "evaluated"});
+                          "retrievable", "direction_accessible", "evaluated", "occluded_samples",
+                          "gripper_occluded_samples", "occluded_tolerance"});
     Expectation x;
     x.where = f.where;
     if (auto v = e.optional("accessible")) x.accessible = read_bool(*v);
@@ -376,6 +378,22 @@ Expectation read_expect(const Field& f) {
     if (auto v = e.optional("retrievable")) x.retrievable = bool_map(*v);
     if (auto v = e.optional("direction_accessible")) x.direction_accessible = bool_map(*v);
     if (auto v = e.optional("evaluated")) x.evaluated = bool_map(*v);
+    constexpr long long max_count = 1LL << 40;
+    if (auto v = e.optional("occluded_samples"))
+        for (const NamedField& n : read_named_fields(*v))
+            x.occluded.push_back({n.key, std::nullopt, static_cast<std::uint64_t>(read_integer(n.value, 0, max_count)), n.value.where});
+    if (auto v = e.optional("gripper_occluded_samples"))
+        for (const NamedField& n : read_named_fields(*v))
+            for (const NamedField& k : read_named_fields(n.value)) {
+                char* end = nullptr;
+                const unsigned long long index = std::strtoull(k.key.c_str(), &end, 10);
+                if (k.key.empty() || *end || index > (1u << 30))
+                    throw InputError(k.value.where, "gripper_occluded_samples of '" + shown(n.key) +
+                                                        "' takes sample indices as keys, not '" + shown(k.key) + "'");
+                x.occluded.push_back({n.key, static_cast<std::size_t>(index),
+                                      static_cast<std::uint64_t>(read_integer(k.value, 0, max_count)), k.value.where});
+            }
+    if (auto v = e.optional("occluded_tolerance")) x.occluded_tolerance = static_cast<std::uint64_t>(read_integer(*v, 0, max_count));
     return x;
 }
 
@@ -392,6 +410,14 @@ void check_expect_names(const Expectation& x, const Object& target) {
     for (const auto* m : {&x.retrievable, &x.direction_accessible, &x.evaluated})
         for (const auto& e : *m) check(e.name, e.where);
     for (const auto& e : x.direction_overlap) check(e.name, e.where);
+    for (const auto& e : x.occluded) {
+        check(e.name, e.where);
+        if (!e.sample) continue;
+        for (const auto& a : target.access)
+            if (a.name == e.name && *e.sample >= a.samples.size())
+                throw InputError(e.where, "expect names sample " + std::to_string(*e.sample) + " of access '" + e.name +
+                                              "', which has " + std::to_string(a.samples.size()));
+    }
 }
 
 }  // namespace
@@ -498,6 +524,9 @@ World load_scene(const std::filesystem::path& scene_file) {
     if (auto e = scene.optional("expect")) {
         world.expect = read_expect(*e);
         check_expect_names(*world.expect, world.target_object());
+        world.expect->counted_resolution = world.settings.resolution;
+        world.expect->counted_conservative = world.settings.conservative;
+        world.expect->counted_side_tolerance = side_tolerance(world.settings);
     }
     seal_meshes(world);
     world.build_timing.load_ms = load.stop();

@@ -383,6 +383,16 @@ std::vector<ErrorCase> error_cases() {
         // The offending key is `direction` (line 8), not the `expect` above it.
         {.name = "expect_names_an_unknown_access", .scene = {.rest = "expect:\n  direction: \"+z\"\n"}, .line = 8, .column = 3,
          .message = "'+z'"},
+        {.name = "expect_count_of_an_unknown_access", .scene = {.rest = "expect:\n  occluded_samples: {\"+z\": 3}\n"},
+         .line = 8, .column = 22, .message = "expect names access '+z'"},
+        {.name = "expect_count_of_a_sample_the_access_has_not",
+         .scene = {.rest = "expect:\n  gripper_occluded_samples: {\"-x\": {3: 0}}\n"}, .line = 8, .column = 37,
+         .message = "expect names sample 3 of access '-x', which has 3"},
+        {.name = "expect_count_keyed_by_other_than_a_sample_index",
+         .scene = {.rest = "expect:\n  gripper_occluded_samples: {\"-x\": {first: 0}}\n"}, .line = 8, .column = 37,
+         .message = "takes sample indices as keys, not 'first'"},
+        {.name = "expect_count_that_is_negative", .scene = {.rest = "expect:\n  occluded_samples: {\"-x\": -1}\n"},
+         .line = 8, .column = 22, .message = "expected an integer"},
         {.name = "expect_entry_that_is_not_a_bool", .scene = {.rest = "expect:\n  retrievable:\n    \"-x\": yes\n"}, .line = 9,
          .column = 5, .message = "expected true or false, got 'yes'"},
         // Found in review: a target outside the workspace would be cut by the grid's depth range.

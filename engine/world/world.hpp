@@ -102,6 +102,15 @@ struct NamedRange {
     SourceLocation where;
 };
 
+// A count the fixture's author worked out: an access's object query, or (with `sample`) the
+// gripper's query at that sample's contact point.
+struct ExpectedCount {
+    std::string name;
+    std::optional<std::size_t> sample;
+    std::uint64_t samples = 0;
+    SourceLocation where;
+};
+
 // An expectation written by a fixture's author (the scene's `expect:` block).
 struct Expectation {
     std::optional<bool> accessible;
@@ -112,6 +121,12 @@ struct Expectation {
     std::vector<NamedExpectation> retrievable;
     std::vector<NamedExpectation> direction_accessible;
     std::vector<NamedExpectation> evaluated;
+    std::vector<ExpectedCount> occluded;  // occluded_samples and gripper_occluded_samples
+    std::uint64_t occluded_tolerance = 0;  // samples (pixels) either way
+    // The scene's own grid and rule, which the counts were worked out for: a result of
+    // another resolution, mode or side tolerance (--resolution, --conservative) has other counts.
+    double counted_resolution = 0, counted_side_tolerance = 0;
+    bool counted_conservative = false;
     SourceLocation where;            // of the `expect:` key
     SourceLocation direction_where;  // of its `direction:` key
 };
