@@ -92,3 +92,12 @@ if(VISACCESS_WITH_OSMESA)
   target_link_libraries(visaccess-bench-minimal-osmesa PRIVATE visaccess_engine visaccess_glad PkgConfig::OSMESA visaccess_warnings)
   set_target_properties(visaccess-bench-minimal-osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+
+# The mutation check of the fixtures (issue 27): every element moved by 1 and 5 pixels and
+# turned by a degree, judged by expect and the golden. ctest runs it on two fixtures; by hand
+# `visaccess-mutate` runs all of them (README, Tests).
+visaccess_bench(visaccess-mutate mutate_fixtures.cpp)
+target_compile_definitions(visaccess-mutate PRIVATE VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_test(NAME bench.mutate_sample COMMAND visaccess-mutate paper_cereal_box gripper_blocked_center
+         --out ${PROJECT_BINARY_DIR}/mutate-sample)
+set_tests_properties(bench.mutate_sample PROPERTIES LABELS bench TIMEOUT 300)

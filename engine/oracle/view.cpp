@@ -114,7 +114,11 @@ std::pair<double, double> View::depth_span(const AlignedBox& box_local, const Po
 PixelRect View::query_footprint(const AlignedBox& box_local, const Pose& pose) const {
     const PixelRect rect = footprint(box_local, pose);
     if (!in_region(rect)) throw OracleFailure("a query's footprint leaves the view's region");
-    if (depth_span(box_local, pose).second > depth_limit_)
+    // A nanometre of rounding: a body as deep as the limit's own box (an eroded target seen
+    // along a turned axis: the same depth from other corners) may round one ulp past it. Far
+    // below environment_cutoff's quarter pixel of slack, so it changes no count.
+    constexpr double rounding = 1e-9;  // metres
+    if (depth_span(box_local, pose).second > depth_limit_ + rounding)
         throw OracleFailure("a query's body reaches beyond the view's depth limit");
     return rect;
 }

@@ -30,7 +30,9 @@ const TriangleMesh& QueryBodies::gripper(double grown) {
         if (side_ > 0) {
             // Offsets of the mesh as loaded: growth moves no face plane's direction.
             if (!gripper_erosion_) gripper_erosion_ = side_erosion_offsets(g.mesh, Vec3::UnitZ());
+            const AlignedBox box = body.bounds();  // as eroded_sideways: rounding stays inside
             body = moved_vertices(body, *gripper_erosion_, side_);
+            for (Vec3& v : body.vertices) v = v.cwiseMax(box.min).cwiseMin(box.max);
         }
         body.seal();
         it->second = std::move(body);

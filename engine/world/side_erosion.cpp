@@ -54,7 +54,14 @@ TriangleMesh moved_vertices(const TriangleMesh& mesh, const std::vector<Vec3>& o
 }
 
 TriangleMesh eroded_sideways(const TriangleMesh& mesh, const Vec3& axis, double s) {
-    return moved_vertices(mesh, side_erosion_offsets(mesh, axis), s);
+    TriangleMesh eroded = moved_vertices(mesh, side_erosion_offsets(mesh, axis), s);
+    // An erosion lies inside the body, so inside its bounding box; the oracles and the views
+    // bound a query by that box (View::query_footprint), and a vertex rounded a hair past
+    // a face the view does not move (0.05 - 1e-18) must not reach beyond it. A turned body
+    // found it (visaccess-mutate: real_mug's target turned by a degree).
+    const AlignedBox box = mesh.bounds();
+    for (Vec3& v : eroded.vertices) v = v.cwiseMax(box.min).cwiseMin(box.max);
+    return eroded;
 }
 
 std::optional<std::string> erosion_defect(const TriangleMesh& original, const TriangleMesh& eroded) {
