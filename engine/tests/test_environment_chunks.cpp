@@ -267,9 +267,13 @@ TEST_CASE(queries_count_only_over_what_was_drawn) {
         StatsSnapshot work = StatsSnapshot::now().since(before);
         CHECK_EQ(counts[0], 50u);
         CHECK_EQ(counts[1], 0u);
-        const auto plate_pixels = static_cast<std::uint64_t>(view.footprint(plate.bounds()).area());
+        // Pinned, not taken from View::footprint (which GL itself uses): the plate's 20 x 20 mm
+        // at 1 mm, grown by a pixel each side (22 x 22; the comment here said 24 x 24, which
+        // nothing checked), of the region's 100 x 100.
+        const std::uint64_t plate_pixels = 22 * 22;
+        CHECK_EQ(static_cast<std::uint64_t>(view.footprint(plate.bounds()).area()), plate_pixels);
         if (gl) {
-            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), plate_pixels);  // 24 x 24 of the region's 100 x 100
+            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), plate_pixels);
             CHECK_EQ(work.counter("gl.queries_issued"), 1u);
         }
         before = StatsSnapshot::now();
@@ -278,8 +282,10 @@ TEST_CASE(queries_count_only_over_what_was_drawn) {
         CHECK_EQ(oracle->occluded_samples(*queries[0].body, queries[0].pose), 50u);
         work = StatsSnapshot::now().since(before);
         if (gl) {  // the rect around both, less the plate's already cleared
+            // The plate (x, y 9-31 px) and the block (59-81 px) together: 72 x 72 pixels.
             const PixelRect both = bounding_rect(view.footprint(plate.bounds()), view.footprint(block.bounds()));
-            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), static_cast<std::uint64_t>(both.area()) - plate_pixels);
+            CHECK_EQ(both.area(), 72 * 72);
+            CHECK_EQ(work.counter("gl.depth_pixels_cleared"), std::uint64_t{72 * 72} - plate_pixels);
             CHECK_EQ(work.counter("gl.queries_issued"), 2u);
         }
     }

@@ -834,9 +834,11 @@ TEST_CASE(the_coordinate_limit_itself_is_accepted) {
 
 TEST_CASE(own_type_tags_are_read) {
     const World w = load_scene(write_scene(
-        "own_tags", {.analysis = "analysis: {resolution: !!float 0.001, contact_tolerance: !!int 0, mode: far, quality: !!bool false}\n"}));
+        "own_tags", {.analysis = "analysis: {resolution: !!float 0.001, contact_tolerance: !!int 0, mode: far, quality: !!bool true}\n"}));
     CHECK_EQ(w.settings.resolution, 0.001);
     CHECK_EQ(w.settings.contact_tolerance, 0.0);
+    CHECK(w.settings.mode == Mode::far);  // not the default near
+    CHECK(w.settings.quality);            // not the default false
 }
 
 TEST_CASE(counts_are_full_unless_fast_is_asked) {

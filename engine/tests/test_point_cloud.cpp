@@ -1100,6 +1100,8 @@ TEST_CASE(xyz_errors_name_line_and_column) {
 // an InputError (the sanitiser builds and the libFuzzer harness cover far more).
 
 TEST_CASE(every_prefix_and_byte_corruption_is_read_or_refused) {
+    // The binary files (the first two) are whole only when every byte is there: each of their
+    // strict prefixes must be refused. A text file's prefix may be a valid shorter file.
     std::vector<std::pair<std::string, std::string>> files;
     {
         std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
@@ -1124,12 +1126,20 @@ TEST_CASE(every_prefix_and_byte_corruption_is_read_or_refused) {
         try {
             read_point_cloud(file, kNamedAt);
             ++read;
+            return true;
         } catch (const InputError&) {
             ++refused;
+            return false;
         }
     };
-    for (const auto& [ext, bytes] : files) {
-        for (std::size_t n = 0; n <= bytes.size(); ++n) attempt(ext, bytes.substr(0, n));
+    for (std::size_t f = 0; f < files.size(); ++f) {
+        const auto& [ext, bytes] = files[f];
+        for (std::size_t n = 0; n <= bytes.size(); ++n) {
+            const bool was_read = attempt(ext, bytes.substr(0, n));
+            if (f < 2 && was_read != (n == bytes.size()))
+                test::fail(__FILE__, __LINE__, "binary " + ext + " prefix of " + std::to_string(n) + " of " +
+                                                   std::to_string(bytes.size()) + " bytes: " + (was_read ? "read" : "refused"));
+        }
         for (std::size_t i = 0; i < bytes.size(); ++i)
             for (const char c : {'\0', '\xff', '9', ' ', '\n'}) {
                 std::string corrupt = bytes;
