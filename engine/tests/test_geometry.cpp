@@ -62,8 +62,16 @@ TEST_CASE(weld_merges_repeated_vertices) {
     soup.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     soup.triangles = {{0, 1, 2}, {3, 4, 5}};
     const TriangleMesh w = weld_vertices(soup);
-    CHECK_EQ(w.vertices.size(), 4u);
-    CHECK_EQ(w.triangles.size(), 2u);
+    REQUIRE(w.vertices.size() == 4u);
+    REQUIRE(w.triangles.size() == 2u);
+    // Which vertices: each triangle keeps its corners' positions and winding, and the two
+    // share the diagonal's vertices (the same indices), the seam (0,0)-(1,1).
+    for (std::size_t t = 0; t < 2; ++t)
+        for (int k = 0; k < 3; ++k)
+            CHECK_MATRIX_NEAR(w.vertices[w.triangles[t][k]], soup.vertices[soup.triangles[t][k]], 0.0);
+    CHECK_EQ(w.triangles[0][0], w.triangles[1][0]);  // (0, 0, 0)
+    CHECK_EQ(w.triangles[0][2], w.triangles[1][1]);  // (1, 1, 0)
+    CHECK(w.triangles[0][1] != w.triangles[1][2]);   // (1, 0, 0) and (0, 1, 0) stay apart
 }
 
 TEST_CASE(polygon_triangulation_convex_and_notched) {

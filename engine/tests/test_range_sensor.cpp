@@ -253,7 +253,7 @@ TEST_CASE(arguments_are_validated) {
     CHECK_EQ(simulate_range_capture({&wall}, edge).size(), 1u);
 }
 
-TEST_CASE(a_320_by_240_capture_of_a_few_boxes_is_fast) {
+TEST_CASE(a_320_by_240_capture_of_a_few_boxes_is_timed_and_lands_on_them) {
     const TriangleMesh table = make_box({1.2, 0.8, 0.05}, {0, 0, 0.725});
     const TriangleMesh a = make_box({0.2, 0.07, 0.3}, {-0.2, 0.1, 0.9});
     const TriangleMesh b = make_box({0.1, 0.1, 0.25}, {0.1, -0.1, 0.875});
@@ -268,8 +268,22 @@ TEST_CASE(a_320_by_240_capture_of_a_few_boxes_is_fast) {
     const Stopwatch watch;
     const std::vector<Vec3> cloud = simulate_range_capture({&table, &a, &b, &cyl, &floor}, c);
     const double ms = watch.elapsed_ms();
-    std::printf("  320x240 capture of 5 meshes: %zu points in %.2f ms\n", cloud.size(), ms);
+    std::printf("  320x240 capture of 5 meshes: %zu points in %.2f ms (printed, not asserted)\n", cloud.size(), ms);
     CHECK(cloud.size() > std::size_t(320 * 240 / 2));
+    // Every point, back in the world, lies on one of the meshes: inside a bounding box grown
+    // by 5 sigma of the depth noise (1 cm), in front of the camera (sensor z > 0).
+    std::size_t off = 0;
+    for (const Vec3& p : cloud) {
+        bool on = p.z() > 0;
+        const Vec3 w = c.pose * p;
+        bool near_one = false;
+        for (const TriangleMesh* m : {&table, &a, &b, &cyl, &floor}) {
+            const AlignedBox box = m->bounds();
+            near_one = near_one || ((w.array() >= box.min.array() - 0.01).all() && (w.array() <= box.max.array() + 0.01).all());
+        }
+        off += !(on && near_one);
+    }
+    CHECK_EQ(off, std::size_t{0});
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
