@@ -10,8 +10,8 @@
 namespace visaccess {
 namespace {
 
-constexpr int text_scale = 2;  // 12 x 16 pixels a character
-constexpr int pad = 8;
+constexpr int text_scale = picture_text_scale;
+constexpr int pad = picture_pad;
 constexpr Rgb white{255, 255, 255}, ink{20, 20, 20}, grey_ink{90, 90, 90}, outline{255, 215, 0},
     occluded_red{230, 20, 20}, free_green{30, 160, 60}, no_env{20, 24, 60};
 
@@ -117,15 +117,25 @@ std::string sample_text(const PictureLabels& l) {
 
 }  // namespace
 
+QueryCaption query_caption(const QueryPicture& p, const PictureLabels& labels) {
+    const std::uint64_t occluded = occluded_total(p);
+    QueryCaption c;
+    c.blocked = occluded > 0;
+    c.line1 = labels.scene + "  direction " + labels.direction + "  " + labels.body + sample_text(labels);
+    c.line2 = "occluded back-face samples: " + std::to_string(occluded) + "  ->  " +
+              (occluded ? (labels.body == "object" ? "BLOCKED (not retrievable)" : "BLOCKED (gripper cannot pass)")
+                        : (labels.body == "object" ? "FREE (retrievable)" : "FREE (gripper fits)"));
+    return c;
+}
+
 RgbImage render_query_picture(const QueryPicture& p, const PictureLabels& labels) {
     const PixelRect& r = p.rect;
     const PanelMap m(r.empty() ? PixelRect{0, 0, 1, 1} : r, r.empty() ? 1.0 : upscale_for(r, 160));
     const DepthShade shade(p.env_depth, p.body_depth);
-    const std::uint64_t occluded = occluded_total(p);
-    const std::string line1 = labels.scene + "  direction " + labels.direction + "  " + labels.body + sample_text(labels);
-    const std::string line2 = "occluded back-face samples: " + std::to_string(occluded) + "  ->  " +
-                              (occluded ? (labels.body == "object" ? "BLOCKED (not retrievable)" : "BLOCKED (gripper cannot pass)")
-                                        : (labels.body == "object" ? "FREE (retrievable)" : "FREE (gripper fits)"));
+    const QueryCaption caption = query_caption(p, labels);
+    const bool occluded = caption.blocked;
+    const std::string& line1 = caption.line1;
+    const std::string& line2 = caption.line2;
     const char* titles[3] = {"environment depth", "body back faces", "occluded red, free green"};
     const int th = text_height(text_scale), caption_h = pad + 2 * th + 6 + pad, title_h = th + 6, footer_h = pad + 16 + 6 + th + pad;
     int panels_w = 3 * m.width + 2 * pad;
@@ -135,7 +145,7 @@ RgbImage render_query_picture(const QueryPicture& p, const PictureLabels& labels
     const int h = caption_h + title_h + m.height + footer_h;
     RgbImage img(w, h);
     fill_rect(img, 0, 0, w, h, white);
-    fill_rect(img, 0, 0, w, caption_h - pad / 2, {235, 235, 240});
+    fill_rect(img, 0, 0, w, caption_h - pad / 2, picture_caption_background);
     draw_text(img, pad, pad, line1, text_scale, ink);
     draw_text(img, pad, pad + th + 6, line2, text_scale, occluded ? occluded_red : free_green);
     const int panels_y = caption_h + title_h;

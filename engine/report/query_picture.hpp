@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "visaccess/oracle/oracle.hpp"
+#include "visaccess/report/drawing.hpp"
 #include "visaccess/report/png.hpp"
 
 namespace visaccess {
@@ -28,6 +29,19 @@ struct PictureLabels {
 };
 
 RgbImage render_query_picture(const QueryPicture& picture, const PictureLabels& labels);
+
+// A query picture's caption, as render_query_picture draws it: `line1` (scene, direction,
+// body, sample, step) at (picture_pad, picture_pad), `line2` (the occluded count and the
+// verdict; red when blocked, green when free) one text line and 6 pixels below, both at
+// picture_text_scale on the caption strip's colour.
+struct QueryCaption {
+    std::string line1, line2;
+    bool blocked = false;
+};
+QueryCaption query_caption(const QueryPicture& picture, const PictureLabels& labels);
+inline constexpr int picture_text_scale = 2;  // 12 x 16 pixels a character
+inline constexpr int picture_pad = 8;
+inline constexpr Rgb picture_caption_background{235, 235, 240};
 
 // One direction of an overview: the target's query picture and what the analysis said.
 struct OverviewPanel {

@@ -44,6 +44,28 @@ QueryPicture picture(int w, int h, bool occluded) {
 
 constexpr Rgb yellow{255, 215, 0}, red{230, 20, 20}, green{30, 160, 60};
 
+// The caption strip of `img` holds exactly `caption`'s two lines: every pixel of its text
+// rows is ink where draw_text inks those lines (line 2 in `verdict`), background elsewhere.
+void check_caption(const RgbImage& img, const QueryCaption& caption, Rgb verdict) {
+    const int th = text_height(picture_text_scale), rows = picture_pad + 2 * th + 6;
+    RgbImage expected(img.width, rows);
+    fill_rect(expected, 0, 0, img.width, rows, picture_caption_background);
+    const Rgb marker{1, 2, 3};
+    draw_text(expected, picture_pad, picture_pad, caption.line1, picture_text_scale, marker);
+    draw_text(expected, picture_pad, picture_pad + th + 6, caption.line2, picture_text_scale, verdict);
+    std::size_t wrong = 0, inked = 0;
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const bool line1_ink = pixel_is(expected, x, y, marker);
+            const bool background = pixel_is(expected, x, y, picture_caption_background);
+            inked += !background;
+            if (line1_ink) wrong += pixel_is(img, x, y, picture_caption_background) || pixel_is(img, x, y, verdict);
+            else wrong += !pixel_is(img, x, y, background ? picture_caption_background : verdict);
+        }
+    CHECK(inked > 0);
+    CHECK_EQ(wrong, std::size_t{0});
+}
+
 }  // namespace
 
 TEST_CASE(font_glyphs_have_their_ink) {
@@ -74,6 +96,12 @@ TEST_CASE(query_picture_has_minimum_size_caption_and_outline) {
     // A 6 x 3 footprint is scaled up until its panels' shorter edge has 160 pixels.
     CHECK(img.height > 160);
     CHECK(img.width > 3 * 6 * 54);
+    // The caption says what the query was and what it found (2 columns x 3 rows occluded),
+    // word for word, in red.
+    const QueryCaption caption = query_caption(p, {"scene", "-y", "gripper", 4, 0.0005});
+    CHECK_EQ(caption.line1, std::string("scene  direction -y  gripper  sample 4"));
+    CHECK_EQ(caption.line2, std::string("occluded back-face samples: 6  ->  BLOCKED (gripper cannot pass)"));
+    check_caption(img, caption, red);
     // The body's outline is drawn over the environment panel, its occluded samples in red.
     CHECK(count_colour(img, yellow) > 0);
     CHECK(count_colour(img, red) > 54u * 2 * 3 * 54);  // the occluded band, and the caption's verdict line
@@ -81,7 +109,11 @@ TEST_CASE(query_picture_has_minimum_size_caption_and_outline) {
 }
 
 TEST_CASE(free_query_says_so_in_green) {
-    const RgbImage img = render_query_picture(picture(300, 200, false), {"scene", "+x", "object", std::nullopt, 0.001});
+    const QueryPicture free = picture(300, 200, false);
+    const RgbImage img = render_query_picture(free, {"scene", "+x", "object", std::nullopt, 0.001});
+    const QueryCaption caption = query_caption(free, {"scene", "+x", "object", std::nullopt, 0.001});
+    CHECK_EQ(caption.line2, std::string("occluded back-face samples: 0  ->  FREE (retrievable)"));
+    check_caption(img, caption, green);
     CHECK(count_colour(img, green) > 0);  // the verdict line
     CHECK_EQ(count_colour(img, red), 0u);
     CHECK(img.width >= 3 * 300);  // no downscaling of a large footprint
