@@ -69,12 +69,12 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const Ana
                            result.settings.conservative == x.counted_conservative &&
                            side_tolerance(result.settings) == x.counted_side_tolerance;
     for (const auto& e : x.occluded) {
+        const std::string what = "occluded_samples[" + e.name + (e.sample ? " sample " + std::to_string(*e.sample) : "") + "]";
         if (!same_rule) {
             char why[160];
             std::snprintf(why, sizeof why, "(not compared: worked out at %g m, %s, side_tolerance %g m)", x.counted_resolution,
                           x.counted_conservative ? "conservative" : "plain", x.counted_side_tolerance);
-            out.push_back({"occluded_samples[" + e.name + (e.sample ? " sample " + std::to_string(*e.sample) : "") + "]",
-                           std::to_string(e.samples), why, true});
+            out.push_back({what, std::to_string(e.samples), why, true});
             continue;
         }
         const DirectionResult* d = find_direction(result, e.name);
@@ -84,7 +84,6 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const Ana
         if (d && e.sample)
             for (const GripperTrial& t : d->gripper)
                 if (t.index == *e.sample) count = t.occluded_samples, coarse = t.coarse;
-        const std::string what = "occluded_samples[" + e.name + (e.sample ? " sample " + std::to_string(*e.sample) : "") + "]";
         const std::uint64_t tol = x.occluded_tolerance;
         const bool met = count && !coarse && *count + tol >= e.samples && *count <= e.samples + tol;
         out.push_back({what, std::to_string(e.samples) + (tol ? " +- " + std::to_string(tol) : ""),

@@ -13,7 +13,7 @@ QueryBodies::QueryBodies(const World& world) : world_(world), side_(side_toleran
 const TriangleMesh& QueryBodies::object(const AccessInstance& access) {
     const Object& target = world_.target_object();
     if (side_ == 0) return target.local;
-    auto [it, made] = object_.try_emplace(access.name);
+    auto [it, made] = object_.try_emplace(&access);
     if (made) {
         it->second = eroded_sideways(target.local, target.pose.linear().transpose() * access.direction, side_);
         it->second.seal();

@@ -29,7 +29,7 @@ public:
 private:
     const World& world_;
     double side_ = 0;
-    std::map<std::string, TriangleMesh> object_;  // by access name
+    std::map<const AccessInstance*, TriangleMesh> object_;  // by access (of world_'s target)
     std::map<double, TriangleMesh> gripper_;      // by growth
     std::optional<std::vector<Vec3>> gripper_erosion_;
 };
