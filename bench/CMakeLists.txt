@@ -37,6 +37,7 @@ set_tests_properties(bench.runs_and_oracles_agree PROPERTIES LABELS bench)
 # The world model from range data (clouds, octree, planes, cells in and out of the sweeps).
 visaccess_bench(visaccess-bench-world world_bench.cpp LINK visaccess_bench_common ${VISACCESS_LZF_LIBRARY})
 target_include_directories(visaccess-bench-world SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
+target_include_directories(visaccess-bench-world PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # pcd_binary_twin.hpp
 add_test(NAME bench.world_runs COMMAND visaccess-bench-world --quick --repeat 1)
 set_tests_properties(bench.world_runs PROPERTIES LABELS bench TIMEOUT 300)
 

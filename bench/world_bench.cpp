@@ -8,11 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,8 +27,7 @@
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
 #include "visaccess/world/capture.hpp"
 #include "visaccess/world/octree.hpp"
-
-#include <lzf.h>
+#include "pcd_binary_twin.hpp"
 
 using namespace visaccess;
 using namespace visaccess::bench;
@@ -71,44 +68,11 @@ double share_outside(const World& w) {
     return 1.0 - double(std::count(drawn.begin(), drawn.end(), true)) / double(drawn.size());
 }
 
-// `compressed` (a binary_compressed PCD) re-encoded as DATA binary: the same header, fields and
-// points (NaNs kept), point by point as PCL's binary writer lays them out.
+// `compressed` re-encoded as DATA binary (engine/tests/pcd_binary_twin.hpp), written to `binary`.
 void write_binary_twin(const fs::path& compressed, const fs::path& binary) {
     std::ifstream in(compressed, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string data_line = "DATA binary_compressed\n";
-    const std::size_t at = bytes.find(data_line);
-    if (at == std::string::npos) throw std::runtime_error(compressed.string() + " is no binary_compressed PCD");
-    std::string header = bytes.substr(0, at);
-    // Field sizes, to interleave the columns: the SIZE and COUNT lines.
-    const auto numbers = [&](const std::string& key) {
-        std::vector<std::size_t> v;
-        std::istringstream line(header.substr(header.find("\n" + key + " ") + key.size() + 2));
-        std::string text;
-        std::getline(line, text);
-        std::istringstream words(text);
-        for (std::size_t x; words >> x;) v.push_back(x);
-        return v;
-    };
-    const std::vector<std::size_t> size = numbers("SIZE"), count = numbers("COUNT");
-    const std::size_t n = numbers("POINTS").at(0);
-    std::uint32_t packed = 0, unpacked = 0;
-    std::memcpy(&packed, bytes.data() + at + data_line.size(), 4);
-    std::memcpy(&unpacked, bytes.data() + at + data_line.size() + 4, 4);
-    std::vector<char> columns(unpacked);
-    if (lzf_decompress(bytes.data() + at + data_line.size() + 8, packed, columns.data(), unpacked) != unpacked)
-        throw std::runtime_error(compressed.string() + ": the LZF stream does not decompress");
-    std::size_t record = 0;
-    for (std::size_t f = 0; f < size.size(); ++f) record += size[f] * count[f];
-    std::string out = header + "DATA binary\n";
-    const std::size_t body = out.size();
-    out.resize(body + n * record);
-    for (std::size_t f = 0, column = 0, offset = 0; f < size.size(); ++f) {
-        const std::size_t w = size[f] * count[f];
-        for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[body + i * record + offset], &columns[column + i * w], w);
-        column += n * w, offset += w;
-    }
-    std::ofstream(binary, std::ios::binary) << out;
+    std::ofstream(binary, std::ios::binary) << visaccess::test::pcd_binary_twin(bytes).file;
 }
 
 }  // namespace

@@ -320,10 +320,12 @@ void apply_overrides(const Options& o, World& world) {
         if (!set_priority(world, name, priority))
             throw UsageError("--priority " + p + ": the target '" + world.target_object().id + "' has no access '" + name + "'");
     }
-    if (o.conservative) world.settings.conservative = true;
     // The side tolerance's default follows the mode: a scene fine in plain mode may erode a
-    // thin body inside out in conservative mode.
-    if (auto defect = side_erosion_defect(world)) throw UsageError(world.source + ": " + *defect);
+    // thin body inside out in conservative mode. The loader checked the scene's own value.
+    const double side = side_tolerance(world.settings);
+    if (o.conservative) world.settings.conservative = true;
+    if (side_tolerance(world.settings) != side)
+        if (auto defect = side_erosion_defect(world)) throw UsageError(world.source + ": " + *defect);
 }
 
 // Refused before any rendering (and before a GL context is made): a scene that asks for

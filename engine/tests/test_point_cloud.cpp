@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "pcd_binary_twin.hpp"
 #include "scratch_dir.hpp"
 #include "visaccess/io/point_cloud.hpp"
 
@@ -473,42 +474,16 @@ void check_same_bits(const std::string& what, const std::vector<Vec3>& got, cons
             }
 }
 
-// A compressed PCL cloud whose fields are all 4 bytes with COUNT 1, x y z first (milk.pcd,
-// the scene clouds), decoded by the test itself: its twin as DATA binary, and its finite points.
-struct BinaryTwin {
-    std::string file;
-    std::size_t finite_points = 0;
-};
-
-BinaryTwin binary_twin(const std::string& compressed) {
-    const std::string data_line = "DATA binary_compressed\n";
-    const std::size_t body = compressed.find(data_line) + data_line.size();
-    REQUIRE(body > data_line.size());
-    const std::size_t fields_at = compressed.find("\nFIELDS x y z") + 1;
-    REQUIRE(fields_at > 1);
-    const std::string fields_line = compressed.substr(fields_at, compressed.find('\n', fields_at) - fields_at);
-    const std::size_t fields = static_cast<std::size_t>(std::count(fields_line.begin(), fields_line.end(), ' '));
-    std::uint32_t stream_size = 0, raw_size = 0;
-    std::memcpy(&stream_size, compressed.data() + body, 4);
-    std::memcpy(&raw_size, compressed.data() + body + 4, 4);
-    REQUIRE(raw_size % (4 * fields) == 0);
-    const std::size_t n = raw_size / (4 * fields);
-    std::string raw(raw_size, '\0');
-    REQUIRE(lzf_decompress(compressed.data() + body + 8, stream_size, raw.data(), raw_size) == raw_size);
-    BinaryTwin twin;
-    twin.file = compressed.substr(0, body - data_line.size()) + "DATA binary\n";
-    for (std::size_t i = 0; i < n; ++i) {
-        bool finite = true;
-        for (std::size_t f = 0; f < fields; ++f) {
-            const char* value = raw.data() + (f * n + i) * 4;
-            twin.file.append(value, 4);
-            float v = 0;
-            std::memcpy(&v, value, 4);
-            if (f < 3 && !std::isfinite(v)) finite = false;
-        }
-        if (finite) ++twin.finite_points;
+// The finite points of a twin whose fields begin with x y z as F 4 (milk.pcd, the scene
+// clouds), counted by the test itself.
+std::size_t finite_points(const test::PcdBinaryTwin& twin) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < twin.points; ++i) {
+        float xyz[3];
+        std::memcpy(xyz, twin.file.data() + twin.body + i * twin.record, sizeof xyz);
+        n += std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
     }
-    return twin;
+    return n;
 }
 
 fs::path test_data() {
@@ -584,8 +559,8 @@ TEST_CASE(pcd_binary_compressed_milk_from_pcl_reads_13704_points) {
     CHECK(cloud.points[13703] == float_point(0.01380667f, -0.188206702f, 0.763000011f));
     REQUIRE(cloud.viewpoint.has_value());
     CHECK(cloud.viewpoint->isApprox(Pose::Identity()));
-    const BinaryTwin twin = binary_twin(read_bytes(file));
-    CHECK_EQ(twin.finite_points, 13704u);
+    const test::PcdBinaryTwin twin = test::pcd_binary_twin(read_bytes(file));
+    CHECK_EQ(finite_points(twin), 13704u);
     check_same_bits("milk.pcd", cloud.points, read_point_cloud(write("milk_binary.pcd", twin.file), kNamedAt).points);
 }
 
@@ -610,8 +585,8 @@ TEST_CASE(pcd_binary_compressed_pcl_scene_clouds_read_their_finite_points) {
     for (const Scene& scene : scenes) {
         const fs::path file = folder / scene.file;
         const PointCloud cloud = read_point_cloud(file, kNamedAt);
-        const BinaryTwin twin = binary_twin(read_bytes(file));
-        CHECK_EQ(twin.finite_points, scene.finite);
+        const test::PcdBinaryTwin twin = test::pcd_binary_twin(read_bytes(file));
+        CHECK_EQ(finite_points(twin), scene.finite);
         REQUIRE(cloud.points.size() == scene.finite);
         CHECK(cloud.points.front() == scene.first);
         CHECK(cloud.points.back() == scene.last);

@@ -26,16 +26,10 @@ const TriangleMesh& QueryBodies::gripper(double grown) {
     if (side_ == 0 && grown == 0) return g.mesh;
     auto [it, made] = gripper_.try_emplace(grown);
     if (made) {
-        TriangleMesh body = grown > 0 ? g.grown(grown) : g.mesh;
-        if (side_ > 0) {
-            // Offsets of the mesh as loaded: growth moves no face plane's direction.
-            if (!gripper_erosion_) gripper_erosion_ = side_erosion_offsets(g.mesh, Vec3::UnitZ());
-            const AlignedBox box = body.bounds();  // as eroded_sideways: rounding stays inside
-            body = moved_vertices(body, *gripper_erosion_, side_);
-            for (Vec3& v : body.vertices) v = v.cwiseMax(box.min).cwiseMin(box.max);
-        }
-        body.seal();
-        it->second = std::move(body);
+        // Eroded across its approach (z) by s is grown sideways by -s: the gripper's own
+        // growth rule (Gripper::grown), each part's faces moved by exactly s across z.
+        it->second = g.grown(grown - side_);
+        it->second.seal();
     }
     return it->second;
 }

@@ -23,7 +23,7 @@ public:
     // stays valid as long as this object.
     const TriangleMesh& object(const AccessInstance& access);
     // The gripper grown sideways by `grown` (a clearance step) and eroded across its
-    // approach axis (z).
+    // approach axis (z): Gripper::grown(grown - side tolerance).
     const TriangleMesh& gripper(double grown);
 
 private:
@@ -31,7 +31,6 @@ private:
     double side_ = 0;
     std::map<const AccessInstance*, TriangleMesh> object_;  // by access (of world_'s target)
     std::map<double, TriangleMesh> gripper_;      // by growth
-    std::optional<std::vector<Vec3>> gripper_erosion_;
 };
 
 // Why the side tolerance cannot erode the world's bodies (the target along one of its access
