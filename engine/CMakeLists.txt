@@ -70,7 +70,7 @@ target_link_libraries(visaccess_io PRIVATE ${VISACCESS_LZF_LIBRARY})
 target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
-          oracle/free_space_proof.cpp
+          oracle/free_space_proof.cpp oracle/shaded_render.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp
@@ -81,7 +81,7 @@ visaccess_layer(compare compare
   PUBLIC visaccess_analysis)
 visaccess_layer(report report
   SOURCES report/summary.cpp report/png.cpp report/bitmap_font.cpp report/drawing.cpp
-          report/query_picture.cpp
+          report/query_picture.cpp report/scene_drawing.cpp report/scene_picture.cpp report/contact_sheet.cpp
   PUBLIC visaccess_analysis nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)
 

@@ -86,3 +86,26 @@ endforeach()
 add_test(NAME exact.thin_rod_subpixel COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/thin_rod_subpixel.yaml --exact)
 set_tests_properties(exact.thin_rod_subpixel PROPERTIES LABELS exact
   PASS_REGULAR_EXPRESSION "thin_rod_subpixel: 4 false accept\\(s\\) in its own mode \\(plain\\)")
+
+# Scene pictures (visaccess render, label picture): the same PNG bytes whatever
+# LP_NUM_THREADS, and analyze --images' scene.png is visaccess render's picture of the same
+# result, byte for byte (their content: unit.test_scene_picture).
+set(pictures ${results}/scene_pictures)
+file(MAKE_DIRECTORY ${pictures})
+foreach(fixture paper_cereal_box captured_shelf real_milk_carton)
+  set(scene ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml)
+  foreach(threads default 1)
+    add_test(NAME render.${fixture}.lp_${threads}
+             COMMAND visaccess render ${scene} --result ${results}/osmesa/${fixture}.json --backend osmesa
+                     --out ${pictures}/${fixture}_lp_${threads}.png)
+    set_tests_properties(render.${fixture}.lp_${threads} PROPERTIES FIXTURES_REQUIRED results.osmesa
+                         FIXTURES_SETUP picture.${fixture} LABELS picture)
+  endforeach()
+  set_tests_properties(render.${fixture}.lp_1 PROPERTIES ENVIRONMENT LP_NUM_THREADS=1)
+  add_test(NAME picture.${fixture}.threads
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${pictures}/${fixture}_lp_default.png ${pictures}/${fixture}_lp_1.png)
+  add_test(NAME picture.${fixture}.analyze_images
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${pictures}/${fixture}_lp_default.png ${results}/pictures/${fixture}/scene.png)
+  set_tests_properties(picture.${fixture}.threads picture.${fixture}.analyze_images PROPERTIES
+                       FIXTURES_REQUIRED "picture.${fixture};results.osmesa" LABELS picture)
+endforeach()

@@ -38,7 +38,9 @@
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/world/query_bodies.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "visaccess/report/contact_sheet.hpp"
 #include "visaccess/report/query_picture.hpp"
+#include "visaccess/report/scene_picture.hpp"
 #include "visaccess/report/summary.hpp"
 
 namespace fs = std::filesystem;
@@ -76,6 +78,17 @@ exact geometry says the sweep meets something) and false reject, with its query 
 obstacle responsible. Exits 1 when the scene's own mode (analysis.conservative, or
 --conservative) has a false accept; the other mode's are reported only.)";
 
+const char* render_description = R"(Draws the scene as a person sees it: a perspective, shaded picture through the chosen
+oracle (GL by default; --oracle raycast draws it with rays) with the workspace as thin
+lines, planes (tan), obstacles (grey), octree cells (by level), a capture's points (by
+what the pipeline made of them: plane, object, obstacle) and its sensor's frustum, the
+objects (blue) and the target (gold). With --result or --analyze, each access direction
+as an arrow coming at the target (green accessible, orange retrievable but no gripper
+sample fits, red not retrievable, grey not evaluated) and the gripper at the chosen
+sample. World axes (x red, y green, z blue) at the origin, a scale bar along the
+workspace's front edge, a caption (scene, target, answer, renderer, camera) and a legend.
+The same scene, camera and oracle give the same PNG bytes, whatever LP_NUM_THREADS.)";
+
 const char* diff_description = R"(Compares two visaccess/result-1 files: settings, verdicts, samples tried and the chosen
 access exactly; occluded-sample counts within the tolerance (default golden: 4 samples +
 0.5 %); stand-offs and clearances within one pixel, overlaps within one pixel over the
@@ -100,6 +113,11 @@ struct Options {
     unsigned threads = 0;
     WorkLimits limits;
     bool strip = false, conservative = false, exact = false;
+    // render
+    std::optional<std::string> picture_out, camera, look_at, scene_pictures;
+    int width = 1024, height = 768;
+    bool analyze_first = false;
+    CaptureArguments capture;  // capture's own options (cli/world_commands.hpp)
 };
 
 // Scene arguments as files: a folder stands for its *.yaml files, in name order (so a
@@ -170,9 +188,12 @@ Options parse(int argc, char** argv, int& help_exit) {
     CLI::App* check = app.add_subcommand("check", "analyse a scene (or read a result) and check its expect: block");
     CLI::App* compare = app.add_subcommand("compare", "run the GL oracle and the ray caster query by query; pictures of disagreements");
     CLI::App* diff = app.add_subcommand("diff", "compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance");
-    // Parsed by their own code (cli/world_commands.cpp, cli/cloud_commands.cpp); listed here for the help.
+    CLI::App* render = app.add_subcommand("render", "a perspective, shaded PNG of the scene (and of its analysis: arrows, the gripper)");
+    // octree and convert-cloud are parsed by their own code (cli/world_commands.cpp,
+    // cli/cloud_commands.cpp) and listed here for the help.
     app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
-    app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
+    CLI::App* capture = app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
+    add_capture_options(*capture, o.capture);
     app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
@@ -187,7 +208,13 @@ Options parse(int argc, char** argv, int& help_exit) {
         ->type_name("DIR");
     analyze->add_option("--images", o.images,
                         "write a PNG of every query (environment depth | back faces | occluded in red), replacing the q*.png "
-                        "pictures of an earlier run there; with several scenes into DIR/SCENE_FILE_STEM/")
+                        "pictures of an earlier run there, and scene.png (visaccess render's picture of the scene and its "
+                        "answer); with several scenes into DIR/SCENE_FILE_STEM/")
+        ->type_name("DIR");
+    analyze->add_option("--scene-pictures", o.scene_pictures,
+                        "write each scene's picture (as visaccess render --analyze draws it) to DIR/SCENE_FILE_STEM.png, and "
+                        "DIR/index.html: a contact sheet of them all, each with its answer and a link to its result JSON "
+                        "(with --json-dir)")
         ->type_name("DIR");
     analyze->add_flag("--strip", o.strip, "leave timings and machine-specific fields out of the JSON (as goldens keep it)");
 
@@ -211,7 +238,19 @@ Options parse(int argc, char** argv, int& help_exit) {
                      "ACTUAL's renderer is that one, counts must be equal (tolerance exact)")
         ->type_name("FILE");
 
-    for (CLI::App* c : {analyze, check, compare, diff}) c->allow_extras();
+    render->footer(render_description);
+    render->add_option("SCENE", o.scenes, "the scene file")->required();
+    render->add_option("--out", o.picture_out, "the PNG to write")->type_name("FILE.png")->required();
+    render->add_option("--camera", o.camera, "the eye, metres, world frame (default: above and in front of the workspace)")
+        ->type_name("X,Y,Z");
+    render->add_option("--look-at", o.look_at, "the point looked at (default: the workspace's centre)")->type_name("X,Y,Z");
+    render->add_option("--width", o.width, "the 3-D view's width in pixels, 16 to 4096 (default 1024)")->type_name("W");
+    render->add_option("--height", o.height, "the 3-D view's height in pixels, 16 to 4096 (default 768)")->type_name("H");
+    render->add_option("--result", o.result_in, "draw this result JSON's verdicts and chosen grasp (of this scene)")->type_name("FILE");
+    render->add_flag("--analyze", o.analyze_first, "analyse the scene first and draw its verdicts and chosen grasp");
+    add_analysis_options(*render, o, raw);
+
+    for (CLI::App* c : {analyze, check, compare, diff, render, capture}) c->allow_extras();
     if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
     try {
         app.parse(argc, argv);
@@ -233,6 +272,10 @@ Options parse(int argc, char** argv, int& help_exit) {
             throw UsageError("diff needs two result files, EXPECTED and ACTUAL");
         if (parsed && what.find("SCENE is required") != std::string::npos)
             throw UsageError(parsed->get_name() + " needs a SCENE file");
+        if (parsed && what.find("--out is required") != std::string::npos)
+            throw UsageError(parsed->get_name() + " needs --out " + (parsed == capture ? "FILE.ply" : "FILE.png"));
+        if (parsed == capture && what.find("--camera is required") != std::string::npos)
+            throw UsageError("capture needs --camera POSE (try --help)");
         throw UsageError(what);
     }
     if (app.get_subcommands().empty()) {
@@ -246,12 +289,12 @@ Options parse(int argc, char** argv, int& help_exit) {
         const CLI::App* topic = nullptr;
         for (const CLI::App* c : app.get_subcommands({})) if (c->get_name() == help_topic) topic = c;
         if (help_topic == "octree") std::cout << octree_help;
-        else if (help_topic == "capture") std::cout << capture_help;
         else if (help_topic == "convert-cloud") std::cout << convert_cloud_help;
         else std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
     }
     check_leftovers(*parsed, o.command);
+    if (parsed == capture) return o;  // its values are checked by cmd_capture
 
     if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
     if (!raw.backend.empty()) {
@@ -378,7 +421,28 @@ std::string sample_suffix(const QueryId& id) {
     return suffix;
 }
 
-int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle) {
+// The message of the exception being handled (call from a catch block).
+std::string current_error_text() {
+    try {
+        throw;
+    } catch (const std::exception& e) {
+        return e.what();
+    } catch (...) {
+        return "unknown failure";
+    }
+}
+
+// With --scene-pictures: the scene's picture, and its entry on the contact sheet.
+ContactSheetEntry write_scene_picture(const Options& o, const World& world, const AnalysisResult& r, Oracle& oracle) {
+    const fs::path dir(*o.scene_pictures);
+    const std::string stem = fs::path(o.scene).stem().string();
+    write_png(dir / (stem + ".png"), render_scene_picture(world, &r, oracle).image);
+    ContactSheetEntry e{world.name, o.scene, stem + ".png", scene_answer(&r), "", false};
+    if (o.json_out && *o.json_out != "-") e.result = fs::relative(fs::absolute(*o.json_out), fs::absolute(dir)).string();
+    return e;
+}
+
+int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle, std::vector<ContactSheetEntry>* sheet = nullptr) {
     // Refused before the analysis runs, not after it.
     if (o.json_out && *o.json_out != "-" && fs::is_directory(*o.json_out))
         throw UsageError("--json " + *o.json_out + ": it is a folder; name a file to write the result to");
@@ -399,10 +463,13 @@ int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle) {
         };
     }
     const AnalysisResult r = run_analysis(o, world, oracle, options);
+    // The scene and its answer as a person sees them, beside the pictures of its queries.
+    if (o.images) write_png(fs::path(*o.images) / "scene.png", render_scene_picture(world, &r, *oracle, {}).image);
+    if (sheet) sheet->push_back(write_scene_picture(o, world, r, *oracle));
     const bool json_to_stdout = o.json_out && *o.json_out == "-";
     std::ostream& out = json_to_stdout ? std::cerr : std::cout;
     print_summary(out, r);
-    if (o.images) out << "wrote " << pictures << " query pictures to " << *o.images << "\n";
+    if (o.images) out << "wrote " << pictures << " query pictures and scene.png to " << *o.images << "\n";
     if (o.json_out) {
         const std::string text = (o.strip ? stripped_result_json(r) : Json(r)).dump(2) + "\n";
         if (json_to_stdout) std::cout << text;
@@ -422,6 +489,13 @@ int cmd_analyze(const Options& o) {
             throw UsageError("'" + scene + "' and '" + stems[stem] + "' would write the same " + stem + ".json");
     }
     if (o.json_dir) fs::create_directories(*o.json_dir);
+    if (o.scene_pictures) fs::create_directories(*o.scene_pictures);
+    std::vector<ContactSheetEntry> sheet;
+    // The contact sheet lists every scene asked for, a failed one with its error.
+    const auto write_sheet = [&] {
+        if (!o.scene_pictures) return;
+        write_atomically(fs::path(*o.scene_pictures) / "index.html", contact_sheet_html("visaccess scenes", sheet));
+    };
     std::unique_ptr<Oracle> oracle;
     const auto one = [&](const std::string& scene) {
         Options run = o;
@@ -429,9 +503,13 @@ int cmd_analyze(const Options& o) {
         const std::string stem = fs::path(scene).stem().string();
         if (o.json_dir) run.json_out = (fs::path(*o.json_dir) / (stem + ".json")).string();
         if (o.images && o.scenes.size() > 1) run.images = (fs::path(*o.images) / stem).string();
-        return analyze_one(run, oracle);
+        return analyze_one(run, oracle, o.scene_pictures ? &sheet : nullptr);
     };
-    if (o.scenes.size() == 1) return one(o.scenes.front());
+    if (o.scenes.size() == 1) {
+        const int rc = one(o.scenes.front());
+        write_sheet();
+        return rc;
+    }
     int worst = 0;
     std::size_t failed = 0;
     for (const std::string& scene : o.scenes) {
@@ -439,12 +517,15 @@ int cmd_analyze(const Options& o) {
         try {
             rc = one(scene);
         } catch (...) {
+            const std::string error = current_error_text();
             rc = report_current_error("visaccess");
             if (rc == 3) return rc;  // no GL: no other scene can run either
+            sheet.push_back({fs::path(scene).stem().string(), scene, "", error, "", true});
         }
         failed += rc != 0;
         worst = std::max(worst, rc);
     }
+    write_sheet();
     std::cout << "analysed " << o.scenes.size() << " scenes, " << failed << " with errors\n";
     return worst;
 }
@@ -600,6 +681,53 @@ int cmd_compare(const Options& o, char** argv) {
     return disagreements ? 1 : 0;
 }
 
+// A point given as X,Y,Z on the command line.
+Vec3 parse_point(const std::string& flag, const std::string& text) {
+    const std::vector<double> v = parse_number_list(flag, text);
+    if (v.size() != 3) throw UsageError(flag + " expects X,Y,Z");
+    return Vec3(v[0], v[1], v[2]);
+}
+
+ScenePictureOptions scene_picture_options(const Options& o) {
+    ScenePictureOptions p;
+    if (o.width < 16 || o.width > 4096 || o.height < 16 || o.height > 4096)
+        throw UsageError("--width and --height must be from 16 to 4096 pixels");
+    p.width = o.width, p.height = o.height;
+    if (o.camera) p.eye = parse_point("--camera", *o.camera);
+    if (o.look_at) p.look_at = parse_point("--look-at", *o.look_at);
+    const Vec3 eye = p.eye.value_or(Vec3::Constant(NAN)), at = p.look_at.value_or(Vec3::Constant(NAN));
+    if (p.eye && p.look_at && (eye - at).norm() < 1e-9) throw UsageError("--camera and --look-at are the same point");
+    return p;
+}
+
+int cmd_render(const Options& o) {
+    std::string ext = fs::path(*o.picture_out).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png") throw UsageError("--out writes a PNG: name a .png file, got '" + *o.picture_out + "'");
+    if (o.result_in && o.analyze_first) throw UsageError("--result and --analyze do not go together");
+    const ScenePictureOptions options = scene_picture_options(o);
+    World world;
+    load(o, world);
+    std::unique_ptr<Oracle> oracle;
+    std::optional<AnalysisResult> result;
+    if (o.result_in) {
+        result = read_result_file(*o.result_in);
+        if (result->scene != world.name || result->target != world.target_object().id)
+            throw UsageError("--result " + *o.result_in + " is of scene '" + result->scene + "', target '" + result->target +
+                             "', not of '" + world.name + "', target '" + world.target_object().id + "'");
+    } else if (o.analyze_first) {
+        check_work(o, world);
+        oracle = make_oracle(o);
+        result = analyse(world, *oracle);
+    }
+    if (!oracle) oracle = make_oracle(o);
+    const ScenePicture picture = render_scene_picture(world, result ? &*result : nullptr, *oracle, options);
+    write_png(*o.picture_out, picture.image);
+    std::cout << picture.caption[0] << "\n" << picture.caption[1] << "\nwrote " << *o.picture_out << " ("
+              << picture.image.width << " x " << picture.image.height << ")\n";
+    return 0;
+}
+
 int cmd_diff(const Options& o) {
     const std::string& expected_path = o.files[0];
     if (!fs::exists(expected_path)) {
@@ -641,7 +769,6 @@ int main(int argc, char** argv) {
         const bool wants_help = std::find(rest.begin(), rest.end(), "--help") != rest.end() ||
                                 std::find(rest.begin(), rest.end(), "-h") != rest.end();
         if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
-        if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
         if (command == "convert-cloud")
             return wants_help ? (std::cout << convert_cloud_help, 0) : cmd_convert_cloud(rest);
         int help_exit = -1;
@@ -650,6 +777,8 @@ int main(int argc, char** argv) {
         if (o.command == "analyze") return cmd_analyze(o);
         if (o.command == "compare") return cmd_compare(o, argv);
         if (o.command == "diff") return cmd_diff(o);
+        if (o.command == "render") return cmd_render(o);
+        if (o.command == "capture") return cmd_capture(o.capture);
         return cmd_check(o);
     } catch (...) {
         return report_current_error("visaccess");

@@ -27,26 +27,28 @@ level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, then purple) and `leve
 the cells per level. Exit 2 when the scene has no point cloud.
 )";
 
-const char* const capture_help = R"(usage: visaccess capture SCENE --camera POSE --out FILE.ply [options]
-
-Simulates a range sensor: a pinhole camera ray-casts the scene's exact geometry (planes,
+const char* const capture_description = R"(Simulates a range sensor: a pinhole camera ray-casts the scene's exact geometry (planes,
 obstacles, every object, octree cells as cubes; nothing clipped) and writes the first hit
 of every pixel as a point in the SENSOR frame (REP-103 optical frame: z forward, x right,
 y down), as a binary PLY. Occluded surfaces get no points, as in a real capture. Prints the
 sensor pose to put under a scene's `capture: {pose: ...}`.
-
 POSE is X,Y,Z (the eye, metres) with --look-at X,Y,Z (image up is world z), or
-X,Y,Z,QX,QY,QZ,QW (the optical frame's pose, quaternion in ROS order).
+X,Y,Z,QX,QY,QZ,QW (the optical frame's pose, quaternion in ROS order).)";
 
-options:
-  --look-at X,Y,Z     the point the camera looks at (with a 3-number --camera)
-  --width W           image width in pixels (default 320)
-  --height H          image height in pixels (default 240)
-  --fov DEG           horizontal field of view in degrees (default 60)
-  --noise SIGMA       Gaussian depth noise along each ray, metres (default 0)
-  --seed N            seed of the noise (default 1): the same seed gives the same cloud
-  --max-range M       hits farther than M metres are dropped (default 10)
-)";
+void add_capture_options(CLI::App& c, CaptureArguments& a) {
+    c.footer(capture_description);
+    c.add_option("SCENE", a.scene, "the scene file")->required();
+    c.add_option("--camera", a.camera, "the sensor: its eye X,Y,Z (with --look-at) or its pose X,Y,Z,QX,QY,QZ,QW")
+        ->type_name("POSE")->required();
+    c.add_option("--look-at", a.look_at, "the point the camera looks at (with a 3-number --camera)")->type_name("X,Y,Z");
+    c.add_option("--out", a.out, "the binary PLY to write")->type_name("FILE.ply")->required();
+    c.add_option("--width", a.width, "image width in pixels (default 320)")->type_name("W");
+    c.add_option("--height", a.height, "image height in pixels (default 240)")->type_name("H");
+    c.add_option("--fov", a.fov, "horizontal field of view in degrees (default 60)")->type_name("DEG");
+    c.add_option("--noise", a.noise, "Gaussian depth noise along each ray, metres (default 0)")->type_name("SIGMA");
+    c.add_option("--seed", a.seed, "seed of the noise (default 1): the same seed gives the same cloud")->type_name("N");
+    c.add_option("--max-range", a.max_range, "hits farther than M metres are dropped (default 10)")->type_name("M");
+}
 
 namespace {
 
@@ -121,6 +123,8 @@ std::array<std::uint8_t, 3> level_colour(std::size_t level) {
 
 }  // namespace
 
+std::vector<double> parse_number_list(const std::string& flag, const std::string& text) { return parse_numbers(flag, text); }
+
 int cmd_octree(const std::vector<std::string>& args) {
     const Arguments a = parse_arguments("octree", args, {"--out"});
     const auto out = a.get("--out");
@@ -153,17 +157,12 @@ int cmd_octree(const std::vector<std::string>& args) {
     return 0;
 }
 
-int cmd_capture(const std::vector<std::string>& args) {
-    const Arguments a = parse_arguments(
-        "capture", args, {"--camera", "--look-at", "--out", "--width", "--height", "--fov", "--noise", "--seed", "--max-range"});
-    const auto out = a.get("--out");
-    const auto camera_text = a.get("--camera");
-    if (!out) throw UsageError("capture needs --out FILE.ply");
-    if (!camera_text) throw UsageError("capture needs --camera POSE (try --help)");
-    require_ply(*out);
+int cmd_capture(const CaptureArguments& a) {
+    const std::string& out = a.out;
+    require_ply(out);
     RangeCamera camera;
-    const std::vector<double> c = parse_numbers("--camera", *camera_text);
-    const auto look = a.get("--look-at");
+    const std::vector<double> c = parse_numbers("--camera", a.camera);
+    const auto& look = a.look_at;
     if (c.size() == 3) {
         if (!look) throw UsageError("--camera X,Y,Z needs --look-at X,Y,Z");
         const std::vector<double> t = parse_numbers("--look-at", *look);
@@ -181,18 +180,18 @@ int cmd_capture(const std::vector<std::string>& args) {
     } else {
         throw UsageError("--camera expects X,Y,Z or X,Y,Z,QX,QY,QZ,QW");
     }
-    if (auto v = a.get("--width")) camera.width = static_cast<int>(parse_whole("--width", *v, 1, 8192));
-    if (auto v = a.get("--height")) camera.height = static_cast<int>(parse_whole("--height", *v, 1, 8192));
-    if (auto v = a.get("--fov")) {
+    if (const auto& v = a.width) camera.width = static_cast<int>(parse_whole("--width", *v, 1, 8192));
+    if (const auto& v = a.height) camera.height = static_cast<int>(parse_whole("--height", *v, 1, 8192));
+    if (const auto& v = a.fov) {
         camera.fov_deg = parse_number("--fov", *v);
         if (!(camera.fov_deg > 0 && camera.fov_deg < 180)) throw UsageError("--fov must be in (0, 180) degrees");
     }
-    if (auto v = a.get("--noise")) {
+    if (const auto& v = a.noise) {
         camera.noise = parse_number("--noise", *v);
         if (camera.noise < 0) throw UsageError("--noise must not be negative");
     }
-    if (auto v = a.get("--seed")) camera.seed = static_cast<std::uint64_t>(parse_whole("--seed", *v, 0, (1LL << 62)));
-    if (auto v = a.get("--max-range")) {
+    if (const auto& v = a.seed) camera.seed = static_cast<std::uint64_t>(parse_whole("--seed", *v, 0, (1LL << 62)));
+    if (const auto& v = a.max_range) {
         camera.max_range = parse_number("--max-range", *v);
         if (!(camera.max_range > 0)) throw UsageError("--max-range must be above zero");
     }
@@ -209,11 +208,11 @@ int cmd_capture(const std::vector<std::string>& args) {
     const Stopwatch t;
     const std::vector<Vec3> points = simulate_range_capture(meshes, camera);
     const double ms = t.elapsed_ms();
-    write_ply_points(*out, points);
+    write_ply_points(out, points);
     const Eigen::Quaterniond q(camera.pose.linear());
     const Vec3 p = camera.pose.translation();
     std::printf("%s: %zu of %d x %d pixels hit (%.1f ms); wrote %s\n", world.name.c_str(), points.size(), camera.width,
-                camera.height, ms, out->c_str());
+                camera.height, ms, out.c_str());
     std::printf("sensor pose (for the scene's capture block):\n  pose: {position: [%.9g, %.9g, %.9g], "
                 "orientation: {xyzw: [%.9g, %.9g, %.9g, %.9g]}}\n",
                 p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());

@@ -302,12 +302,23 @@ std::vector<Vec3> read_cloud_in_world(const Field& path_field, const Pose& pose)
     return std::move(cloud.points);
 }
 
+// Gives `role` to the points of `cloud` that `kept` (a subsequence of them, among those of a
+// later stage than plane) still holds.
+void mark_kept(CapturedCloud& cloud, const std::vector<Vec3>& kept, CapturedPointRole role) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < cloud.points.size() && k < kept.size(); ++i) {
+        if (role == CapturedPointRole::obstacle && cloud.roles[i] != CapturedPointRole::object) continue;
+        if (cloud.points[i] == kept[k]) cloud.roles[i] = role, ++k;
+    }
+}
+
 // The `capture` block (paper III): planes extracted and objects' points removed; what is
 // left are obstacle points for the octree.
 std::vector<Vec3> read_capture(const Field& f, World& world) {
     const MapReader c(f, {"cloud", "pose", "planes", "object_margin"});
     const Pose pose = c.has("pose") ? read_pose(c.required("pose")) : Pose::Identity();
     std::vector<Vec3> points = read_cloud_in_world(c.required("cloud"), pose);
+    CapturedCloud cloud{pose, points, std::vector<CapturedPointRole>(points.size(), CapturedPointRole::plane)};
     CaptureSummary summary;
     summary.points = points.size();
     if (auto planes_field = c.optional("planes")) {
@@ -329,11 +340,17 @@ std::vector<Vec3> read_capture(const Field& f, World& world) {
     const double margin = c.has("object_margin") ? read_non_negative(c.required("object_margin")) : 0.0;
     std::vector<const TriangleMesh*> objects;
     for (const Object& o : world.objects) objects.push_back(&o.world);
+    // What became of each point: the pipeline keeps the order of the points it leaves, so
+    // those left after planes (then objects) are a subsequence of the cloud.
+    std::vector<Vec3> after_planes = points;
     const Stopwatch t;
     summary.object_points = remove_object_points(points, objects, margin);
     world.build_timing.objects_ms = t.elapsed_ms();
+    mark_kept(cloud, after_planes, CapturedPointRole::object);
+    mark_kept(cloud, points, CapturedPointRole::obstacle);
     summary.octree_points = points.size();
     world.capture = std::move(summary);
+    world.captured_cloud = std::move(cloud);
     return points;
 }
 

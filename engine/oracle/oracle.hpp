@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "visaccess/core/error.hpp"
+#include "visaccess/oracle/shaded_render.hpp"
 #include "visaccess/oracle/view.hpp"
 #include "visaccess/world/world.hpp"
 
@@ -83,6 +84,14 @@ public:
         submitted_.insert(submitted_.end(), counts.begin(), counts.end());
     }
     virtual std::vector<std::uint64_t> collect() { return std::exchange(submitted_, {}); }
+    // A perspective picture of `scene` for people (report/scene_picture.hpp), drawn with the
+    // oracle's own machinery (GL: its context; the ray caster: its rays). It leaves the
+    // oracle as it was: the next prepare() and queries count as if it had not been called.
+    // Throws OracleFailure where the oracle cannot draw one or the picture is too large.
+    virtual RenderedFrame render(const ShadedScene& scene, const PerspectiveCamera& camera) {
+        (void)scene, (void)camera;
+        throw OracleFailure("the " + name() + " oracle cannot draw scene pictures");
+    }
 
 private:
     std::vector<std::uint64_t> submitted_;  // the default submit()'s counts, until collect()

@@ -139,6 +139,15 @@ struct CaptureSummary {
     std::size_t octree_points = 0;        // left for the octree
 };
 
+// A captured scene's cloud as the pipeline sorted it, for pictures (report/scene_picture.hpp):
+// every point in the world frame, with what it became.
+enum class CapturedPointRole : std::uint8_t { plane, object, obstacle };
+struct CapturedCloud {
+    Pose sensor = Pose::Identity();  // the capture's pose: the cloud's frame in the world
+    std::vector<Vec3> points;        // world frame, in the cloud's order
+    std::vector<CapturedPointRole> roles;  // one per point
+};
+
 // Time spent loading the scene, and the parts of it that built the world from range data.
 struct WorldBuildTiming {
     double load_ms = 0;  // the whole load_scene(), the parts below included
@@ -155,6 +164,7 @@ struct World {
     std::optional<OctreeSettings> octree; // the scene's `octree` block
     std::optional<CellSet> cells;         // the emitted octree cells, when the scene has point clouds
     std::optional<CaptureSummary> capture;
+    std::optional<CapturedCloud> captured_cloud;  // with `capture`
     WorldBuildTiming build_timing;
     std::vector<Object> objects;
     std::size_t target = 0;  // index into objects

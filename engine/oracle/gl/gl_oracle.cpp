@@ -21,10 +21,16 @@
 #include "visaccess/oracle/conservative_environment.hpp"
 #include "visaccess/oracle/conservative_rule.hpp"
 #include "visaccess/oracle/environment_chunks.hpp"
+#include "visaccess/oracle/gl/gl_checks.hpp"
+#include "visaccess/oracle/gl/gl_scene_render.hpp"
 #include "visaccess/oracle/gl/program_store.hpp"
 
 namespace visaccess {
 namespace {
+
+using gl::check_gl;
+using gl::compile;
+using gl::enable_debug_output;
 
 // Triangles sent to the rasterizer by environment passes and queries (pictures not counted).
 Counter triangles_drawn("gl.triangles_drawn");
@@ -146,66 +152,6 @@ void main() {
     value = write_depth == 1 ? far : 1.0;
 })";
 
-const char* gl_error_name(GLenum e) {
-    switch (e) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "unknown GL error";
-    }
-}
-
-// The first error message of GL's debug output since the last check (debug builds).
-std::string& debug_message() {
-    static std::string message;
-    return message;
-}
-
-#ifndef NDEBUG
-void GLAD_API_PTR on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* text, const void*) {
-    if (type == GL_DEBUG_TYPE_ERROR && debug_message().empty()) debug_message() = text;
-}
-#endif
-
-// Checked after every step in every build: a failed step must never read as "0 samples".
-// Debug builds also report the driver's own words, through KHR_debug where it is offered.
-void check_gl(const char* step) {
-    const GLenum e = glGetError();
-    std::string detail;
-    detail.swap(debug_message());
-    if (e != GL_NO_ERROR || !detail.empty()) {
-        while (glGetError() != GL_NO_ERROR) {}
-        throw OracleFailure(std::string("OpenGL error ") + (e != GL_NO_ERROR ? gl_error_name(e) : "(debug output)") +
-                            " in " + step + (detail.empty() ? "" : ": " + detail));
-    }
-}
-
-void enable_debug_output() {
-#ifndef NDEBUG
-    if (GLAD_GL_KHR_debug) {
-        glEnable(GL_DEBUG_OUTPUT);
-        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the message arrives inside the failing call
-        glDebugMessageCallback(on_debug_message, nullptr);
-    }
-#endif
-}
-
-GLuint compile(GLenum type, const std::string& text) {
-    const GLuint s = glCreateShader(type);
-    const char* source = text.c_str();
-    glShaderSource(s, 1, &source, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048];
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        throw OracleFailure(std::string("GLSL compile failed: ") + log);
-    }
-    return s;
-}
 
 // Where linked programs are kept between processes, and the driver they are kept for.
 struct ProgramBinaries {
@@ -240,7 +186,7 @@ GLuint read_program(const ProgramBinaries& binaries, const std::string& key) {
     }
     glDeleteProgram(id);
     while (glGetError() != GL_NO_ERROR) {}
-    debug_message().clear();
+    gl::clear_debug_message();
     return 0;
 }
 
@@ -382,6 +328,15 @@ public:
     }
 
     std::string name() const override { return "gl"; }
+    RenderedFrame render(const ShadedScene& scene, const PerspectiveCamera& camera) override {
+        if (!painter_) painter_ = std::make_unique<gl::ScenePainter>();
+        RenderedFrame frame = painter_->paint(scene, camera);
+        // Queries on the environment prepared before go on where it was drawn.
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        if (view_) glViewport(0, 0, view_->width(), view_->height());
+        check_gl("returning from a scene picture");
+        return frame;
+    }
     std::string renderer() const override {
         return std::string(to_string(context().backend())) + ": " + context().renderer();
     }
@@ -1003,6 +958,7 @@ private:
     PixelRect drawn_;           // inside its region, every pixel drawn into since, cleared before (empty: none)
     Clip clip_;
     double tolerance_ = 0.0;
+    std::unique_ptr<gl::ScenePainter> painter_;  // made by the first render(); before context_ goes
     std::unordered_map<std::uint64_t, GpuMesh> meshes_;  // by fingerprint()
 };
 

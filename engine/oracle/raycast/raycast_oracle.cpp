@@ -293,6 +293,45 @@ public:
 
     std::string name() const override { return "raycast"; }
     std::string renderer() const override { return "Embree ray caster"; }
+
+    // A scene picture by one ray per pixel centre: the nearest triangle's colour, both sides.
+    RenderedFrame render(const ShadedScene& shaded, const PerspectiveCamera& camera) override {
+        TriangleMesh mesh;
+        mesh.vertices.reserve(shaded.triangles.size() * 3);
+        for (const auto& t : shaded.triangles) {
+            const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+            for (const Vec3& p : t) mesh.vertices.push_back(p - camera.eye);  // float near the eye, as GL
+            mesh.triangles.push_back({base, base + 1, base + 2});
+        }
+        SceneHandle scene = new_scene();
+        attach(scene.get(), mesh, nullptr, nullptr);
+        embree().rtcCommitScene(scene.get());
+        errors_.check(device_.get(), "scene picture build");
+        RenderedFrame frame;
+        frame.width = camera.width;
+        frame.height = camera.height;
+        frame.rgb.assign(static_cast<std::size_t>(camera.width) * camera.height * 3, 0);
+        frame.depth.assign(static_cast<std::size_t>(camera.width) * camera.height, RenderedFrame::nothing);
+        const Vec3 forward = camera.forward();
+        arena_.execute([&] {
+            tbb::parallel_for(0, camera.height, [&](int y) {
+                for (int x = 0; x < camera.width; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * camera.width + x;
+                    const Vec3 d = camera.ray(x, y);
+                    RTCIntersectContext context;
+                    rtcInitIntersectContext(&context);
+                    RTCRayHit rh = make_ray(Vec3::Zero(), d, static_cast<float>(camera.far / d.dot(forward)));
+                    rh.ray.tnear = static_cast<float>(camera.near / d.dot(forward));
+                    embree().rtcIntersect1(scene.get(), &context, &rh);
+                    const Rgb8 c = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? shaded.background : shaded.colours[rh.hit.primID];
+                    std::copy(c.begin(), c.end(), frame.rgb.begin() + i * 3);
+                    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) frame.depth[i] = static_cast<float>(rh.ray.tfar * d.dot(forward));
+                }
+            });
+        });
+        errors_.check(device_.get(), "scene picture rays");
+        return frame;
+    }
     void set_conservative(bool on) override { conservative_next_ = on; }
 
     void prepare(const View& view, const Environment& env, double contact_tolerance) override {

@@ -193,3 +193,42 @@ cli_test(convert_cloud_truncated_input_names_the_byte_offset RC 2
   COMMAND sh -c "mkdir -p ${out} && head -c 1000 ${milk} > ${out}/truncated_milk.pcd && \
 exec $<TARGET_FILE:visaccess> convert-cloud ${out}/truncated_milk.pcd ${out}/never.pcd"
   STDERR "truncated_milk.pcd:0:0: error: truncated: the compressed size at byte offset 183 is 88836 bytes, but the file has 809 bytes from byte offset 191")
+
+# visaccess render and capture (issue 24): CLI11 help like every command, clear refusals,
+# and the pictures they write (their content is checked by unit.test_scene_picture).
+cli_test(render_help RC 0 COMMAND $<TARGET_FILE:visaccess> render --help
+  STDOUT "Usage: visaccess render \\[OPTIONS\\] SCENE.*--camera X,Y,Z.*--look-at X,Y,Z.*--result FILE")
+cli_test(capture_help_is_cli11_s RC 0 COMMAND $<TARGET_FILE:visaccess> capture --help
+  STDOUT "Usage: visaccess capture \\[OPTIONS\\] SCENE.*--camera POSE REQUIRED.*--look-at X,Y,Z.*--max-range M")
+cli_test(help_of_capture RC 0 COMMAND $<TARGET_FILE:visaccess> help capture STDOUT "Usage: visaccess capture \\[OPTIONS\\] SCENE")
+cli_test(capture_needs_a_camera RC 2 COMMAND $<TARGET_FILE:visaccess> capture ${paper} --out x.ply
+  STDERR "visaccess: error: capture needs --camera POSE \\(try --help\\)")
+cli_test(capture_refuses_an_unknown_option RC 2 COMMAND $<TARGET_FILE:visaccess> capture ${paper} --camera 1,1,1 --out x.ply --zoom 2
+  STDERR "visaccess: error: unknown option '--zoom' for capture")
+cli_test(capture_checks_its_width RC 2 COMMAND $<TARGET_FILE:visaccess> capture ${paper} --camera 1,1,1 --look-at 0,0,0 --out ${out}/c.ply --width 0
+  STDERR "--width must be a whole number from 1 to 8192")
+cli_test(render_needs_out RC 2 COMMAND $<TARGET_FILE:visaccess> render ${paper}
+  STDERR "visaccess: error: render needs --out FILE.png")
+cli_test(render_writes_png_only RC 2 COMMAND $<TARGET_FILE:visaccess> render ${paper} --out ${out}/scene.jpg
+  STDERR "--out writes a PNG: name a .png file")
+cli_test(render_camera_is_three_numbers RC 2 COMMAND $<TARGET_FILE:visaccess> render ${paper} --out ${out}/s.png --camera 1,2
+  STDERR "--camera expects X,Y,Z")
+cli_test(render_camera_not_on_its_target RC 2
+  COMMAND $<TARGET_FILE:visaccess> render ${paper} --out ${out}/s.png --camera 0,0,0.28 --look-at 0,0,0.28
+  STDERR "--camera and --look-at are the same point")
+cli_test(render_size_in_range RC 2 COMMAND $<TARGET_FILE:visaccess> render ${paper} --out ${out}/s.png --width 8
+  STDERR "--width and --height must be from 16 to 4096 pixels")
+cli_test(render_result_of_another_scene RC 2
+  COMMAND $<TARGET_FILE:visaccess> render ${PROJECT_SOURCE_DIR}/scenes/thin_obstacle.yaml --out ${out}/s.png
+          --result ${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
+  STDERR "is of scene 'paper_cereal_box', target 'cereal_box', not of 'thin_obstacle'")
+cli_test(render_bad_scene_names_its_line RC 2
+  COMMAND $<TARGET_FILE:visaccess> render ${data}/scenes/open_target_mesh.yaml --out ${out}/s.png
+  STDERR "bad_open_mesh.yaml:5:3: error: mesh")
+cli_test(render_a_golden_s_answer RC 0
+  COMMAND $<TARGET_FILE:visaccess> render ${paper} --out ${out}/paper_scene.png --width 320 --height 240
+          --result ${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
+  STDOUT "paper_cereal_box \\| target cereal_box \\| accessible along -y \\(sample 4\\)\n.*wrote [^\n]*paper_scene.png \\(320 x [0-9]+\\)")
+cli_test(render_on_the_ray_caster RC 0
+  COMMAND $<TARGET_FILE:visaccess> render ${paper} --oracle raycast --analyze --out ${out}/paper_rays.png --width 200 --height 150
+  STDOUT "accessible along -y \\(sample 4\\)\n.*drawn by Embree ray caster")
