@@ -52,7 +52,7 @@ visaccess_layer(world world
 target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # assimp is opened at run time (io/mesh_file.cpp): only its headers are used here.
 visaccess_layer(io io
-  SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
+  SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp io/moveit_scene.cpp io/moveit_scene_writer.cpp
           io/clouds/cloud_common.cpp io/clouds/ply_reader.cpp io/clouds/pcd_reader.cpp io/clouds/xyz_reader.cpp
           io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp io/clouds/pcd_writer.cpp
           io/clouds/xyz_writer.cpp
@@ -104,7 +104,7 @@ add_subdirectory(exact)
 # FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
 # command needs them.
 foreach(cli visaccess visaccess-exact)
-  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp)
+  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp cli/moveit_commands.cpp)
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -23,6 +23,7 @@
 #include "visaccess/analysis/result_json.hpp"
 #include "visaccess/analysis/work_bound.hpp"
 #include "cli/cloud_commands.hpp"
+#include "cli/moveit_commands.hpp"
 #include "cli/world_commands.hpp"
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
@@ -174,6 +175,7 @@ Options parse(int argc, char** argv, int& help_exit) {
     app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
     app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
     app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
+    app.add_subcommand("export-moveit", "write the scene's objects, planes, obstacles and octree cells as a MoveIt .scene file");
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
     help->add_option("COMMAND", help_topic);
@@ -248,6 +250,7 @@ Options parse(int argc, char** argv, int& help_exit) {
         if (help_topic == "octree") std::cout << octree_help;
         else if (help_topic == "capture") std::cout << capture_help;
         else if (help_topic == "convert-cloud") std::cout << convert_cloud_help;
+        else if (help_topic == "export-moveit") std::cout << export_moveit_help;
         else std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
     }
@@ -644,6 +647,8 @@ int main(int argc, char** argv) {
         if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
         if (command == "convert-cloud")
             return wants_help ? (std::cout << convert_cloud_help, 0) : cmd_convert_cloud(rest);
+        if (command == "export-moveit")
+            return wants_help ? (std::cout << export_moveit_help, 0) : cmd_export_moveit(rest);
         int help_exit = -1;
         const Options o = parse(argc, argv, help_exit);
         if (help_exit >= 0) return help_exit;

@@ -7,6 +7,7 @@
 #include "visaccess/core/stopwatch.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/io/mesh_file.hpp"
+#include "visaccess/io/moveit_scene.hpp"
 #include "visaccess/io/point_cloud.hpp"
 #include "visaccess/io/yaml_doc.hpp"
 #include "visaccess/world/contact_curve.hpp"
@@ -481,7 +482,7 @@ World load_scene(const std::filesystem::path& scene_file) {
     if (auto planes = scene.optional("planes")) {
         for (const Field& p : read_sequence(*planes, 0)) {
             const MapReader plane(p, {"id", "polygon"});
-            if (plane.has("id")) read_string(plane.required("id"));
+            world.plane_ids.push_back(plane.has("id") ? read_string(plane.required("id")) : "");
             const Field polygon = plane.required("polygon");
             std::vector<Vec3> pts;
             for (const Field& q : read_sequence(polygon, 3)) pts.push_back(read_vec3(q));
@@ -502,11 +503,16 @@ World load_scene(const std::filesystem::path& scene_file) {
     }
     if (auto obstacles = scene.optional("obstacles")) {
         for (const Field& o : read_sequence(*obstacles, 0)) {
-            const MapReader ob(o, {"id", "box", "mesh", "points", "pose"});
-            if (ob.has("id")) read_string(ob.required("id"));
-            const std::string kind = ob.exactly_one({"box", "mesh", "points"});
+            const MapReader ob(o, {"id", "box", "mesh", "points", "moveit_scene", "exclude", "pose"});
+            const std::string kind = ob.exactly_one({"box", "mesh", "points", "moveit_scene"});
             const Field value = ob.required(kind.c_str());
             const Pose pose = ob.has("pose") ? read_pose(ob.required("pose")) : Pose::Identity();
+            if (kind == "moveit_scene") {
+                add_moveit_scene_obstacles(ob, pose, world);
+                continue;
+            }
+            if (auto ex = ob.optional("exclude")) ex->fail("'exclude' goes with a 'moveit_scene' obstacle only");
+            const std::string id = ob.has("id") ? read_string(ob.required("id")) : "";
             if (kind == "points") {
                 if (!octree_field) value.fail("a 'points' obstacle needs the scene's 'octree' block");
                 const std::vector<Vec3> cloud = read_cloud_in_world(value, pose);
@@ -517,6 +523,8 @@ World load_scene(const std::filesystem::path& scene_file) {
             const TriangleMesh mesh =
                 kind == "box" ? read_box(value) : load_mesh_file(value.resolve_path(read_string(value)), value);
             world.obstacles.push_back(mesh.transformed(pose));
+            world.obstacle_ids.resize(world.obstacles.size() - 1);
+            world.obstacle_ids.push_back(id);
         }
     }
     if (any_points) build_cells(*octree_field, points, world);

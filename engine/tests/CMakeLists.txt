@@ -25,6 +25,7 @@ visaccess_unit_test(test_world_loading)
 visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
 visaccess_unit_test(test_result_json)
+visaccess_unit_test(test_moveit_scene visaccess_raycast)
 
 # The cloud readers' cases compress their own PCDs with liblzf (lzf_compress, as PCL's writer);
 # the case of PCL's scene clouds skips (77) where scenes/real/clouds/ does not hold them yet.

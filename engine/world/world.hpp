@@ -152,6 +152,9 @@ struct World {
     AnalysisSettings settings;
     std::vector<TriangleMesh> planes;     // triangulated, two-sided
     std::vector<TriangleMesh> obstacles;  // boxes and meshes, world frame
+    // The scene's ids of planes[i] and obstacles[i] ("" where it gives none; a moveit_scene's
+    // shapes are ID/k); shorter than the meshes where the rest have none (captured planes).
+    std::vector<std::string> plane_ids, obstacle_ids;
     std::optional<OctreeSettings> octree; // the scene's `octree` block
     std::optional<CellSet> cells;         // the emitted octree cells, when the scene has point clouds
     std::optional<CaptureSummary> capture;

@@ -179,6 +179,42 @@ add_test(NAME reliability.json_through_a_planted_symlink
           -P ${CMAKE_CURRENT_SOURCE_DIR}/json_through_a_planted_symlink.cmake)
 set_tests_properties(reliability.json_through_a_planted_symlink PROPERTIES LABELS reliability TIMEOUT 120)
 
+# --- MoveIt .scene files: every malformed line an error at FILE:LINE:COL, exit 2 ------------
+# A scene whose only obstacle is the MoveIt scene `file` (in data/moveit/), on the ray caster.
+function(moveit_case name file rc stderr)
+  set(SCENE ${data}/moveit/${file})
+  set(SCENE_NAME ${file})
+  set(TEST_DATA ${test_data})
+  configure_file(${data}/moveit_obstacle.yaml.in ${scenes}/moveit_${name}.yaml @ONLY)
+  reliability_test(moveit.${name} RC ${rc} STDERR "${stderr}"
+    COMMAND $<TARGET_FILE:visaccess> analyze ${scenes}/moveit_${name}.yaml --oracle raycast)
+endfunction()
+moveit_case(one_box_loads one_box_loads.scene 0 "")
+moveit_case(truncated truncated.scene 2
+  "truncated.scene:8:1: error: the file ends where the box z size of shape 0 of object 'box' was expected")
+moveit_case(more_shapes_than_present more_shapes_than_present.scene 2
+  "more_shapes_than_present.scene:5:1: error: the shape count of object 'box' is 3, more than the [0-9]+ bytes left in the file can hold")
+moveit_case(mesh_fewer_triangles_than_declared mesh_fewer_triangles_than_declared.scene 2
+  "mesh_fewer_triangles_than_declared.scene:17:1: error: expected the colour's blue of shape 0 of object 'm' \\(a number\\), got '.'")
+moveit_case(non_finite_position non_finite_position.scene 2
+  "non_finite_position.scene:3:5: error: the z of the pose of object 'box' must be a finite number, got 'inf'")
+moveit_case(unknown_shape unknown_shape.scene 2
+  "unknown_shape.scene:6:1: error: unknown shape type 'capsule' for shape 0 of object 'thing' \\(MoveIt writes box, cylinder, sphere, cone, mesh and plane\\)")
+moveit_case(plane_shape plane_shape.scene 2
+  "plane_shape.scene:6:1: error: a plane shape \\(shape 0 of object 'floor'\\) is infinite")
+moveit_case(negative_radius negative_radius.scene 2
+  "negative_radius.scene:7:1: error: the cylinder radius of shape 0 of object 'can' must be above zero and at most 10000 m, got -0.04")
+moveit_case(triangle_index_out_of_range triangle_index_out_of_range.scene 2
+  "triangle_index_out_of_range.scene:15:5: error: corner 2 of triangle 3 of shape 0 of object 'm' names vertex 4, but the mesh has 4 vertices \\(0 to 3\\)")
+moveit_case(missing_end_marker missing_end_marker.scene 2
+  "missing_end_marker.scene:12:1: error: the file ends without the '.' line that closes a MoveIt scene")
+moveit_case(pose_line_in_an_older_format_file pose_line_in_an_older_format_file.scene 2
+  "pose_line_in_an_older_format_file.scene:10:3: error: expected '\\* ID' \\(an object\\) or '.' \\(the end of the scene\\), got '0' \\(read in the older format, without object pose lines, because line 3 holds no space, as MoveIt decides\\)")
+moveit_case(zero_quaternion zero_quaternion.scene 2
+  "zero_quaternion.scene:4:1: error: the quaternion \\(x y z w\\) of the pose of object 'box' has norm 0")
+moveit_case(missing_file no_such.scene 2
+  "moveit_missing_file.yaml:11:5: error: MoveIt scene '[^']*no_such.scene' does not exist or is not a regular file")
+
 # --- Fuzz findings (engine/fuzz, scripts/fuzz): every finding, and the seeds, replayed --------
 # The libFuzzer targets' own sources, run without libFuzzer by replay_main.cpp: a finding
 # aborts again, as it did under the fuzzer (and, under the sanitize preset, leaks and
@@ -190,7 +226,8 @@ set(fuzz_seeds_gripper ${PROJECT_SOURCE_DIR}/scenes/grippers ${test_data}/grippe
 set(fuzz_seeds_mesh ${PROJECT_SOURCE_DIR}/scenes/meshes ${data})
 set(fuzz_seeds_point_cloud ${fuzz_sources}/seeds/point_cloud)
 set(fuzz_seeds_result ${PROJECT_SOURCE_DIR}/golden ${test_data}/results)
-foreach(target scene object gripper mesh point_cloud result)
+set(fuzz_seeds_moveit_scene ${PROJECT_SOURCE_DIR}/scenes/moveit ${data}/moveit)
+foreach(target scene object gripper mesh point_cloud result moveit_scene)
   add_executable(fuzz_replay_${target} ${fuzz_sources}/fuzz_${target}.cpp ${fuzz_sources}/replay_main.cpp)
   target_link_libraries(fuzz_replay_${target} PRIVATE visaccess_engine visaccess_warnings yaml-cpp)
   target_compile_definitions(fuzz_replay_${target} PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
