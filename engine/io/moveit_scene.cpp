@@ -136,7 +136,7 @@ private:
         if (!format_.line) return "";
         return std::string(" (read in the ") + (format_.newer ? "newer" : "older") + " format, " +
                (format_.newer ? "with" : "without") + " object pose lines, because line " + std::to_string(format_.line) +
-               (format_.newer ? " holds" : " holds no") + " space, as MoveIt decides)";
+               (format_.newer ? " holds a" : " holds no") + " space, as MoveIt decides)";
     }
 
     Token token(const std::string& what) {
