@@ -22,8 +22,8 @@ panel imports it), in the world frame:
   obstacles    each an object of one mesh (boxes too, as their 12 triangles), world frame
   octree       the emitted cells as one object `octree_cells`, one box shape per cell
 Ids are the scene's own; a plane or obstacle without one is plane_K / obstacle_K (K its
-index). White space and control characters in an id become '_'. Numbers have 17
-significant digits: reading the file back gives the same doubles. Nothing is clipped to the
+index). White space and control characters in an id become '_'. Numbers are the
+shortest decimals that read back to the same doubles. Nothing is clipped to the
 workspace. Read back as a `moveit_scene:` obstacle (exclude the target), it gives the same
 verdicts as the scene itself.
 )";

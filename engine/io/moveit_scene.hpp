@@ -61,8 +61,8 @@ void add_moveit_scene_obstacles(const MapReader& entry, const Pose& pose, World&
 // The world as a MoveIt scene in the newer format (README, "Worlds from MoveIt .scene
 // files"): every object (the target too) as its id, its pose and its mesh in its own frame;
 // every plane and obstacle as an object of one mesh, world frame; the octree cells as one
-// object `octree_cells` of one box per cell. Numbers with 17 significant digits, so that the
-// file reads back to the same doubles.
+// object `octree_cells` of one box per cell. Numbers as the shortest decimals that read back
+// to the same doubles.
 std::string moveit_scene_text(const World& world);
 
 // Mesh of a MoveIt round shape, circumscribed, in the shape's own frame (the axis z, centred

@@ -1,7 +1,7 @@
 // A world as a MoveIt .scene text (the newer format, as PlanningScene::saveGeometryToStream
 // writes it): one object per line of `* ID`, its pose, its shapes (each with its pose and a
 // colour line "0 0 0 0", MoveIt's "no colour"), no subframes; "." at the end.
-#include <cstdio>
+#include <charconv>
 #include <set>
 
 #include "visaccess/io/moveit_scene.hpp"
@@ -16,10 +16,11 @@ public:
     void line(std::initializer_list<double> values) {
         bool first = true;
         for (const double v : values) {
+            // The shortest decimal that reads back to the same double (std::to_chars).
             char buffer[32];
-            std::snprintf(buffer, sizeof buffer, "%.17g", v == 0.0 ? 0.0 : v);  // no "-0"
+            const auto end = std::to_chars(buffer, buffer + sizeof buffer, v == 0.0 ? 0.0 : v).ptr;  // no "-0"
             if (!first) text += ' ';
-            text += buffer;
+            text.append(buffer, end);
             first = false;
         }
         text += '\n';

@@ -193,3 +193,14 @@ cli_test(convert_cloud_truncated_input_names_the_byte_offset RC 2
   COMMAND sh -c "mkdir -p ${out} && head -c 1000 ${milk} > ${out}/truncated_milk.pcd && \
 exec $<TARGET_FILE:visaccess> convert-cloud ${out}/truncated_milk.pcd ${out}/never.pcd"
   STDERR "truncated_milk.pcd:0:0: error: truncated: the compressed size at byte offset 183 is 88836 bytes, but the file has 809 bytes from byte offset 191")
+# export-moveit: the paper's world as a MoveIt .scene (its ids and counts in the summary and
+# the file's first object line), and the usage errors.
+cli_test(export_moveit_writes_the_paper RC 0
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper} --out ${out}/moveit/paper.scene
+  STDOUT "wrote [^\n]*paper.scene: 1 object\\(s\\), 1 plane\\(s\\), 2 obstacle\\(s\\), 0 octree cell\\(s\\)")
+cli_test(export_moveit_needs_a_scene_file_name RC 2
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper} --out ${out}/moveit/paper.txt
+  STDERR "visaccess: error: --out writes a MoveIt .scene file: name a .scene file, got '[^']*paper.txt'")
+cli_test(export_moveit_needs_out RC 2
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper}
+  STDERR "visaccess: error: export-moveit needs --out FILE.scene")
