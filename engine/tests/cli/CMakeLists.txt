@@ -232,3 +232,15 @@ cli_test(render_a_golden_s_answer RC 0
 cli_test(render_on_the_ray_caster RC 0
   COMMAND $<TARGET_FILE:visaccess> render ${paper} --oracle raycast --analyze --out ${out}/paper_rays.png --width 200 --height 150
   STDOUT "accessible along -y \\(sample 4\\)\n.*drawn by Embree ray caster")
+
+# export-moveit: the paper's world as a MoveIt .scene (its ids and counts in the summary and
+# the file's first object line), and the usage errors.
+cli_test(export_moveit_writes_the_paper RC 0
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper} --out ${out}/moveit/paper.scene
+  STDOUT "wrote [^\n]*paper.scene: 1 object\\(s\\), 1 plane\\(s\\), 2 obstacle\\(s\\), 0 octree cell\\(s\\)")
+cli_test(export_moveit_needs_a_scene_file_name RC 2
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper} --out ${out}/moveit/paper.txt
+  STDERR "visaccess: error: --out writes a MoveIt .scene file: name a .scene file, got '[^']*paper.txt'")
+cli_test(export_moveit_needs_out RC 2
+  COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper}
+  STDERR "visaccess: error: export-moveit needs --out FILE.scene")
