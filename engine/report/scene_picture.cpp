@@ -133,6 +133,23 @@ std::string fitted(const std::string& text, int width) {
     return t + "...";
 }
 
+// `text`'s parts (split at " | ") packed into lines of at most `width` pixels; a part too
+// wide alone is cut.
+std::vector<std::string> wrapped(const std::string& text, int width) {
+    std::vector<std::string> parts, lines;
+    for (std::size_t start = 0;;) {
+        const std::size_t bar = text.find(" | ", start);
+        parts.push_back(text.substr(start, bar == std::string::npos ? std::string::npos : bar - start));
+        if (bar == std::string::npos) break;
+        start = bar + 3;
+    }
+    for (const std::string& part : parts) {
+        if (!lines.empty() && text_width(lines.back() + " | " + part, text_scale) <= width) lines.back() += " | " + part;
+        else lines.push_back(fitted(part, width));
+    }
+    return lines;
+}
+
 struct LegendEntry {
     std::string word;
     Rgb colour;
@@ -234,7 +251,11 @@ ScenePicture render_scene_picture(const World& world, const AnalysisResult* resu
     picture.caption[1] = "eye " + format_point(camera.eye) + " m, looking at " + format_point(camera.look_at) +
                          " | drawn by " + renderer;
     const int line = text_height(text_scale);
-    const int caption_h = pad + line + 6 + line + pad;
+    std::vector<std::pair<std::string, Rgb>> caption_lines;
+    for (int k = 0; k < 2; ++k)
+        for (const std::string& l : wrapped(picture.caption[k], options.width - 2 * pad))
+            caption_lines.emplace_back(l, k == 0 ? scene_colours::ink : grey_ink);
+    const int caption_h = pad + static_cast<int>(caption_lines.size()) * (line + 6) - 6 + pad;
     const auto rows = legend_rows(legend(world, drawing, result), options.width);
     const int legend_h = pad + static_cast<int>(rows.size()) * (line + 6) + pad - 6;
     picture.view_top = caption_h;
@@ -242,8 +263,8 @@ ScenePicture render_scene_picture(const World& world, const AnalysisResult* resu
     RgbImage& img = picture.image;
     fill_rect(img, 0, 0, img.width, img.height, strip);
     blit(img, view, 0, caption_h);
-    draw_text(img, pad, pad, fitted(picture.caption[0], options.width - 2 * pad), text_scale, scene_colours::ink);
-    draw_text(img, pad, pad + line + 6, fitted(picture.caption[1], options.width - 2 * pad), text_scale, grey_ink);
+    for (std::size_t k = 0; k < caption_lines.size(); ++k)
+        draw_text(img, pad, pad + static_cast<int>(k) * (line + 6), caption_lines[k].first, text_scale, caption_lines[k].second);
     for (const DrawnLabel& l : drawing.labels) {
         const auto p = camera.project(l.anchor);
         if (!p) continue;

@@ -29,7 +29,7 @@ struct ScenePicture {
     RgbImage image{1, 1};
     PerspectiveCamera camera;  // of the 3-D view, at the picture's own size
     int view_top = 0;          // the 3-D view's first row in `image` (below the caption)
-    std::string caption[2];    // the caption strip's two lines
+    std::string caption[2];    // the caption's two texts, drawn wrapped at " | " to the picture's width
     // Where world point p lands in `image` (column, row), if in front of the camera.
     std::optional<std::pair<int, int>> pixel_of(const Vec3& p) const;
 };

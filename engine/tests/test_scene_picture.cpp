@@ -128,6 +128,12 @@ TEST_CASE(after_an_analysis_the_arrows_say_the_verdicts_and_the_gripper_is_at_it
         CHECK(!r.directions[1].retrievable);  // -x: the wall
         const ScenePicture pic = render_scene_picture(world, &r, *oracle, {640, 480});
         CHECK_EQ(pic.caption[0], std::string("picture_check | target box | accessible along down (sample 0)"));
+        // Narrow, the caption wraps at its " | " into more lines (the answer is not cut off).
+        const ScenePicture narrow = render_scene_picture(world, &r, *oracle, {240, 180});
+        CHECK(narrow.view_top > pic.view_top);
+        // Each caption line is 16 pixels and 6 apart, within 8 pixels of padding: 10 + 22 n in all.
+        CHECK_EQ((narrow.view_top - 10) % 22, 0);
+        CHECK_EQ((pic.view_top - 10) % 22, 0);
         // Arrow midpoints: the box's half-diagonal 0.0866 m, arrows 0.104 m long from 0.0156 m off it.
         const double mid = 0.0866 + 0.0156 + 0.052;
         CHECK(lit_as(at(pic, {mid, 0, 0.05}), scene_colours::blocked));
