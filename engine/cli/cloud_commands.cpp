@@ -9,16 +9,20 @@
 
 namespace visaccess {
 
-const char* const convert_cloud_help = R"(usage: visaccess convert-cloud IN OUT [--data ascii|binary|binary_compressed]
-
-Reads the point cloud IN (PLY, PCD or XYZ, by extension, as a scene's `points` reads it:
+const char* const convert_cloud_description = R"(Reads the point cloud IN (PLY, PCD or XYZ, by extension, as a scene's `points` reads it:
 x y z only, an organised PCD's NaN points dropped) and writes its points to OUT, whose
 extension picks the format:
   .pcd  FIELDS x y z (F 4 when every coordinate is a float, else F 8), the input PCD's
         VIEWPOINT, DATA as --data says (default binary; binary_compressed is PCL's LZF)
   .ply  binary little-endian PLY, float x y z
-  .xyz  "x y z" a line, exact decimals
-)";
+  .xyz  "x y z" a line, exact decimals)";
+
+void add_convert_cloud_options(CLI::App& c, ConvertCloudArguments& a) {
+    c.footer(convert_cloud_description);
+    c.add_option("IN", a.in, "the cloud to read (.ply, .pcd, .xyz)")->required();
+    c.add_option("OUT", a.out, "the cloud to write (.pcd, .ply, .xyz)")->required();
+    c.add_option("--data", a.data, "a .pcd OUT's DATA (default binary)")->type_name("ascii|binary|binary_compressed");
+}
 
 namespace {
 
@@ -47,26 +51,10 @@ const char* encoding_name(PcdEncoding e) {
 
 }  // namespace
 
-int cmd_convert_cloud(const std::vector<std::string>& args) {
-    std::vector<std::string> files;
-    std::optional<std::string> data;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        if (arg == "--data") {
-            if (i + 1 >= args.size()) throw UsageError("--data needs a value");
-            if (data) throw UsageError("--data given twice");
-            data = args[++i];
-        } else if (!arg.empty() && arg[0] == '-') {
-            throw UsageError("unknown option '" + arg + "' for convert-cloud (try --help)");
-        } else if (files.size() < 2) {
-            files.push_back(arg);
-        } else {
-            throw UsageError("unexpected argument '" + arg + "'");
-        }
-    }
-    if (files.size() < 2) throw UsageError("convert-cloud needs IN and OUT files");
-    const std::string& in = files[0];
-    const std::string& out = files[1];
+int cmd_convert_cloud(const ConvertCloudArguments& a) {
+    const std::string& in = a.in;
+    const std::string& out = a.out;
+    const std::optional<std::string>& data = a.data;
     const std::string ext = lowercase_extension(out);
     if (ext != ".pcd" && ext != ".ply" && ext != ".xyz")
         throw UsageError("convert-cloud writes .pcd, .ply or .xyz, not '" + out + "'");

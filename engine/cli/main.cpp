@@ -118,7 +118,11 @@ struct Options {
     std::optional<std::string> picture_out, camera, look_at, scene_pictures;
     int width = 1024, height = 768;
     bool analyze_first = false;
-    CaptureArguments capture;  // capture's own options (cli/world_commands.hpp)
+    // The world-model and cloud commands' own options (cli/world_commands.hpp, cloud_commands.hpp).
+    CaptureArguments capture;
+    OctreeArguments octree;
+    ConvertCloudArguments convert_cloud;
+    ExportMoveitArguments export_moveit;
 };
 
 // Scene arguments as files: a folder stands for its *.yaml files, in name order (so a
@@ -190,13 +194,18 @@ Options parse(int argc, char** argv, int& help_exit) {
     CLI::App* compare = app.add_subcommand("compare", "run the GL oracle and the ray caster query by query; pictures of disagreements");
     CLI::App* diff = app.add_subcommand("diff", "compare two result JSONs (a golden and a fresh result): verdicts exact, counts within tolerance");
     CLI::App* render = app.add_subcommand("render", "a perspective, shaded PNG of the scene (and of its analysis: arrows, the gripper)");
-    // octree and convert-cloud are parsed by their own code (cli/world_commands.cpp,
-    // cli/cloud_commands.cpp) and listed here for the help.
-    app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
+    // The world-model and cloud commands' options are their own (cli/world_commands.hpp,
+    // cli/cloud_commands.hpp); CLI11 parses them and writes their help like every command's.
+    CLI::App* octree = app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
+    add_octree_options(*octree, o.octree);
     CLI::App* capture = app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
     add_capture_options(*capture, o.capture);
-    app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
-    app.add_subcommand("export-moveit", "write the scene's objects, planes, obstacles and octree cells as a MoveIt .scene file");
+    CLI::App* convert_cloud =
+        app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
+    add_convert_cloud_options(*convert_cloud, o.convert_cloud);
+    CLI::App* export_moveit =
+        app.add_subcommand("export-moveit", "write the scene's objects, planes, obstacles and octree cells as a MoveIt .scene file");
+    add_export_moveit_options(*export_moveit, o.export_moveit);
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
     help->add_option("COMMAND", help_topic);
@@ -252,7 +261,8 @@ Options parse(int argc, char** argv, int& help_exit) {
     render->add_flag("--analyze", o.analyze_first, "analyse the scene first and draw its verdicts and chosen grasp");
     add_analysis_options(*render, o, raw);
 
-    for (CLI::App* c : {analyze, check, compare, diff, render, capture}) c->allow_extras();
+    for (CLI::App* c : {analyze, check, compare, diff, render, capture, octree, convert_cloud, export_moveit})
+        c->allow_extras();
     if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
     try {
         app.parse(argc, argv);
@@ -275,7 +285,10 @@ Options parse(int argc, char** argv, int& help_exit) {
         if (parsed && what.find("SCENE is required") != std::string::npos)
             throw UsageError(parsed->get_name() + " needs a SCENE file");
         if (parsed && what.find("--out is required") != std::string::npos)
-            throw UsageError(parsed->get_name() + " needs --out " + (parsed == capture ? "FILE.ply" : "FILE.png"));
+            throw UsageError(parsed->get_name() + " needs --out " + (parsed == render ? "FILE.png" : parsed == export_moveit ? "FILE.scene" : "FILE.ply"));
+        if (parsed == convert_cloud && (what.find("IN is required") != std::string::npos ||
+                                        what.find("OUT is required") != std::string::npos))
+            throw UsageError("convert-cloud needs IN and OUT files");
         if (parsed == capture && what.find("--camera is required") != std::string::npos)
             throw UsageError("capture needs --camera POSE (try --help)");
         throw UsageError(what);
@@ -290,14 +303,11 @@ Options parse(int argc, char** argv, int& help_exit) {
         help_exit = 0;
         const CLI::App* topic = nullptr;
         for (const CLI::App* c : app.get_subcommands({})) if (c->get_name() == help_topic) topic = c;
-        if (help_topic == "octree") std::cout << octree_help;
-        else if (help_topic == "convert-cloud") std::cout << convert_cloud_help;
-        else if (help_topic == "export-moveit") std::cout << export_moveit_help;
-        else std::cout << (topic ? topic->help("visaccess") : app.help());
+        std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
     }
     check_leftovers(*parsed, o.command);
-    if (parsed == capture) return o;  // its values are checked by cmd_capture
+    if (parsed == capture || parsed == octree || parsed == convert_cloud || parsed == export_moveit) return o;  // they check their own values
 
     if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
     if (!raw.backend.empty()) {
@@ -766,16 +776,6 @@ int cmd_diff(const Options& o) {
 int main(int argc, char** argv) {
     prefer_huge_pages_for_the_heap();
     try {
-        // The world-model and cloud commands take their own options.
-        const std::vector<std::string> rest(argc > 2 ? argv + 2 : argv + argc, argv + argc);
-        const std::string command = argc > 1 ? argv[1] : "";
-        const bool wants_help = std::find(rest.begin(), rest.end(), "--help") != rest.end() ||
-                                std::find(rest.begin(), rest.end(), "-h") != rest.end();
-        if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
-        if (command == "convert-cloud")
-            return wants_help ? (std::cout << convert_cloud_help, 0) : cmd_convert_cloud(rest);
-        if (command == "export-moveit")
-            return wants_help ? (std::cout << export_moveit_help, 0) : cmd_export_moveit(rest);
         int help_exit = -1;
         const Options o = parse(argc, argv, help_exit);
         if (help_exit >= 0) return help_exit;
@@ -784,6 +784,9 @@ int main(int argc, char** argv) {
         if (o.command == "diff") return cmd_diff(o);
         if (o.command == "render") return cmd_render(o);
         if (o.command == "capture") return cmd_capture(o.capture);
+        if (o.command == "octree") return cmd_octree(o.octree);
+        if (o.command == "convert-cloud") return cmd_convert_cloud(o.convert_cloud);
+        if (o.command == "export-moveit") return cmd_export_moveit(o.export_moveit);
         return cmd_check(o);
     } catch (...) {
         return report_current_error("visaccess");

@@ -11,9 +11,7 @@
 
 namespace visaccess {
 
-const char* const export_moveit_help = R"(usage: visaccess export-moveit SCENE --out FILE.scene
-
-Writes the scene's world as a MoveIt planning-scene text file (the newer format, with
+const char* const export_moveit_description = R"(Writes the scene's world as a MoveIt planning-scene text file (the newer format, with
 object poses, as PlanningScene::saveGeometryToStream writes it and RViz's "Scene Objects"
 panel imports it), in the world frame:
   objects      each as its id (the target too), at its pose, one mesh shape in its own frame
@@ -25,28 +23,17 @@ Ids are the scene's own; a plane or obstacle without one is plane_K / obstacle_K
 index). White space and control characters in an id become '_'. Numbers are the
 shortest decimals that read back to the same doubles. Nothing is clipped to the
 workspace. Read back as a `moveit_scene:` obstacle (exclude the target), it gives the same
-verdicts as the scene itself.
-)";
+verdicts as the scene itself.)";
 
-int cmd_export_moveit(const std::vector<std::string>& args) {
-    std::string scene;
-    std::optional<std::string> out;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--out") {
-            if (i + 1 >= args.size()) throw UsageError("--out needs a value");
-            if (out) throw UsageError("--out given twice");
-            out = args[++i];
-        } else if (!a.empty() && a[0] == '-') {
-            throw UsageError("unknown option '" + a + "' for export-moveit (try --help)");
-        } else if (scene.empty()) {
-            scene = a;
-        } else {
-            throw UsageError("unexpected argument '" + a + "'");
-        }
-    }
-    if (scene.empty()) throw UsageError("export-moveit needs a SCENE file");
-    if (!out) throw UsageError("export-moveit needs --out FILE.scene");
+void add_export_moveit_options(CLI::App& c, ExportMoveitArguments& a) {
+    c.footer(export_moveit_description);
+    c.add_option("SCENE", a.scene, "the scene file")->required();
+    c.add_option("--out", a.out, "the MoveIt .scene file to write")->type_name("FILE.scene")->required();
+}
+
+int cmd_export_moveit(const ExportMoveitArguments& a) {
+    const std::string& scene = a.scene;
+    const std::string* out = &a.out;
     if (std::filesystem::path(*out).extension() != ".scene")
         throw UsageError("--out writes a MoveIt .scene file: name a .scene file, got '" + *out + "'");
     const World world = load_scene(scene);

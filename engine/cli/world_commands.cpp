@@ -17,15 +17,18 @@
 
 namespace visaccess {
 
-const char* const octree_help = R"(usage: visaccess octree SCENE --out FILE.ply
-
-Builds the scene's multi-resolution octree (formats.md: every point cloud in one OctoMap
+const char* const octree_description = R"(Builds the scene's multi-resolution octree (formats.md: every point cloud in one OctoMap
 tree, each occupied node emitted whole at the level its centre's distance to the target's
 centre allows) and writes the emitted cells as a binary PLY of vertices: the cell's centre
 (x y z, metres, world frame), `size` (its edge, metres), its level's colour (red green blue:
 level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, then purple) and `level`. Prints
-the cells per level. Exit 2 when the scene has no point cloud.
-)";
+the cells per level. Exit 2 when the scene has no point cloud.)";
+
+void add_octree_options(CLI::App& c, OctreeArguments& a) {
+    c.footer(octree_description);
+    c.add_option("SCENE", a.scene, "the scene file")->required();
+    c.add_option("--out", a.out, "the binary PLY to write")->type_name("FILE.ply")->required();
+}
 
 const char* const capture_description = R"(Simulates a range sensor: a pinhole camera ray-casts the scene's exact geometry (planes,
 obstacles, every object, octree cells as cubes; nothing clipped) and writes the first hit
@@ -51,37 +54,6 @@ void add_capture_options(CLI::App& c, CaptureArguments& a) {
 }
 
 namespace {
-
-// `--flag value` pairs after one positional SCENE; every flag must be known.
-struct Arguments {
-    std::string scene;
-    std::map<std::string, std::string> values;
-    std::optional<std::string> get(const std::string& flag) const {
-        const auto it = values.find(flag);
-        return it == values.end() ? std::nullopt : std::optional(it->second);
-    }
-};
-
-Arguments parse_arguments(const std::string& command, const std::vector<std::string>& args,
-                          std::initializer_list<const char*> flags) {
-    Arguments a;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        if (!arg.empty() && arg[0] == '-') {
-            bool known = false;
-            for (const char* f : flags) known = known || arg == f;
-            if (!known) throw UsageError("unknown option '" + arg + "' for " + command + " (try --help)");
-            if (i + 1 >= args.size()) throw UsageError(arg + " needs a value");
-            if (!a.values.emplace(arg, args[++i]).second) throw UsageError(arg + " given twice");
-        } else if (a.scene.empty()) {
-            a.scene = arg;
-        } else {
-            throw UsageError("unexpected argument '" + arg + "'");
-        }
-    }
-    if (a.scene.empty()) throw UsageError(command + " needs a SCENE file");
-    return a;
-}
 
 double parse_number(const std::string& flag, const std::string& text) {
     char* end = nullptr;
@@ -125,10 +97,8 @@ std::array<std::uint8_t, 3> level_colour(std::size_t level) {
 
 std::vector<double> parse_number_list(const std::string& flag, const std::string& text) { return parse_numbers(flag, text); }
 
-int cmd_octree(const std::vector<std::string>& args) {
-    const Arguments a = parse_arguments("octree", args, {"--out"});
-    const auto out = a.get("--out");
-    if (!out) throw UsageError("octree needs --out FILE.ply");
+int cmd_octree(const OctreeArguments& a) {
+    const auto* out = &a.out;
     require_ply(*out);
     const World world = load_scene(a.scene);
     if (!world.cells) throw UsageError("'" + a.scene + "' has no point cloud (no `points` obstacle, no `capture`): no octree");

@@ -10,7 +10,11 @@
 
 namespace visaccess {
 
-extern const char* const octree_help;
+// octree's options as given.
+struct OctreeArguments {
+    std::string scene, out;
+};
+void add_octree_options(CLI::App& command, OctreeArguments& arguments);
 
 // capture's options as given (checked by cmd_capture, with the messages the tests pin).
 struct CaptureArguments {
@@ -25,7 +29,7 @@ void add_capture_options(CLI::App& command, CaptureArguments& arguments);
 // "1,2.5,-3" as numbers; UsageError naming `flag` for anything else.
 std::vector<double> parse_number_list(const std::string& flag, const std::string& text);
 
-int cmd_octree(const std::vector<std::string>& args);
+int cmd_octree(const OctreeArguments& arguments);
 int cmd_capture(const CaptureArguments& arguments);
 
 }  // namespace visaccess

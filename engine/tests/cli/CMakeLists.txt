@@ -244,3 +244,11 @@ cli_test(export_moveit_needs_a_scene_file_name RC 2
 cli_test(export_moveit_needs_out RC 2
   COMMAND $<TARGET_FILE:visaccess> export-moveit ${paper}
   STDERR "visaccess: error: export-moveit needs --out FILE.scene")
+# Every command's help is CLI11's, generated from its options (issue 24: capture's was hand-written).
+foreach(command octree convert-cloud export-moveit)
+  cli_test(help_${command}_is_cli11_s RC 0 COMMAND $<TARGET_FILE:visaccess> ${command} --help STDOUT "Usage: visaccess ${command} \\[OPTIONS\\]")
+endforeach()
+cli_test(octree_needs_out RC 2 COMMAND $<TARGET_FILE:visaccess> octree ${paper}
+  STDERR "visaccess: error: octree needs --out FILE.ply")
+cli_test(convert_cloud_needs_two_files RC 2 COMMAND $<TARGET_FILE:visaccess> convert-cloud ${data}/real/milk.pcd
+  STDERR "visaccess: error: convert-cloud needs IN and OUT files")
