@@ -52,7 +52,7 @@ visaccess_layer(world world
 target_include_directories(visaccess_world SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 # assimp is opened at run time (io/mesh_file.cpp): only its headers are used here.
 visaccess_layer(io io
-  SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp
+  SOURCES io/yaml_doc.cpp io/mesh_file.cpp io/point_cloud.cpp io/scene_loader.cpp io/urdf_gripper.cpp
           io/clouds/cloud_common.cpp io/clouds/ply_reader.cpp io/clouds/pcd_reader.cpp io/clouds/xyz_reader.cpp
           io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp io/clouds/pcd_writer.cpp
           io/clouds/xyz_writer.cpp
@@ -68,13 +68,26 @@ endif()
 target_include_directories(visaccess_io SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
 target_link_libraries(visaccess_io PRIVATE ${VISACCESS_LZF_LIBRARY})
 target_include_directories(visaccess_io SYSTEM PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
+# Grippers from URDF (io/urdf_gripper.cpp): Debian's liburdfdom-dev (scripts/setup), the parser
+# ROS and MoveIt read robot descriptions with. It brings console_bridge (its messages, caught)
+# and TinyXML 2.6 (libtinyxml-dev, which it parses with and whose element rows give the
+# errors their lines). Linked, not opened at run time: its three libraries cost ~0.1 ms of
+# start-up (about 2000 relocations), where assimp's 42k cost 9 ms.
+find_package(urdfdom CONFIG QUIET)
+find_path(VISACCESS_TINYXML_INCLUDE_DIR tinyxml.h)
+if(NOT urdfdom_FOUND OR NOT TARGET urdfdom::urdfdom_model OR NOT VISACCESS_TINYXML_INCLUDE_DIR)
+  message(FATAL_ERROR "visaccess needs liburdfdom (urdf_parser/urdf_parser.h and liburdfdom_model, with TinyXML's "
+                      "tinyxml.h), for grippers from URDF: apt-get install liburdfdom-dev, or run scripts/setup")
+endif()
+target_include_directories(visaccess_io SYSTEM PRIVATE ${VISACCESS_TINYXML_INCLUDE_DIR})
+target_link_libraries(visaccess_io PRIVATE urdfdom::urdfdom_model)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
           oracle/free_space_proof.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp
-          analysis/work_bound.cpp analysis/result_json.cpp
+          analysis/work_bound.cpp analysis/result_json.cpp analysis/grasp_output.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(compare compare
   SOURCES compare/paired_oracle.cpp compare/result_diff.cpp

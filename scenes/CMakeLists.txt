@@ -77,7 +77,8 @@ endforeach()
 foreach(fixture thin_rod_subpixel_conservative touching_wall_conservative resting_lift_conservative paper_cereal_box
                 touching_wall_side_tolerance slide_tilted_table slide_tilted_table_conservative finger_past_walls
                 finger_past_walls_conservative real_milk_carton real_mug real_cracker_box captured_shelf
-                captured_clutter captured_open_box)
+                captured_clutter captured_open_box panda_paper_cereal_box panda_fingers_past_ledges
+                panda_box_fingers_past_ledges)
   add_test(NAME exact.${fixture} COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --exact)
   set_tests_properties(exact.${fixture} PROPERTIES LABELS exact)
 endforeach()

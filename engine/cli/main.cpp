@@ -20,6 +20,7 @@
 
 #include "visaccess/analysis/analysis.hpp"
 #include "visaccess/analysis/expectation.hpp"
+#include "visaccess/analysis/grasp_output.hpp"
 #include "visaccess/analysis/result_json.hpp"
 #include "visaccess/analysis/work_bound.hpp"
 #include "cli/cloud_commands.hpp"
@@ -94,7 +95,7 @@ struct Options {
     std::vector<std::string> scenes;  // analyze: every scene asked for, folders expanded
     std::string oracle = "gl";
     std::optional<GlBackend> backend;
-    std::optional<std::string> json_out, json_dir, result_in, mode, counts, resolution, images, tolerance, exact_on;
+    std::optional<std::string> json_out, grasp_out, json_dir, result_in, mode, counts, resolution, images, tolerance, exact_on;
     std::vector<std::string> files;  // diff's two results
     std::vector<std::string> priorities;  // --priority NAME=P, in the order given
     unsigned threads = 0;
@@ -182,6 +183,10 @@ Options parse(int argc, char** argv, int& help_exit) {
     analyze->add_option("SCENE", o.scenes, "scene files or folders of them")->required();
     add_analysis_options(*analyze, o, raw);
     analyze->add_option("--json", o.json_out, "write the visaccess/result-1 JSON (- : stdout; the table then goes to stderr); one scene")
+        ->type_name("FILE|-");
+    analyze->add_option("--grasp", o.grasp_out,
+                        "write the chosen access as a moveit_msgs/Grasp in YAML (- : stdout; the table then goes to stderr); "
+                        "one scene (docs/formats.md, Grasp)")
         ->type_name("FILE|-");
     analyze->add_option("--json-dir", o.json_dir, "write each scene's result JSON to DIR/SCENE_FILE_STEM.json (any number of scenes)")
         ->type_name("DIR");
@@ -287,6 +292,10 @@ Options parse(int argc, char** argv, int& help_exit) {
         if (o.scenes.size() > 1 && o.json_out)
             throw UsageError("--json names one file, for one scene; with " + std::to_string(o.scenes.size()) +
                              " scenes use --json-dir DIR");
+        if (o.scenes.size() > 1 && o.grasp_out)
+            throw UsageError("--grasp names one file, for one scene; it was given " + std::to_string(o.scenes.size()) + " scenes");
+        if (o.grasp_out && o.json_out && *o.grasp_out == "-" && *o.json_out == "-")
+            throw UsageError("--json - and --grasp - would both write to stdout: name a file for one of them");
     }
     return o;
 }
@@ -382,6 +391,8 @@ int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle) {
     // Refused before the analysis runs, not after it.
     if (o.json_out && *o.json_out != "-" && fs::is_directory(*o.json_out))
         throw UsageError("--json " + *o.json_out + ": it is a folder; name a file to write the result to");
+    if (o.grasp_out && *o.grasp_out != "-" && fs::is_directory(*o.grasp_out))
+        throw UsageError("--grasp " + *o.grasp_out + ": it is a folder; name a file to write the grasp to");
     World world;
     AnalysisOptions options;
     std::size_t pictures = 0;
@@ -400,13 +411,23 @@ int analyze_one(const Options& o, std::unique_ptr<Oracle>& oracle) {
     }
     const AnalysisResult r = run_analysis(o, world, oracle, options);
     const bool json_to_stdout = o.json_out && *o.json_out == "-";
-    std::ostream& out = json_to_stdout ? std::cerr : std::cout;
+    const bool grasp_to_stdout = o.grasp_out && *o.grasp_out == "-";
+    std::ostream& out = json_to_stdout || grasp_to_stdout ? std::cerr : std::cout;
     print_summary(out, r);
     if (o.images) out << "wrote " << pictures << " query pictures to " << *o.images << "\n";
     if (o.json_out) {
         const std::string text = (o.strip ? stripped_result_json(r) : Json(r)).dump(2) + "\n";
         if (json_to_stdout) std::cout << text;
         else write_atomically(*o.json_out, text);
+    }
+    if (o.grasp_out) {
+        // The chosen access as a moveit_msgs/Grasp (analysis/grasp_output.hpp).
+        const std::optional<Grasp> grasp = chosen_grasp(world, r);
+        if (grasp)
+            for (const std::string& note : grasp->notes) std::cerr << "visaccess: warning: " << world.name << ": " << note << "\n";
+        const std::string text = grasp_yaml(grasp);
+        if (grasp_to_stdout) std::cout << text;
+        else write_atomically(*o.grasp_out, text);
     }
     return 0;
 }

@@ -24,7 +24,7 @@ foreach(layer core world io oracle analysis compare report)
     PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
 endforeach()
 
-foreach(target scene object gripper mesh point_cloud result)
+foreach(target scene object gripper mesh point_cloud result urdf)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE visaccess_engine visaccess_warnings yaml-cpp)
   target_compile_definitions(fuzz_${target} PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

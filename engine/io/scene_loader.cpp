@@ -8,6 +8,7 @@
 #include "visaccess/core/timers.hpp"
 #include "visaccess/io/mesh_file.hpp"
 #include "visaccess/io/point_cloud.hpp"
+#include "visaccess/io/urdf_gripper.hpp"
 #include "visaccess/io/yaml_doc.hpp"
 #include "visaccess/world/contact_curve.hpp"
 #include "visaccess/world/polygon.hpp"
@@ -118,14 +119,14 @@ ObjectModel read_object_file(const Field& named_at, SampleBudget& budget) {
 }
 
 Gripper read_gripper_mapping(const Field& f) {
-    const MapReader g(f, {"format", "id", "parallel_jaw", "mesh"});
+    const MapReader g(f, {"format", "id", "parallel_jaw", "mesh", "urdf"});
     if (g.has("format")) {
         const Field fmt = g.required("format");
         if (read_string(fmt) != "visaccess/gripper-1") fmt.fail("expected 'format: visaccess/gripper-1'");
     }
     Gripper gripper;
     gripper.id = read_string(g.required("id"));
-    const std::string kind = g.exactly_one({"parallel_jaw", "mesh"});
+    const std::string kind = g.exactly_one({"parallel_jaw", "mesh", "urdf"});
     if (kind == "parallel_jaw") {
         const MapReader jaw(g.required("parallel_jaw"), {"opening", "finger", "palm"});
         const double opening = read_positive(jaw.required("opening"));
@@ -143,6 +144,13 @@ Gripper read_gripper_mapping(const Field& f) {
         gripper.mesh.append(make_box({thickness, width, length}, {-cx, 0, 0.5 * length}));
         gripper.mesh.append(make_box(ps, {0, 0, -0.5 * ps.z()}));
         gripper.finger_length = length;
+    } else if (kind == "urdf") {
+        // Its robot description (io/urdf_gripper.hpp): the links under a root, placed by joint positions.
+        UrdfGripper urdf = read_urdf_gripper(g.required("urdf"));
+        gripper.mesh = std::move(urdf.mesh);
+        gripper.finger_length = urdf.finger_length;
+        gripper.urdf_root = urdf.root;
+        gripper.urdf_root_pose = urdf.root_in_gripper;
     } else {
         const Field m = g.required("mesh");
         const MapReader mesh(m, {"path", "finger_length"});

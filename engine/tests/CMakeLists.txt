@@ -25,6 +25,8 @@ visaccess_unit_test(test_world_loading)
 visaccess_unit_test(test_exact visaccess_exact)
 visaccess_unit_test(test_work_bound)
 visaccess_unit_test(test_result_json)
+visaccess_unit_test(test_urdf_gripper visaccess_raycast)
+visaccess_unit_test(test_grasp_output visaccess_raycast)
 
 # The cloud readers' cases compress their own PCDs with liblzf (lzf_compress, as PCL's writer);
 # the case of PCL's scene clouds skips (77) where scenes/real/clouds/ does not hold them yet.

@@ -74,6 +74,10 @@ struct Gripper {
     // Per vertex of `mesh`: how it moves, per metre of clearance, when the gripper is grown
     // sideways (x and y only; see sideways_offsets()).
     std::vector<Vec3> sideways;
+    // A gripper read from its URDF (formats.md, `urdf:`): its root link, and that link's frame
+    // in the gripper frame (a Grasp poses the gripper frame; MoveIt moves the root link).
+    std::string urdf_root;
+    Pose urdf_root_pose = Pose::Identity();
     // The gripper grown by `c` metres along its x and y axes.
     TriangleMesh grown(double c) const;
 };

@@ -110,6 +110,25 @@ if(VISACCESS_BENCHES)
     STDOUT "GL and ray-cast answers differ \\(run -1\\), no timings reported")
 endif()
 
+# --grasp FILE|- (analysis/grasp_output.hpp): the chosen access as a moveit_msgs/Grasp in YAML;
+# nothing accessible is `accessible: false`, exit 0; what cannot be written is refused first.
+cli_test(grasp_of_the_paper_to_stdout RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --oracle raycast --resolution 0.002 --grasp -
+  STDOUT "\nid: \"paper_cereal_box/cereal_box/-y/4\"\ngrasp_pose:\n  header:\n    frame_id: world\n  pose:\n    position: {x: 0.0, y: 0.0, z: 0.3}\n    orientation: {x: 0.707106781, y: -0.707106781, z: 0.0, w: 0.0}\ngrasp_quality: 1.0\npre_grasp_approach:\n  direction:\n    header:\n      frame_id: world\n    vector: {x: 0.0, y: 0.0, z: -1.0}\n  desired_distance: 0.25\n  min_distance: 0.06\n"
+  STDERR "accessible along -y at sample 4")
+cli_test(grasp_of_nothing_accessible_is_accessible_false RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${PROJECT_SOURCE_DIR}/scenes/panda_box_fingers_past_ledges.yaml --oracle raycast --grasp -
+  STDOUT "\naccessible: false\n$" STDERR "not accessible along any direction")
+cli_test(grasp_and_json_both_to_stdout_are_refused RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --json - --grasp -
+  STDERR "visaccess: error: --json - and --grasp - would both write to stdout: name a file for one of them")
+cli_test(grasp_of_two_scenes_is_refused RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} ${paper} --grasp grasp.yaml
+  STDERR "visaccess: error: --grasp names one file, for one scene; it was given 2 scenes")
+cli_test(grasp_to_a_folder_is_refused RC 2
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --grasp ${PROJECT_SOURCE_DIR}/scenes
+  STDERR "visaccess: error: --grasp [^ ]*scenes: it is a folder; name a file to write the grasp to")
+
 # Priorities on the fly (paper IV): --priority overrides the stored ones and the scene's, and
 # changes the chosen access ("+x" in the scene as stored, "-x" lifted above it here).
 set(ties ${PROJECT_SOURCE_DIR}/scenes/priority_ties_file_order.yaml)
