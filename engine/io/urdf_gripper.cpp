@@ -303,7 +303,7 @@ std::string number_text(double v) {
 // ---------------------------------------------------------------------------------------
 // Shapes: URDF primitives as closed meshes no smaller than the shape.
 
-// `m` scaled about the origin so that every face plane lies at least `radius` from it.
+// `m` (around the origin) scaled so that every face plane lies at least `radius` from it.
 TriangleMesh circumscribed(TriangleMesh m, double radius) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const auto& t : m.triangles) {
@@ -365,8 +365,8 @@ public:
                 if (!finite_within(c.radius) || c.radius <= 0 || !finite_within(c.length) || c.length <= 0)
                     throw InputError(where, "the cylinder" + of + " must have a radius and a length above zero and at most 10000 m, got radius " +
                                                 number_text(c.radius) + ", length " + number_text(c.length));
-                mesh = circumscribed(make_cylinder(1.0, 1.0, urdf_cylinder_segments), c.radius);
-                for (Vec3& v : mesh.vertices) v.z() = v.z() * c.length;  // the caps stay at +-length/2
+                // Its vertices at r / cos(pi / n): every side face touches the cylinder.
+                mesh = make_cylinder(c.radius / std::cos(M_PI / urdf_cylinder_segments), c.length, urdf_cylinder_segments);
                 break;
             }
             case urdf::Geometry::SPHERE: {

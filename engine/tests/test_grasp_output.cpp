@@ -158,8 +158,13 @@ void check_fingers_around_the_target(const Run& r) {
         }
         ++fingers;
         CHECK(reach > 0.03 - stand_off);  // the tips reach past the contact point
-        if (low > 0) ++above, CHECK(low >= target_high - 1e-6);
-        else ++below, CHECK(high <= 0 && high <= target_low + 1e-6);
+        if (low > 0) {
+            ++above;
+            CHECK(low >= target_high - 1e-6);
+        } else {
+            ++below;
+            CHECK(high <= 0 && high <= target_low + 1e-6);
+        }
     }
     CHECK_EQ(fingers, 2);
     CHECK_EQ(above, 1);
