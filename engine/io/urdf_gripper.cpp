@@ -294,6 +294,13 @@ bool moves(const urdf::Joint& j) {
     return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS || j.type == urdf::Joint::PRISMATIC;
 }
 
+// A URI or name from the URDF as a message shows it: whole when it is printable and of a
+// sane length (a package:// URI often passes shown()'s 60 characters), else shown()'s cut.
+std::string uri_text(const std::string& uri) {
+    const bool printable = std::all_of(uri.begin(), uri.end(), [](unsigned char c) { return c >= 0x20 && c < 0x7f; });
+    return printable && uri.size() <= 256 ? uri : shown(uri);
+}
+
 std::string number_text(double v) {
     char text[64];
     std::snprintf(text, sizeof text, "%.9g", v);
@@ -399,7 +406,7 @@ private:
             const std::string rest = uri.substr(package_scheme.size());
             const std::size_t slash = rest.find('/');
             if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size())
-                throw InputError(where, "mesh '" + shown(uri) + "'" + of + ": expected package://PACKAGE/PATH");
+                throw InputError(where, "mesh '" + uri_text(uri) + "'" + of + ": expected package://PACKAGE/PATH");
             const std::string name = rest.substr(0, slash), path = rest.substr(slash + 1);
             for (const auto& [package, root] : packages_)
                 if (package == name) return root / path;
@@ -412,14 +419,14 @@ private:
                     if (fs::is_directory(fs::path(folder) / name, ec)) return fs::path(folder) / name / path;
                 }
             }
-            throw InputError(where, "mesh '" + shown(uri) + "'" + of + ": package '" + shown(name) +
+            throw InputError(where, "mesh '" + uri_text(uri) + "'" + of + ": package '" + shown(name) +
                                         "' is neither in the gripper's 'packages' nor in a folder of ROS_PACKAGE_PATH (" +
                                         (std::getenv("ROS_PACKAGE_PATH") ? "'" + shown(std::getenv("ROS_PACKAGE_PATH")) + "'" : std::string("not set")) +
                                         "); add it to 'packages'");
         }
         if (uri.rfind(file_scheme, 0) == 0) return fs::path(uri.substr(file_scheme.size()));
         if (const std::size_t scheme = uri.find("://"); scheme != std::string::npos)
-            throw InputError(where, "mesh '" + shown(uri) + "'" + of + ": only package:// and file:// URIs and paths are read");
+            throw InputError(where, "mesh '" + uri_text(uri) + "'" + of + ": only package:// and file:// URIs and paths are read");
         const fs::path p(uri);
         return p.is_absolute() ? p : urdf_path_.parent_path() / p;
     }
@@ -433,7 +440,7 @@ private:
         const fs::path path = resolve(m.filename, where, of).lexically_normal();
         std::error_code ec;
         if (!fs::is_regular_file(path, ec))
-            throw InputError(where, "mesh '" + shown(m.filename) + "'" + of + " is missing: '" + path.string() + "' does not exist or is not a regular file");
+            throw InputError(where, "mesh '" + uri_text(m.filename) + "'" + of + " is missing: '" + path.string() + "' does not exist or is not a regular file");
         auto cached = meshes_.find(path.string());
         if (cached == meshes_.end()) cached = meshes_.emplace(path.string(), load_mesh_file(path, Field{YAML::Node(), where})).first;
         TriangleMesh mesh = cached->second;
@@ -570,6 +577,16 @@ UrdfGripper read_urdf_gripper(const Field& f) {
             const double value = j->type == urdf::Joint::PRISMATIC ? read_coordinate(n.value) : read_number(n.value);
             given.emplace(n.key, GivenPosition{value, n.value.where});
         }
+
+    // A leader given above the root (its mimic below it moves the gripper) is within its own limits too.
+    for (const auto& [name, g] : given) {
+        const urdf::JointConstSharedPtr j = model->getJoint(name);
+        if (below.count(name) || j->type == urdf::Joint::CONTINUOUS || !j->limits) continue;
+        if (!(g.value >= j->limits->lower && g.value <= j->limits->upper))
+            throw InputError(g.where, "joint '" + name + "' at " + number_text(g.value) + " is beyond its limits [" +
+                                          number_text(j->limits->lower) + ", " + number_text(j->limits->upper) + "] (" +
+                                          joint_at(name).file + ":" + std::to_string(joint_at(name).line) + ")");
+    }
 
     // A joint's position: given, a mimic's (multiplier * leader + offset, followed along a
     // chain of mimics), or 0; and the joint whose position decides it.

@@ -169,7 +169,7 @@ urdf_case(xacro_expression_refused 2
   "xacro_element.urdf:18:17: error: this is a xacro file \\(the attribute size=.* is a xacro expression\\), not a URDF: expand it first with ROS's xacro"
   FILE ${urdf_data}/xacro_element.urdf)
 urdf_case(xml_not_well_formed 2
-  "bad_xml.urdf:21:1: error: the URDF is not well-formed XML: Error reading end tag."
+  "bad_xml.urdf:8:3: error: the URDF is not well-formed XML: Error reading end tag."
   FILE ${urdf_data}/bad_xml.urdf)
 urdf_case(urdfdom_refuses_a_revolute_joint_without_limits 2
   "revolute_without_limits.urdf:9:3: error: urdfdom cannot read the URDF: Joint \\[finger_joint\\] is of type REVOLUTE but it does not specify limits; joint xml is not initialized correctly"

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- engine/tests/reliability/CMakeLists.txt, case urdf.bad_xml: an element left open (not well-formed XML) -->
+<!-- engine/tests/reliability/CMakeLists.txt, case urdf.bad_xml: the hand's <collision> left open: its </link> (line 8) does not close it (not well-formed XML) -->
 <robot name="hand">
   <link name="hand">
     <collision>
