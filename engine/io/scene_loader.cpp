@@ -7,6 +7,7 @@
 #include "visaccess/core/stopwatch.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/io/mesh_file.hpp"
+#include "visaccess/io/moveit_scene.hpp"
 #include "visaccess/io/point_cloud.hpp"
 #include "visaccess/io/urdf_gripper.hpp"
 #include "visaccess/io/yaml_doc.hpp"
@@ -310,12 +311,23 @@ std::vector<Vec3> read_cloud_in_world(const Field& path_field, const Pose& pose)
     return std::move(cloud.points);
 }
 
+// Gives `role` to the points of `cloud` that `kept` (a subsequence of them, among those of a
+// later stage than plane) still holds.
+void mark_kept(CapturedCloud& cloud, const std::vector<Vec3>& kept, CapturedPointRole role) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < cloud.points.size() && k < kept.size(); ++i) {
+        if (role == CapturedPointRole::obstacle && cloud.roles[i] != CapturedPointRole::object) continue;
+        if (cloud.points[i] == kept[k]) cloud.roles[i] = role, ++k;
+    }
+}
+
 // The `capture` block (paper III): planes extracted and objects' points removed; what is
 // left are obstacle points for the octree.
 std::vector<Vec3> read_capture(const Field& f, World& world) {
     const MapReader c(f, {"cloud", "pose", "planes", "object_margin"});
     const Pose pose = c.has("pose") ? read_pose(c.required("pose")) : Pose::Identity();
     std::vector<Vec3> points = read_cloud_in_world(c.required("cloud"), pose);
+    CapturedCloud cloud{pose, points, std::vector<CapturedPointRole>(points.size(), CapturedPointRole::plane)};
     CaptureSummary summary;
     summary.points = points.size();
     if (auto planes_field = c.optional("planes")) {
@@ -337,11 +349,17 @@ std::vector<Vec3> read_capture(const Field& f, World& world) {
     const double margin = c.has("object_margin") ? read_non_negative(c.required("object_margin")) : 0.0;
     std::vector<const TriangleMesh*> objects;
     for (const Object& o : world.objects) objects.push_back(&o.world);
+    // What became of each point: the pipeline keeps the order of the points it leaves, so
+    // those left after planes (then objects) are a subsequence of the cloud.
+    std::vector<Vec3> after_planes = points;
     const Stopwatch t;
     summary.object_points = remove_object_points(points, objects, margin);
     world.build_timing.objects_ms = t.elapsed_ms();
+    mark_kept(cloud, after_planes, CapturedPointRole::object);
+    mark_kept(cloud, points, CapturedPointRole::obstacle);
     summary.octree_points = points.size();
     world.capture = std::move(summary);
+    world.captured_cloud = std::move(cloud);
     return points;
 }
 
@@ -489,7 +507,7 @@ World load_scene(const std::filesystem::path& scene_file) {
     if (auto planes = scene.optional("planes")) {
         for (const Field& p : read_sequence(*planes, 0)) {
             const MapReader plane(p, {"id", "polygon"});
-            if (plane.has("id")) read_string(plane.required("id"));
+            world.plane_ids.push_back(plane.has("id") ? read_string(plane.required("id")) : "");
             const Field polygon = plane.required("polygon");
             std::vector<Vec3> pts;
             for (const Field& q : read_sequence(polygon, 3)) pts.push_back(read_vec3(q));
@@ -510,11 +528,16 @@ World load_scene(const std::filesystem::path& scene_file) {
     }
     if (auto obstacles = scene.optional("obstacles")) {
         for (const Field& o : read_sequence(*obstacles, 0)) {
-            const MapReader ob(o, {"id", "box", "mesh", "points", "pose"});
-            if (ob.has("id")) read_string(ob.required("id"));
-            const std::string kind = ob.exactly_one({"box", "mesh", "points"});
+            const MapReader ob(o, {"id", "box", "mesh", "points", "moveit_scene", "exclude", "pose"});
+            const std::string kind = ob.exactly_one({"box", "mesh", "points", "moveit_scene"});
             const Field value = ob.required(kind.c_str());
             const Pose pose = ob.has("pose") ? read_pose(ob.required("pose")) : Pose::Identity();
+            if (kind == "moveit_scene") {
+                add_moveit_scene_obstacles(ob, pose, world);
+                continue;
+            }
+            if (auto ex = ob.optional("exclude")) ex->fail("'exclude' goes with a 'moveit_scene' obstacle only");
+            const std::string id = ob.has("id") ? read_string(ob.required("id")) : "";
             if (kind == "points") {
                 if (!octree_field) value.fail("a 'points' obstacle needs the scene's 'octree' block");
                 const std::vector<Vec3> cloud = read_cloud_in_world(value, pose);
@@ -525,6 +548,8 @@ World load_scene(const std::filesystem::path& scene_file) {
             const TriangleMesh mesh =
                 kind == "box" ? read_box(value) : load_mesh_file(value.resolve_path(read_string(value)), value);
             world.obstacles.push_back(mesh.transformed(pose));
+            world.obstacle_ids.resize(world.obstacles.size() - 1);
+            world.obstacle_ids.push_back(id);
         }
     }
     if (any_points) build_cells(*octree_field, points, world);
