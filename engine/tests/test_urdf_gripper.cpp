@@ -232,6 +232,26 @@ TEST_CASE(joint_errors_name_the_key) {
     CHECK(e.find("joint 'tip_joint' at 2.5 is beyond its limits [-2, 2] (") != std::string::npos);
 }
 
+// What the reliability tests cannot write into a command line: a NUL byte in the URDF, and a
+// joint left at its default 0 outside its limits (named, at the `joints` key).
+TEST_CASE(a_nul_byte_and_a_default_outside_the_limits_are_refused) {
+    std::string urdf = "<robot name=\"r\">\n  <link name=\"palm\"><collision><geometry><box size=\"1 1 1\"/></geometry></collision></link>\n</robot>\n";
+    urdf.insert(urdf.find("<link"), 1, '\0');
+    write("nul.urdf", urdf);
+    const std::string block = "format: visaccess/gripper-1\nid: t\nurdf:\n  file: nul.urdf\n  root: palm\n"
+                              "  frame: {origin: [0, 0, 0], approach: [0, 0, 1], closing: [1, 0, 0]}\n  finger_length: 0.04\n";
+    std::string e = expect_input_error([&] { load_with_gripper(block); });
+    CHECK(e.find("nul.urdf:2:3: error: the URDF file holds a NUL byte") != std::string::npos);
+    write("offset.urdf", "<robot name=\"r\">\n  <link name=\"palm\"/>\n  <link name=\"f\"><collision><geometry><box size=\"1 1 1\"/></geometry></collision></link>\n"
+                         "  <joint name=\"j\" type=\"prismatic\"><parent link=\"palm\"/><child link=\"f\"/><axis xyz=\"1 0 0\"/>"
+                         "<limit lower=\"0.01\" upper=\"0.02\" effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n");
+    std::string offset = block;
+    offset.replace(offset.find("nul.urdf"), 8, "offset.urdf");
+    e = expect_input_error([&] { load_with_gripper(offset + "  joints: {}\n"); });
+    CHECK(e.find("gripper.yaml:8:3: error: joint 'j' is not given in 'joints', and its position 0 (the default) is beyond its limits [0.01, 0.02] (") != std::string::npos);
+    CHECK(load_with_gripper(offset + "  joints: {j: 0.015}\n").gripper.mesh.triangles.size() == 12u);
+}
+
 // The shipped Panda hand: the URDF's three links and their collision meshes (closed), in the
 // gripper frame of panda_hand.yaml, the fingers at the joint's 0.04.
 TEST_CASE(the_panda_hand_is_its_urdf) {
