@@ -71,6 +71,10 @@ set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)
 # The thin-obstacle stress set (issue 10): generated scenes, both oracles and modes against
 # the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
 # the exact geometry blocks, and keep its resting contacts free.
+visaccess_bench(visaccess-bench-map map_bench.cpp LINK visaccess_exact)
+add_test(NAME bench.map_runs COMMAND visaccess-bench-map --repeat 1 --directions 100)
+set_tests_properties(bench.map_runs PROPERTIES LABELS bench TIMEOUT 300)
+
 visaccess_bench(visaccess-stress-thin thin_stress.cpp LINK visaccess_exact)
 target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME bench.thin_stress_quick COMMAND visaccess-stress-thin --quick --out ${PROJECT_BINARY_DIR}/stress-thin-quick)

@@ -74,14 +74,14 @@ visaccess_layer(oracle oracle
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp
-          analysis/work_bound.cpp analysis/result_json.cpp
+          analysis/work_bound.cpp analysis/result_json.cpp analysis/access_map.cpp analysis/map_json.cpp
   PUBLIC visaccess_oracle nlohmann_json::nlohmann_json)
 visaccess_layer(compare compare
   SOURCES compare/paired_oracle.cpp compare/result_diff.cpp
   PUBLIC visaccess_analysis)
 visaccess_layer(report report
   SOURCES report/summary.cpp report/png.cpp report/bitmap_font.cpp report/drawing.cpp
-          report/query_picture.cpp
+          report/query_picture.cpp report/map_picture.cpp
   PUBLIC visaccess_analysis nlohmann_json::nlohmann_json
   PRIVATE PNG::PNG)
 
@@ -104,7 +104,7 @@ add_subdirectory(exact)
 # FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
 # command needs them.
 foreach(cli visaccess visaccess-exact)
-  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp)
+  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp cli/map_command.cpp)
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

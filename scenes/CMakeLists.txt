@@ -17,6 +17,8 @@
 #   fast.F            fast counts give the verdicts of the full counts           (label fast)
 #   golden_fast.F     the fast result matches golden/fast/F.json                 (label golden)
 #   agreement_fast.F  GL and the ray caster agree, fast counts on both           (label agreement)
+#   map_agreement.F   GL and the ray caster agree over a 200-direction accessibility map,
+#                     direction by direction (engine/tests/test_map_agreement.cpp) (label map)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 set(results ${PROJECT_BINARY_DIR}/results)
 set(golden ${PROJECT_SOURCE_DIR}/golden)
@@ -70,6 +72,9 @@ foreach(scene ${visaccess_fixtures})
            COMMAND visaccess diff ${fast_result} ${results}/fast/raycast/${fixture}.json --tolerance agreement)
   set_tests_properties(agreement_fast.${fixture} PROPERTIES
     FIXTURES_REQUIRED "results.fast.gl;results.fast.raycast" LABELS agreement)
+
+  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 200)
+  set_tests_properties(map_agreement.${fixture} PROPERTIES LABELS map SKIP_RETURN_CODE 77)
 endforeach()
 
 # compare --exact (label exact): every query of both oracles, plain and conservative, against
@@ -77,7 +82,7 @@ endforeach()
 foreach(fixture thin_rod_subpixel_conservative touching_wall_conservative resting_lift_conservative paper_cereal_box
                 touching_wall_side_tolerance slide_tilted_table slide_tilted_table_conservative finger_past_walls
                 finger_past_walls_conservative real_milk_carton real_mug real_cracker_box captured_shelf
-                captured_clutter captured_open_box)
+                captured_clutter captured_open_box map_box_on_plane map_box_in_well)
   add_test(NAME exact.${fixture} COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --exact)
   set_tests_properties(exact.${fixture} PROPERTIES LABELS exact)
 endforeach()

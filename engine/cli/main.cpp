@@ -23,6 +23,7 @@
 #include "visaccess/analysis/result_json.hpp"
 #include "visaccess/analysis/work_bound.hpp"
 #include "cli/cloud_commands.hpp"
+#include "cli/map_command.hpp"
 #include "cli/world_commands.hpp"
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
@@ -173,6 +174,7 @@ Options parse(int argc, char** argv, int& help_exit) {
     // Parsed by their own code (cli/world_commands.cpp, cli/cloud_commands.cpp); listed here for the help.
     app.add_subcommand("octree", "write the scene's emitted octree cells as a PLY (centres, sizes, colour by level)");
     app.add_subcommand("capture", "simulate a range sensor on the scene's geometry; write the sensor-frame cloud as a PLY");
+    app.add_subcommand("map", "the target's accessibility map over the sphere of directions: JSON, PNG, SVG");
     app.add_subcommand("convert-cloud", "read a point cloud (PLY, PCD, XYZ) and write its points as PLY, PCD (any DATA) or XYZ");
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
@@ -247,6 +249,7 @@ Options parse(int argc, char** argv, int& help_exit) {
         for (const CLI::App* c : app.get_subcommands({})) if (c->get_name() == help_topic) topic = c;
         if (help_topic == "octree") std::cout << octree_help;
         else if (help_topic == "capture") std::cout << capture_help;
+        else if (help_topic == "map") std::cout << map_help;
         else if (help_topic == "convert-cloud") std::cout << convert_cloud_help;
         else std::cout << (topic ? topic->help("visaccess") : app.help());
         return o;
@@ -642,6 +645,7 @@ int main(int argc, char** argv) {
                                 std::find(rest.begin(), rest.end(), "-h") != rest.end();
         if (command == "octree") return wants_help ? (std::cout << octree_help, 0) : cmd_octree(rest);
         if (command == "capture") return wants_help ? (std::cout << capture_help, 0) : cmd_capture(rest);
+        if (command == "map") return wants_help ? (std::cout << map_help, 0) : cmd_map(rest, argv);
         if (command == "convert-cloud")
             return wants_help ? (std::cout << convert_cloud_help, 0) : cmd_convert_cloud(rest);
         int help_exit = -1;

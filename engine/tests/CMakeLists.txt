@@ -76,3 +76,14 @@ add_executable(test_free_space_proof test_free_space_proof.cpp)
 target_link_libraries(test_free_space_proof PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
 visaccess_check_cases(test_free_space_proof PREFIX unit.test_free_space_proof LABELS unit)
 target_compile_definitions(test_free_space_proof PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+
+# Accessibility maps: the lattice, erosion along any direction, the closed-form fixtures
+# (scenes/map_box_*.yaml) on both oracles, fast counts, the picture.
+add_executable(test_access_map test_access_map.cpp)
+target_link_libraries(test_access_map PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+target_compile_definitions(test_access_map PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+visaccess_check_cases(test_access_map PREFIX unit.test_access_map LABELS unit SKIP_RETURN_CODE 77)
+
+# GL against the ray caster over a fixture's whole map (scenes/CMakeLists.txt: map_agreement.F).
+add_executable(test_map_agreement test_map_agreement.cpp)
+target_link_libraries(test_map_agreement PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)

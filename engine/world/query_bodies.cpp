@@ -21,6 +21,15 @@ const TriangleMesh& QueryBodies::object(const AccessInstance& access) {
     return it->second;
 }
 
+std::shared_ptr<const TriangleMesh> QueryBodies::object_along(const Vec3& direction_world) {
+    const Object& target = world_.target_object();
+    if (side_ == 0) return {std::shared_ptr<const TriangleMesh>(), &target.local};  // the world's, not owned
+    if (!erosion_) erosion_ = std::make_unique<SideErosion>(target.local);
+    auto m = std::make_shared<TriangleMesh>(erosion_->eroded(target.pose.linear().transpose() * direction_world, side_));
+    m->seal();
+    return m;
+}
+
 const TriangleMesh& QueryBodies::gripper(double grown) {
     const Gripper& g = world_.gripper;
     if (side_ == 0 && grown == 0) return g.mesh;

@@ -5,9 +5,11 @@
 // With side_tolerance 0 they are the world's own meshes, untouched.
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "visaccess/world/side_erosion.hpp"
 #include "visaccess/world/world.hpp"
 
 namespace visaccess {
@@ -22,6 +24,11 @@ public:
     // The target eroded across `access`'s direction (in the target's frame). The reference
     // stays valid as long as this object.
     const TriangleMesh& object(const AccessInstance& access);
+    // The target eroded across any world direction (an accessibility map's): made afresh,
+    // sealed, not kept (a map asks a thousand); the axis-free part of the erosion is found
+    // once (SideErosion). Without erosion, the target's own mesh (not copied).
+    std::shared_ptr<const TriangleMesh> object_along(const Vec3& direction_world);
+    bool erodes() const { return side_ > 0; }
     // The gripper grown sideways by `grown` (a clearance step) and eroded across its
     // approach axis (z): Gripper::grown(grown - side tolerance).
     const TriangleMesh& gripper(double grown);
@@ -31,6 +38,7 @@ private:
     double side_ = 0;
     std::map<const AccessInstance*, TriangleMesh> object_;  // by access (of world_'s target)
     std::map<double, TriangleMesh> gripper_;      // by growth
+    std::unique_ptr<SideErosion> erosion_;        // of the target, for object_along
 };
 
 // Why the side tolerance cannot erode the world's bodies (the target along one of its access

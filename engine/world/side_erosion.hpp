@@ -12,6 +12,8 @@
 // exact where at most three face planes meet at a vertex (boxes, prisms, cylinders: the
 // eroded mesh is then the body's Minkowski erosion by a disc of radius s across the view),
 // a least-squares approximation where more meet (a cone's apex, a scanned mesh's vertices).
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +25,34 @@ namespace visaccess {
 // Per vertex of `mesh`: its move per metre of erosion across `axis` (unit, the view in the
 // mesh's frame).
 std::vector<Vec3> side_erosion_offsets(const TriangleMesh& mesh, const Vec3& axis);
+
+// The same offsets for any number of axes (an accessibility map's thousand directions): the
+// normal equations' matrix per vertex does not depend on the axis, so its eigenvectors are
+// found once; each axis then costs one pass over the triangles (its right-hand sides) and a
+// 3 x 3 product per vertex. Gives side_erosion_offsets' values to the last bit (the same sums,
+// in the same order).
+class SideErosion {
+public:
+    explicit SideErosion(const TriangleMesh& mesh);
+    std::vector<Vec3> offsets(const Vec3& axis) const;
+    // `mesh` (the one given) eroded by `s` across `axis`, as eroded_sideways makes it.
+    TriangleMesh eroded(const Vec3& axis, double s) const;
+
+private:
+    struct Face {
+        Vec3 n;
+        double area2;
+        std::array<std::uint32_t, 3> v;
+    };
+    struct Solve {  // the kept eigenpairs of a vertex's matrix
+        int kept = 0;
+        std::array<Vec3, 3> e;
+        std::array<double, 3> lambda;
+    };
+    const TriangleMesh& mesh_;
+    std::vector<Face> faces_;
+    std::vector<Solve> solve_;
+};
 
 // `mesh` with each vertex moved by `amount` times its offset (offsets.size() == vertices).
 TriangleMesh moved_vertices(const TriangleMesh& mesh, const std::vector<Vec3>& offsets, double amount);
