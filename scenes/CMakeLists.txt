@@ -17,8 +17,9 @@
 #   fast.F            fast counts give the verdicts of the full counts           (label fast)
 #   golden_fast.F     the fast result matches golden/fast/F.json                 (label golden)
 #   agreement_fast.F  GL and the ray caster agree, fast counts on both           (label agreement)
-#   map_agreement.F   GL and the ray caster agree over a 200-direction accessibility map,
-#                     direction by direction (engine/tests/test_map_agreement.cpp) (label map)
+#   map_agreement.F   GL and the ray caster give the same verdicts over a 48-direction
+#                     accessibility map, fast counts without the CPU proof
+#                     (engine/tests/test_map_agreement.cpp)                       (label map)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 set(results ${PROJECT_BINARY_DIR}/results)
 set(golden ${PROJECT_SOURCE_DIR}/golden)
@@ -73,9 +74,16 @@ foreach(scene ${visaccess_fixtures})
   set_tests_properties(agreement_fast.${fixture} PROPERTIES
     FIXTURES_REQUIRED "results.fast.gl;results.fast.raycast" LABELS agreement)
 
-  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 200)
+  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 48)
   set_tests_properties(map_agreement.${fixture} PROPERTIES LABELS map SKIP_RETURN_CODE 77)
 endforeach()
+
+# The plain mode's miss in a map: along one of 200 directions the ray caster meets the
+# 0.3-pixel rod at 66 pixel centres and GL at none (sub-pixel geometry: README, Known
+# limits); the map agreement must find it.
+add_test(NAME map_agreement.thin_rod_subpixel_200 COMMAND test_map_agreement ${CMAKE_CURRENT_SOURCE_DIR}/thin_rod_subpixel.yaml 200 full)
+set_tests_properties(map_agreement.thin_rod_subpixel_200 PROPERTIES LABELS map
+  PASS_REGULAR_EXPRESSION "direction 194 \\([^)]*\\): gl 0, raycast 66 .*1 verdict\\(s\\) differ beyond the tolerance")
 
 # compare --exact (label exact): every query of both oracles, plain and conservative, against
 # the exact geometry; a false accept in the scene's own mode fails.

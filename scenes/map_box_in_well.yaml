@@ -51,3 +51,5 @@ expect:
   direction: "-z"
   sample_index: 0
   retrievable: {"-z": true}
+  occluded_samples: {"-z": 0}
+  gripper_occluded_samples: {"-z": {0: 0}}

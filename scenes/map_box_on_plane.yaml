@@ -51,4 +51,8 @@ planes:
 expect:
   accessible: true
   direction: "-z"
+  sample_index: 0
   retrievable: {"-z": true, "-x": true, "+x": true, "-y": true, "+y": true}
+  direction_accessible: {"-z": true, "-x": true, "+x": true, "-y": true, "+y": true}
+  occluded_samples: {"-z": 0, "-x": 0, "+x": 0, "-y": 0, "+y": 0}
+  gripper_occluded_samples: {"-z": {0: 0}, "-x": {0: 0}, "+x": {0: 0}, "-y": {0: 0}, "+y": {0: 0}}
