@@ -11,7 +11,8 @@ function(visaccess_bench name)
 endfunction()
 
 # What the benches share: generated scenes (world, report), the floor, plots, writers.
-add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp)
+add_library(visaccess_bench_common STATIC bench_scenes.cpp floor.cpp svg_plot.cpp machine_info.cpp report_writers.cpp
+            report_maps.cpp)
 target_link_libraries(visaccess_bench_common PUBLIC visaccess_engine PRIVATE visaccess_warnings)
 
 # The report's plots and writers (label unit): built in every preset, the bench programs below not.

@@ -36,6 +36,7 @@
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
 #include "visaccess/report/query_picture.hpp"
+#include "report_maps.hpp"
 #include "report_writers.hpp"
 #include "svg_plot.hpp"
 
@@ -50,6 +51,7 @@ const char* description = R"(Measures the paper's Table I on this machine and wr
                                        on EGL, the ray caster, the FCL peer (continuous, discrete)
   plots/*.svg                          time against resolution, scene size, octree cells, LP_NUM_THREADS
   overviews/*.png                      every direction of an analysis, as the paper's Figs. 4 and 5
+  maps/*.png, maps/*.svg               accessibility maps of the paper fixture and a captured scene
 Each column is run once to warm up, then N times (default 15; --quick: 5, and fewer sweep
 points), interleaved. A progress line per step goes to stderr; the headline rows go to
 stdout at the end. SCENES defaults to the source tree's scenes/. --fixtures DIR adds a
@@ -344,10 +346,10 @@ int run_report(const Args& a) {
     const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
                                                fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete)};
     // Loading, the capture rows, the oracle rows, the EGL child, the figures, the sweeps'
-    // points, the thread children, the overviews.
+    // points, the thread children, the overviews, the maps.
     Progress progress{0, 2 + oracle_row_steps(contenders.size()) + 2 +
                              static_cast<int>(resolutions_cm.size() + 2 * box_counts.size() + cloud_sizes.size() +
-                                              thread_counts.size()) + 1,
+                                              thread_counts.size()) + 2,
                       ""};
     progress("loading the scenes");
     const Worlds w = load_worlds(a);
@@ -656,13 +658,16 @@ int run_report(const Args& a) {
     overviews.push_back(write_overview(a.out, w.paper, gl, "paper_cereal_box.png"));
     overviews.push_back(write_overview(a.out, w.cloud, gl, "captured_shelf.png"));
     report["overviews"] = overviews;
+    progress("accessibility maps");
+    report["maps"] = Json::array({write_access_map(a.out, w.paper, gl, "paper_cereal_box", a.quick ? 200 : 1000),
+                                  write_access_map(a.out, w.cloud, gl, "captured_shelf", a.quick ? 200 : 1000)});
     progress.done();
 
     if (a.fixtures) report["fixtures"] = fixture_summaries(*a.fixtures);
 
     fs::create_directories(a.out);
     write_file_atomically(a.out / "table1.json", report.dump(2) + "\n");
-    write_file_atomically(a.out / "table1.md", report_markdown(report));
+    write_file_atomically(a.out / "table1.md", report_markdown(report) + maps_markdown(report));
     write_file_atomically(a.out / "table1.csv", report_csv(report));
     std::printf("%s", report_headlines(report).c_str());
     std::printf("wrote %s/table1.md, table1.csv, table1.json, plots/ and overviews/\n", a.out.c_str());

@@ -85,6 +85,15 @@ add_test(NAME map_agreement.thin_rod_subpixel_200 COMMAND test_map_agreement ${C
 set_tests_properties(map_agreement.thin_rod_subpixel_200 PROPERTIES LABELS map
   PASS_REGULAR_EXPRESSION "direction 194 \\([^)]*\\): gl 0, raycast 66 .*1 verdict\\(s\\) differ beyond the tolerance")
 
+# A map's directions against the exact geometry (label exact): `visaccess map --exact` in
+# conservative mode, 100 directions; a false accept fails.
+foreach(fixture paper_cereal_box map_box_on_plane map_box_in_well touching_wall_conservative real_mug captured_shelf)
+  add_test(NAME exact_map.${fixture}
+           COMMAND visaccess map ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --conservative --exact --directions 100)
+  set_tests_properties(exact_map.${fixture} PROPERTIES LABELS exact
+    PASS_REGULAR_EXPRESSION "exact \\(FCL\\) over 100 directions in [0-9.]+ ms: 0 false accept\\(s\\)")
+endforeach()
+
 # compare --exact (label exact): every query of both oracles, plain and conservative, against
 # the exact geometry; a false accept in the scene's own mode fails.
 foreach(fixture thin_rod_subpixel_conservative touching_wall_conservative resting_lift_conservative paper_cereal_box

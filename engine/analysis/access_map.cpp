@@ -49,7 +49,7 @@ View map_view(const World& world, const Vec3& direction) {
     View view(direction, world.workspace, world.settings.resolution, margin);
     view.narrow_region(view.footprint(box, target.pose));
     view.narrow_depth(view.depth_span(box, target.pose).second);
-    return view;
+    return view.cropped_to_region();
 }
 
 std::size_t nearest_map_direction(const AccessMap& map, const Vec3& direction) {
@@ -102,23 +102,32 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
     // for a run; a view must stay put while the oracle holds it).
     const Stopwatch views_watch;
     std::vector<View> fine;
-    std::vector<std::optional<View>> coarse;
+    std::vector<std::vector<View>> coarse;  // per direction: its coarse grids, coarsest first
     fine.reserve(directions.size());
     coarse.reserve(directions.size());
+    const AlignedBox box = target.local.bounds();
     for (const Vec3& d : directions) {
         fine.push_back(map_view(world, d));
-        std::optional<View> c;
+        std::vector<View> levels;
         if (fast && fine.back().region().area() >= coarse_min_region_pixels) {
-            c = s.conservative ? fine.back().coarsened_squares(coarse_factor) : fine.back().coarsened_centres(coarse_factor);
-            const AlignedBox box = target.local.bounds();
-            c->narrow_region(c->footprint(box, target.pose));
-            c->narrow_depth(c->depth_span(box, target.pose).second);
+            // Plain counting: a cascade of coarse centres (each a subset of the fine
+            // samples: one occluded proves the direction blocked), the probe at 9x first,
+            // since most directions of a cluttered place are blocked and a pass costs its
+            // pixels. Conservative counting: the squares at 3x (none occluded proves free).
+            const std::vector<int> factors = s.conservative ? std::vector<int>{coarse_factor}
+                                                            : std::vector<int>{map_probe_factor, coarse_factor};
+            for (const int f : factors) {
+                View c = s.conservative ? fine.back().coarsened_squares(f) : fine.back().coarsened_centres(f);
+                c.narrow_region(c.footprint(box, target.pose));
+                c.narrow_depth(c.depth_span(box, target.pose).second);
+                levels.push_back(std::move(c));
+            }
         }
-        coarse.push_back(std::move(c));
+        coarse.push_back(std::move(levels));
     }
     for (std::size_t i = 0; i < fine.size(); ++i) {
         oracle.reserve(fine[i]);
-        if (coarse[i]) oracle.reserve(*coarse[i]);
+        for (const View& c : coarse[i]) oracle.reserve(c);
     }
     timing.views_ms = views_watch.elapsed_ms();
 
@@ -154,13 +163,15 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
         }
         proof.forget();
 
-        // One round: each open direction's pass and query on its grid, then one read-back.
-        const auto round = [&](bool on_coarse) {
+        // One round: each open direction's pass and query on its grid of `level` (a coarse
+        // level, or the fine grid: -1), then one read-back; the directions a coarse count
+        // decided leave `open`.
+        const auto round = [&](int level) {
             std::vector<std::size_t> asked;
             Stage::Scope t(map_oracle_stage);
             for (const std::size_t i : open) {
-                if (on_coarse && !coarse[i]) continue;
-                oracle.prepare(on_coarse ? *coarse[i] : fine[i], env, s.contact_tolerance);
+                if (level >= 0 && std::size_t(level) >= coarse[i].size()) continue;
+                oracle.prepare(level >= 0 ? coarse[i][std::size_t(level)] : fine[i], env, s.contact_tolerance);
                 const BodyQuery q{body[i - b0].get(), target.pose};
                 oracle.submit({&q, 1});
                 asked.push_back(i);
@@ -171,21 +182,22 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
             const std::vector<std::uint64_t> counts = oracle.collect();
             timing.oracle_ms += t.stop();
             timing.oracle_queries += asked.size();
-            std::vector<std::size_t> still;
             for (std::size_t n = 0; n < asked.size(); ++n) {
                 MapDirection& m = map.directions[asked[n]];
                 m.occluded_samples = counts[n];
-                if (on_coarse && coarse_count_decides(counts[n], s.conservative)) {
+                if (level >= 0 && coarse_count_decides(counts[n], s.conservative)) {
                     m.counted = MapCount::coarse;
                     ++timing.coarse_decided;
                 }
             }
+            std::vector<std::size_t> still;
             for (const std::size_t i : open)
-                if (on_coarse && !(coarse[i] && map.directions[i].counted == MapCount::coarse)) still.push_back(i);
+                if (level >= 0 && map.directions[i].counted != MapCount::coarse) still.push_back(i);
             open = std::move(still);
         };
-        if (fast) round(true);
-        if (!open.empty()) round(false);
+        if (fast)
+            for (int level = 0; level < 2 && !open.empty(); ++level) round(level);
+        if (!open.empty()) round(-1);
         for (std::size_t i = b0; i < b1; ++i) map.directions[i].retrievable = map.directions[i].occluded_samples == 0;
         if (options.progress) options.progress(b1, directions.size());
     }

@@ -9,10 +9,10 @@
 // to the target's footprint and depth (object_access_view's, without the gripper), so the
 // oracle draws only the environment that can block the target; the directions are asked in
 // batches (every view's environment pass and query submitted before one read-back); with
-// fast counts, plain counting tries the CPU free-space proof first and a 3x coarser grid
-// next (one occluded sample there proves the direction blocked), conservative counting the
-// coarse squares (none occluded proves it free), and only what those leave reaches the
-// fine grid.
+// fast counts, plain counting tries the CPU free-space proof first, then grids 9x and 3x
+// coarser (one occluded sample there proves the direction blocked), conservative counting
+// the 3x coarse squares (none occluded proves it free), and only what those leave reaches
+// the fine grid.
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -22,6 +22,11 @@
 #include "visaccess/analysis/analysis.hpp"
 
 namespace visaccess {
+
+// Fast counts, plain counting: a map direction is first asked on coarse centres this many
+// times coarser than its grid (a probe: one occluded sample proves it blocked), then on
+// analysis.hpp's coarse_factor, then on the fine grid.
+inline constexpr int map_probe_factor = 9;
 
 // Direction k of n on the Fibonacci lattice (formats.md): z = 1 - (2k + 1)/n, azimuth k
 // times the golden angle; with `hemisphere`, only those with z <= 0 (the target leaving
@@ -65,7 +70,8 @@ struct MapOptions {
 };
 
 // The view of the map's direction d: the analysis's grid along d (the workspace's, at the
-// scene's resolution), its region and depth narrowed to the target.
+// scene's resolution), its region and depth narrowed to the target, the grid cut to that
+// region (View::cropped_to_region: the same pixel centres, buffers of the target's size).
 View map_view(const World& world, const Vec3& direction);
 
 AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const Vec3> directions,

@@ -79,6 +79,16 @@ View View::coarsened_squares(int factor) const {
     return c;
 }
 
+View View::cropped_to_region() const {
+    View c = *this;
+    c.u_min_ += region_.x0 * res_;
+    c.v_min_ += region_.y0 * res_;
+    c.width_ = region_.width();
+    c.height_ = region_.height();
+    c.region_ = c.full();
+    return c;
+}
+
 PixelRect View::footprint(const AlignedBox& box_world) const {
     double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
     for (const auto& c : box_world.corners()) {

@@ -89,6 +89,12 @@ public:
     //   factor I ... factor I + factor - 1, and the squares cover this grid (they may reach past it).
     View coarsened_centres(int factor) const;
     View coarsened_squares(int factor) const;
+    // The same pixel centres, the grid cut to the region: pixel (i, j) here is pixel
+    // (region.x0 + i, region.y0 + j) of this grid, and the region is the whole new grid. An
+    // oracle sizes its buffers by the region's far corner, so a view of a small target
+    // anywhere in a large workspace (an accessibility map's thousand views) costs a buffer
+    // of the target's size.
+    View cropped_to_region() const;
 
     // The largest grid edge accepted, in pixels: the world's limit (world/world.hpp).
     static constexpr int max_edge = max_grid_pixels;

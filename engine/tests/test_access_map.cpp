@@ -176,6 +176,28 @@ TEST_CASE(erosion_along_any_direction_is_the_accesss_own) {
     CHECK_NEAR(e.bounds().min.z(), mesh.bounds().min.z() + 0.002 * std::sqrt(1 - d.z() * d.z()), 1e-12);
 }
 
+TEST_CASE(map_views_keep_the_analysis_pixel_centres) {
+    // A map view is the analysis's grid cut to the target's footprint: pixel (i, j) of it is
+    // pixel (x0 + i, y0 + j) of the full grid, to a nanometre.
+    const World world = load_scene(scene("paper_cereal_box"));
+    const Vec3 d = Vec3(0.3, -0.5, -0.8).normalized();
+    View full(d, world.workspace, world.settings.resolution, 0.5);
+    const View map = map_view(world, d);
+    const AlignedBox box = world.target_object().local.bounds();
+    full.narrow_region(full.footprint(box, world.target_object().pose));
+    const PixelRect r = full.region();
+    CHECK_EQ(map.width(), r.width());
+    CHECK_EQ(map.height(), r.height());
+    CHECK(map.region() == map.full());
+    for (const auto& [i, j] : {std::pair{0, 0}, std::pair{17, 5}, std::pair{r.width() - 1, r.height() - 1}}) {
+        const Vec3 a = map.pixel_ray_origin(i, j), b = full.pixel_ray_origin(r.x0 + i, r.y0 + j);
+        // The two views' near planes differ (their depth margins): compare across the view.
+        const Vec3 diff = a - b;
+        CHECK((diff - diff.dot(d) * d).norm() < 1e-9);
+    }
+    CHECK(map.width() < full.width() / 2);
+}
+
 TEST_CASE(box_on_plane_matches_its_closed_form_on_the_ray_caster) {
     auto oracle = make_raycast_oracle();
     check_closed_form(*oracle, "map_box_on_plane", box_on_plane_free, closed_form_directions(plane_bands, 0.5), 400, 200, 100);
@@ -231,8 +253,11 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     CHECK_EQ(full.timing.oracle_queries, 100u);
     CHECK(blocked > 80u);
     CHECK(fast.timing.coarse_decided > 80u);
-    // Each direction asked on the coarse grid, and on the fine one only where it did not decide.
-    CHECK_EQ(fast.timing.oracle_queries, 2 * (100u - fast.timing.proved_free) - fast.timing.coarse_decided);
+    // Each direction asked on the probe (9x), then on the 3x grid and on the fine one only
+    // while undecided: at most the probe's 100 plus twice the undecided ones.
+    CHECK(fast.timing.oracle_queries >= 100u - fast.timing.proved_free);
+    CHECK(fast.timing.oracle_queries <= 100u + 2 * (100u - fast.timing.coarse_decided));
+    CHECK_EQ(fast.timing.environment_passes, fast.timing.oracle_queries);
 }
 
 TEST_CASE(stored_access_agrees_with_the_nearest_direction) {
