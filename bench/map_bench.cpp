@@ -1,7 +1,7 @@
 // visaccess-bench-map: an accessibility map against the analysis it generalises (issue 25's
 // goal), as ratios in one run on one machine: the scene's 4-direction analysis and its
-// N-direction map (default 1000) on the GL oracle, full and fast counts, interleaved run by
-// run (medians); then the same map from the ray caster and from FCL (the exact sweep that
+// N-direction map (default 1000) on the GL oracle, full and fast counts (medians, in one
+// process); then the same map from the ray caster and from FCL (the exact sweep that
 // `compare --exact` runs, over the same directions), with their agreement direction by
 // direction. Timings are reported, never asserted; exit 1 when GL and the ray caster differ
 // beyond the oracle-agreement tolerance, or FCL finds a false accept in conservative mode.
@@ -27,7 +27,7 @@ namespace {
 
 const char* description = R"(Times the scene's analysis (its stored access directions) and its accessibility map of N
 directions (default 1000, the Fibonacci lattice) on the GL oracle, full counts and fast
-counts, interleaved, after one warm-up each; medians of R runs (default 3). Then the same
+counts, each after one warm-up; medians of R runs (default 3). Then the same
 map once on the Embree ray caster and once on FCL (the exact sweep of every direction), and
 their agreement with GL's map direction by direction. Prints the times and the ratios
 (map / analysis; per direction). Default scene: the paper fixture at its 0.05 cm grid.
@@ -60,21 +60,25 @@ int main(int argc, char** argv) try {
                 world.name.c_str(), world.target_object().id.c_str(), stored, directions.size(),
                 1e3 * world.settings.resolution, gl->renderer().c_str());
 
+    // Per counts: the analysis R times, then the map R times, each after a warm-up run: the
+    // GL oracle sizes its buffers per run of views, and switching between the analysis's
+    // views and the map's thousand at every call would time the reallocations.
     std::vector<double> analysis_ms[2], map_ms[2];
     AccessMap gl_map[2];
-    for (int r = -1; r < repeat; ++r)
-        for (const Counts c : {Counts::full, Counts::fast}) {
-            const int k = c == Counts::fast;
-            world.settings.counts = c;
-            const Stopwatch a;
-            (void)analyse(world, *gl);
-            const double analysis = a.elapsed_ms();
+    for (const Counts c : {Counts::full, Counts::fast}) {
+        const int k = c == Counts::fast;
+        world.settings.counts = c;
+        for (int r = -1; r < repeat; ++r) {
+            const AnalysisResult a = analyse(world, *gl);
+            if (r >= 0) analysis_ms[k].push_back(a.timing.analysis_ms);
+        }
+        for (int r = -1; r < repeat; ++r) {
             AccessMap m = compute_access_map(world, *gl, directions);
-            if (r < 0) continue;  // the warm-up
-            analysis_ms[k].push_back(analysis);
+            if (r < 0) continue;
             map_ms[k].push_back(m.timing.total_ms);
             gl_map[k] = std::move(m);
         }
+    }
     world.settings.counts = Counts::full;
     std::printf("\n%-6s %14s %14s %12s %14s %12s  %s\n", "counts", "analysis ms", "map ms", "map/analysis",
                 "ms/direction", "per-dir gain", "map work");

@@ -148,7 +148,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
         for (std::size_t i = b0; i < b1; ++i) {
             MapDirection& m = map.directions[i];
             m.direction = directions[i].normalized();
-            if (prove) {
+            if (prove && body[i - b0]->triangles.size() <= map_proof_max_body_triangles) {
                 Stage::Scope p(map_proof_stage);
                 proof.use(fine[i], env, nullptr, s.contact_tolerance);
                 const bool free = proof.proves_free(*body[i - b0], target.pose);

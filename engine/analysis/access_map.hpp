@@ -28,6 +28,11 @@ namespace visaccess {
 // analysis.hpp's coarse_factor, then on the fine grid.
 inline constexpr int map_probe_factor = 9;
 
+// The free-space proof projects every triangle of the body, per direction: past this many
+// (a scanned target: the YCB cracker box's 16384) it costs more than the pass it would save
+// (2.7 ms a direction against 2.8 ms of oracle time on real_cracker_box), and is not tried.
+inline constexpr std::size_t map_proof_max_body_triangles = 4096;
+
 // Direction k of n on the Fibonacci lattice (formats.md): z = 1 - (2k + 1)/n, azimuth k
 // times the golden angle; with `hemisphere`, only those with z <= 0 (the target leaving
 // upward), in lattice order.

@@ -254,9 +254,12 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     CHECK(blocked > 80u);
     CHECK(fast.timing.coarse_decided > 80u);
     // Each direction asked on the probe (9x), then on the 3x grid and on the fine one only
-    // while undecided: at most the probe's 100 plus twice the undecided ones.
-    CHECK(fast.timing.oracle_queries >= 100u - fast.timing.proved_free);
-    CHECK(fast.timing.oracle_queries <= 100u + 2 * (100u - fast.timing.coarse_decided));
+    // while undecided: once per level reached, the fine grid only for those left.
+    std::size_t fine = 0;
+    for (const MapDirection& m : fast.directions) fine += m.counted == MapCount::fine;
+    CHECK_EQ(fine, 100u - fast.timing.coarse_decided - fast.timing.proved_free);
+    CHECK(fast.timing.oracle_queries >= 100u - fast.timing.proved_free + fine);
+    CHECK(fast.timing.oracle_queries <= 300u - 2 * fast.timing.proved_free - fast.timing.coarse_decided);
     CHECK_EQ(fast.timing.environment_passes, fast.timing.oracle_queries);
 }
 
