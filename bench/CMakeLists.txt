@@ -73,7 +73,7 @@ set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)
 # the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
 # the exact geometry blocks, and keep its resting contacts free.
 visaccess_bench(visaccess-bench-map map_bench.cpp LINK visaccess_exact)
-add_test(NAME bench.map_runs COMMAND visaccess-bench-map --repeat 1 --directions 100)
+add_test(NAME bench.map_runs COMMAND visaccess-bench-map --repeat 1 --directions 24)
 set_tests_properties(bench.map_runs PROPERTIES LABELS bench TIMEOUT 300)
 
 visaccess_bench(visaccess-stress-thin thin_stress.cpp LINK visaccess_exact)

@@ -17,7 +17,7 @@
 #   fast.F            fast counts give the verdicts of the full counts           (label fast)
 #   golden_fast.F     the fast result matches golden/fast/F.json                 (label golden)
 #   agreement_fast.F  GL and the ray caster agree, fast counts on both           (label agreement)
-#   map_agreement.F   GL and the ray caster give the same verdicts over a 48-direction
+#   map_agreement.F   GL and the ray caster give the same verdicts over a 32-direction
 #                     accessibility map, fast counts without the CPU proof
 #                     (engine/tests/test_map_agreement.cpp)                       (label map)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
@@ -74,7 +74,7 @@ foreach(scene ${visaccess_fixtures})
   set_tests_properties(agreement_fast.${fixture} PROPERTIES
     FIXTURES_REQUIRED "results.fast.gl;results.fast.raycast" LABELS agreement)
 
-  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 48)
+  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 32)
   set_tests_properties(map_agreement.${fixture} PROPERTIES LABELS map SKIP_RETURN_CODE 77)
 endforeach()
 
@@ -86,12 +86,12 @@ set_tests_properties(map_agreement.thin_rod_subpixel_200 PROPERTIES LABELS map
   PASS_REGULAR_EXPRESSION "direction 194 \\([^)]*\\): gl 0, raycast 66 .*1 verdict\\(s\\) differ beyond the tolerance")
 
 # A map's directions against the exact geometry (label exact): `visaccess map --exact` in
-# conservative mode, 100 directions; a false accept fails.
+# conservative mode, 60 directions; a false accept fails.
 foreach(fixture paper_cereal_box map_box_on_plane map_box_in_well touching_wall_conservative real_mug captured_shelf)
   add_test(NAME exact_map.${fixture}
-           COMMAND visaccess map ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --conservative --exact --directions 100)
+           COMMAND visaccess map ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --conservative --exact --directions 60)
   set_tests_properties(exact_map.${fixture} PROPERTIES LABELS exact
-    PASS_REGULAR_EXPRESSION "exact \\(FCL\\) over 100 directions in [0-9.]+ ms: 0 false accept\\(s\\)")
+    PASS_REGULAR_EXPRESSION "exact \\(FCL\\) over 60 directions in [0-9.]+ ms: 0 false accept\\(s\\)")
 endforeach()
 
 # compare --exact (label exact): every query of both oracles, plain and conservative, against

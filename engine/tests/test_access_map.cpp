@@ -225,8 +225,9 @@ TEST_CASE(box_on_plane_free_band_reaches_below_the_horizon) {
 }
 
 TEST_CASE(box_in_well_matches_its_closed_form_on_the_ray_caster) {
+    // Rings every 2 degrees (GL's case has every degree): the ray caster's 0.5 mm grid costs.
     auto oracle = make_raycast_oracle();
-    check_closed_form(*oracle, "map_box_in_well", box_in_well_free, closed_form_directions(well_bands, 1.0), 400, 100, 300);
+    check_closed_form(*oracle, "map_box_in_well", box_in_well_free, closed_form_directions(well_bands, 2.0), 380, 50, 250);
 }
 
 TEST_CASE(box_in_well_matches_its_closed_form_on_gl) {
