@@ -7,6 +7,7 @@
 // beyond the oracle-agreement tolerance, or FCL finds a false accept in conservative mode.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "visaccess/analysis/access_map.hpp"
 #include "visaccess/compare/tolerance.hpp"
 #include "visaccess/core/error.hpp"
+#include "visaccess/core/process_memory.hpp"
 #include "visaccess/core/stopwatch.hpp"
 #include "visaccess/exact/exact_sweep.hpp"
 #include "visaccess/io/scene_loader.hpp"
@@ -41,6 +43,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+    prefer_huge_pages_for_the_heap();  // as visaccess itself runs (core/process_memory.hpp)
     int repeat = 3;
     long n = 1000;
     GlBackend backend = default_gl_backend();
@@ -49,6 +52,8 @@ int main(int argc, char** argv) try {
     bench::add_repeat(app, repeat, 1000);
     bench::add_backend(app, backend);
     app.add_option("--directions", n, "directions of the map (default 1000)")->check(CLI::Range(1L, 1000000L));
+    bool gl_only = false;
+    app.add_flag("--gl-only", gl_only, "time GL's analysis and maps only (no ray caster, no FCL)");
     app.add_option("SCENE", scene, "the scene (default: scenes/paper_cereal_box.yaml)");
     if (!bench::parse_command_line(app, argc, argv)) return 0;
 
@@ -65,7 +70,7 @@ int main(int argc, char** argv) try {
     // views and the map's thousand at every call would time the reallocations.
     std::vector<double> analysis_ms[2], map_ms[2];
     AccessMap gl_map[2];
-    for (const Counts c : {Counts::full, Counts::fast}) {
+    for (const Counts c : {Counts::fast, Counts::full}) {
         const int k = c == Counts::fast;
         world.settings.counts = c;
         for (int r = -1; r < repeat; ++r) {
@@ -74,6 +79,7 @@ int main(int argc, char** argv) try {
         }
         for (int r = -1; r < repeat; ++r) {
             AccessMap m = compute_access_map(world, *gl, directions);
+            if (std::getenv("VISACCESS_BENCH_MAP_RUNS")) std::fprintf(stderr, "map run %d (%s): %.1f ms\n", r, k ? "fast" : "full", m.timing.total_ms);
             if (r < 0) continue;
             map_ms[k].push_back(m.timing.total_ms);
             gl_map[k] = std::move(m);
@@ -95,6 +101,11 @@ int main(int argc, char** argv) try {
             if (gl_map[k].directions[i].retrievable != gl_map[0].directions[i].retrievable)
                 throw std::runtime_error("fast and full counts' maps differ at direction " + std::to_string(i));
 
+    if (gl_only) {
+        std::printf("\nGL only (--gl-only): full %.1f ms, fast %.1f ms for %zu directions\n", median(map_ms[0]),
+                    median(map_ms[1]), directions.size());
+        return 0;
+    }
     // The ray caster's map, full counts, once.
     auto rc = make_raycast_oracle();
     (void)compute_access_map(world, *rc, fibonacci_directions(20, false));  // its BVHs built

@@ -98,8 +98,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
     const bool prove = fast && !s.conservative && options.prove_free;
     oracle.set_conservative(s.conservative);
 
-    // Every view made and reserved before the first pass (the oracle sizes its buffers once
-    // for a run; a view must stay put while the oracle holds it).
+    // The views, made before the first pass (a view must stay put while the oracle holds it).
     const Stopwatch views_watch;
     std::vector<View> fine;
     std::vector<std::vector<View>> coarse;  // per direction: its coarse grids, coarsest first
@@ -125,82 +124,99 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
         }
         coarse.push_back(std::move(levels));
     }
-    for (std::size_t i = 0; i < fine.size(); ++i) {
-        oracle.reserve(fine[i]);
-        for (const View& c : coarse[i]) oracle.reserve(c);
-    }
     timing.views_ms = views_watch.elapsed_ms();
 
     const Environment env = object_test_environment(world);
     QueryBodies bodies(world);
-    FreeSpaceProof proof;
     map.directions.resize(directions.size());
-    const std::size_t batch = std::max<std::size_t>(1, options.batch);
-    for (std::size_t b0 = 0; b0 < directions.size(); b0 += batch) {
-        const std::size_t b1 = std::min(directions.size(), b0 + batch);
-        // The target as each direction tests it: eroded across that direction.
-        const Stopwatch bodies_watch;
-        std::vector<std::shared_ptr<const TriangleMesh>> body(b1 - b0);
-        for (std::size_t i = b0; i < b1; ++i) body[i - b0] = bodies.object_along(directions[i]);
-        timing.bodies_ms += bodies_watch.elapsed_ms();
+    for (std::size_t i = 0; i < directions.size(); ++i) map.directions[i].direction = directions[i].normalized();
+    // The target as direction i tests it: eroded across it (made again at each level: the
+    // erosion of a thousand scanned bodies would not be kept).
+    const auto body_of = [&](std::size_t i) {
+        const Stopwatch watch;
+        auto b = bodies.object_along(directions[i]);
+        timing.bodies_ms += watch.elapsed_ms();
+        return b;
+    };
 
-        std::vector<std::size_t> open;  // directions of the batch not decided yet
-        for (std::size_t i = b0; i < b1; ++i) {
-            MapDirection& m = map.directions[i];
-            m.direction = directions[i].normalized();
-            if (prove && body[i - b0]->triangles.size() <= map_proof_max_body_triangles) {
-                Stage::Scope p(map_proof_stage);
-                proof.use(fine[i], env, nullptr, s.contact_tolerance);
-                const bool free = proof.proves_free(*body[i - b0], target.pose);
-                timing.proofs_ms += p.stop();
-                if (free) {
-                    m.counted = MapCount::proved_free;
-                    ++timing.proved_free;
-                    continue;
+    // Fast counts, plain counting: the free-space proof first, on the CPU.
+    std::vector<std::size_t> open;  // directions not decided yet
+    {
+        FreeSpaceProof proof;
+        for (std::size_t i = 0; i < directions.size(); ++i) {
+            if (prove) {
+                const auto body = body_of(i);
+                if (body->triangles.size() <= map_proof_max_body_triangles) {
+                    Stage::Scope p(map_proof_stage);
+                    proof.use(fine[i], env, nullptr, s.contact_tolerance);
+                    const bool free = proof.proves_free(*body, target.pose);
+                    timing.proofs_ms += p.stop();
+                    if (free) {
+                        map.directions[i].counted = MapCount::proved_free;
+                        ++timing.proved_free;
+                        continue;
+                    }
                 }
             }
             open.push_back(i);
         }
-        proof.forget();
+    }
 
-        // One round: each open direction's pass and query on its grid of `level` (a coarse
-        // level, or the fine grid: -1), then one read-back; the directions a coarse count
-        // decided leave `open`.
-        const auto round = [&](int level) {
-            std::vector<std::size_t> asked;
+    // Level by level (coarsest first, the fine grid last: -1), each a run of its own views:
+    // the oracle sizes its buffer by the views reserved for a run, and a query costs every
+    // tile of that buffer, so the probes' small views do not pay for the fine ones'. Within
+    // a level, `batch` directions' passes and queries go before one read-back; a direction
+    // a coarse count decides leaves `open`.
+    const std::size_t batch = std::max<std::size_t>(1, options.batch);
+    const int coarse_levels = fast ? (s.conservative ? 1 : 2) : 0;
+    std::size_t done_before = 0;
+    for (int level = 0; level <= coarse_levels && !open.empty(); ++level) {
+        const bool on_fine = level == coarse_levels;
+        const auto view_of = [&](std::size_t i) -> const View* {
+            if (on_fine) return &fine[i];
+            return std::size_t(level) < coarse[i].size() ? &coarse[i][std::size_t(level)] : nullptr;
+        };
+        std::vector<std::size_t> asked_here;
+        for (const std::size_t i : open)
+            if (view_of(i)) asked_here.push_back(i);
+        for (const std::size_t i : asked_here) oracle.reserve(*view_of(i));
+        for (std::size_t b0 = 0; b0 < asked_here.size(); b0 += batch) {
+            const std::size_t b1 = std::min(asked_here.size(), b0 + batch);
+            std::vector<std::shared_ptr<const TriangleMesh>> held;  // until the read-back
             Stage::Scope t(map_oracle_stage);
-            for (const std::size_t i : open) {
-                if (level >= 0 && std::size_t(level) >= coarse[i].size()) continue;
-                oracle.prepare(level >= 0 ? coarse[i][std::size_t(level)] : fine[i], env, s.contact_tolerance);
-                const BodyQuery q{body[i - b0].get(), target.pose};
+            for (std::size_t n = b0; n < b1; ++n) {
+                const std::size_t i = asked_here[n];
+                held.push_back(body_of(i));
+                oracle.prepare(*view_of(i), env, s.contact_tolerance);
+                const BodyQuery q{held.back().get(), target.pose};
                 oracle.submit({&q, 1});
-                asked.push_back(i);
                 ++timing.environment_passes;
                 map_passes_counter.add();
                 map_queries_counter.add();
             }
             const std::vector<std::uint64_t> counts = oracle.collect();
             timing.oracle_ms += t.stop();
-            timing.oracle_queries += asked.size();
-            for (std::size_t n = 0; n < asked.size(); ++n) {
-                MapDirection& m = map.directions[asked[n]];
-                m.occluded_samples = counts[n];
-                if (level >= 0 && coarse_count_decides(counts[n], s.conservative)) {
+            timing.oracle_queries += b1 - b0;
+            for (std::size_t n = b0; n < b1; ++n) {
+                MapDirection& m = map.directions[asked_here[n]];
+                m.occluded_samples = counts[n - b0];
+                m.counted = MapCount::fine;
+                if (!on_fine && coarse_count_decides(counts[n - b0], s.conservative)) {
                     m.counted = MapCount::coarse;
                     ++timing.coarse_decided;
                 }
             }
-            std::vector<std::size_t> still;
-            for (const std::size_t i : open)
-                if (level >= 0 && map.directions[i].counted != MapCount::coarse) still.push_back(i);
-            open = std::move(still);
-        };
-        if (fast)
-            for (int level = 0; level < 2 && !open.empty(); ++level) round(level);
-        if (!open.empty()) round(-1);
-        for (std::size_t i = b0; i < b1; ++i) map.directions[i].retrievable = map.directions[i].occluded_samples == 0;
-        if (options.progress) options.progress(b1, directions.size());
+            if (options.progress && on_fine) options.progress(done_before + b1, directions.size());
+        }
+        std::vector<std::size_t> still;
+        for (const std::size_t i : open)
+            if (on_fine ? false : map.directions[i].counted != MapCount::coarse) still.push_back(i);
+        open = std::move(still);
+        if (on_fine) break;
+        done_before = directions.size() - open.size();
     }
+    for (MapDirection& m : map.directions) m.retrievable = m.occluded_samples == 0;
+    if (options.progress) options.progress(directions.size(), directions.size());
     timing.total_ms = whole.stop();
     return map;
 }
