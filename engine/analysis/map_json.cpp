@@ -13,7 +13,9 @@ const char* counted_name(MapCount c) {
     }
 }
 
-double rounded(double v, double step) { return std::round(v / step) * step; }
+// Rounded to 1 / per_unit, divided last: 95238 / 1e6 prints as 0.095238, where 95238 * 1e-6
+// prints as 0.09523799999999999.
+double rounded(double v, double per_unit) { return std::round(v * per_unit) / per_unit; }
 
 }  // namespace
 
@@ -37,12 +39,12 @@ Json map_json(const AccessMap& map, const std::vector<StoredAccessVerdict>& acce
         dirs.push_back(std::move(e));
     }
     j["directions"] = std::move(dirs);
-    j["free_fraction"] = rounded(map.free_fraction(), 1e-6);
+    j["free_fraction"] = rounded(map.free_fraction(), 1e6);
     Json stored = Json::array();
     for (const StoredAccessVerdict& a : access)
         stored.push_back({{"name", a.name}, {"direction", point_json(a.direction)}, {"retrievable", a.retrievable},
                           {"occluded_samples", a.occluded_samples}, {"nearest", a.nearest},
-                          {"nearest_angle_deg", rounded(a.angle_deg, 1e-3)}, {"agrees", a.agrees}});
+                          {"nearest_angle_deg", rounded(a.angle_deg, 1e3)}, {"agrees", a.agrees}});
     j["access"] = std::move(stored);
     if (!strip) {
         const MapTiming& t = map.timing;

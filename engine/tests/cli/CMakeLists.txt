@@ -193,3 +193,19 @@ cli_test(convert_cloud_truncated_input_names_the_byte_offset RC 2
   COMMAND sh -c "mkdir -p ${out} && head -c 1000 ${milk} > ${out}/truncated_milk.pcd && \
 exec $<TARGET_FILE:visaccess> convert-cloud ${out}/truncated_milk.pcd ${out}/never.pcd"
   STDERR "truncated_milk.pcd:0:0: error: truncated: the compressed size at byte offset 183 is 88836 bytes, but the file has 809 bytes from byte offset 191")
+
+# visaccess map (README, Accessibility maps): bad options exit 2 with their message; the
+# well's upper hemisphere of 40 lattice directions plus straight down, as JSON.
+cli_test(map_bad_direction_count RC 2
+  COMMAND $<TARGET_FILE:visaccess> map ${paper} --directions 0
+  STDERR "--directions must be a whole number from 1 to 1000000, got '0'")
+cli_test(map_bad_picture_name RC 2
+  COMMAND $<TARGET_FILE:visaccess> map ${paper} --out map.jpg
+  STDERR "--out map.jpg: the picture must be a .png or .svg file")
+cli_test(map_bad_direction RC 2
+  COMMAND $<TARGET_FILE:visaccess> map ${paper} --direction 1,2
+  STDERR "--direction 1,2: expected X,Y,Z")
+cli_test(map_json_of_the_well RC 0
+  COMMAND $<TARGET_FILE:visaccess> map ${PROJECT_SOURCE_DIR}/scenes/map_box_in_well.yaml --directions 40 --hemisphere
+          --direction 0,0,-1 --json - --strip
+  STDOUT "\"free_fraction\": 0.095238,\n \"access\": \\[\n  {\n   \"name\": \"-z\",\n   \"direction\": \\[\n    0.0,\n    0.0,\n    -1.0\n   \\],\n   \"retrievable\": true,\n   \"occluded_samples\": 0,\n   \"nearest\": 20,\n   \"nearest_angle_deg\": 0.0,\n   \"agrees\": true")
