@@ -17,6 +17,9 @@
 #   fast.F            fast counts give the verdicts of the full counts           (label fast)
 #   golden_fast.F     the fast result matches golden/fast/F.json                 (label golden)
 #   agreement_fast.F  GL and the ray caster agree, fast counts on both           (label agreement)
+#   map_agreement.F   GL and the ray caster give the same verdicts over a 32-direction
+#                     accessibility map, fast counts without the CPU proof
+#                     (engine/tests/test_map_agreement.cpp)                       (label map)
 file(GLOB visaccess_fixtures CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 set(results ${PROJECT_BINARY_DIR}/results)
 set(golden ${PROJECT_SOURCE_DIR}/golden)
@@ -70,6 +73,25 @@ foreach(scene ${visaccess_fixtures})
            COMMAND visaccess diff ${fast_result} ${results}/fast/raycast/${fixture}.json --tolerance agreement)
   set_tests_properties(agreement_fast.${fixture} PROPERTIES
     FIXTURES_REQUIRED "results.fast.gl;results.fast.raycast" LABELS agreement)
+
+  add_test(NAME map_agreement.${fixture} COMMAND test_map_agreement ${scene} 32)
+  set_tests_properties(map_agreement.${fixture} PROPERTIES LABELS map SKIP_RETURN_CODE 77)
+endforeach()
+
+# The plain mode's miss in a map: along one of 200 directions the ray caster meets the
+# 0.3-pixel rod at 66 pixel centres and GL at none (sub-pixel geometry: README, Known
+# limits); the map agreement must find it.
+add_test(NAME map_agreement.thin_rod_subpixel_200 COMMAND test_map_agreement ${CMAKE_CURRENT_SOURCE_DIR}/thin_rod_subpixel.yaml 200 full)
+set_tests_properties(map_agreement.thin_rod_subpixel_200 PROPERTIES LABELS map
+  PASS_REGULAR_EXPRESSION "direction 194 \\([^)]*\\): gl 0, raycast 66 .*1 verdict\\(s\\) differ beyond the tolerance")
+
+# A map's directions against the exact geometry (label exact): `visaccess map --exact` in
+# conservative mode, 60 directions; a false accept fails.
+foreach(fixture paper_cereal_box map_box_on_plane map_box_in_well touching_wall_conservative real_mug captured_shelf)
+  add_test(NAME exact_map.${fixture}
+           COMMAND visaccess map ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --conservative --exact --directions 60)
+  set_tests_properties(exact_map.${fixture} PROPERTIES LABELS exact
+    PASS_REGULAR_EXPRESSION "exact \\(FCL\\) over 60 directions in [0-9.]+ ms: 0 false accept\\(s\\)")
 endforeach()
 
 # compare --exact (label exact): every query of both oracles, plain and conservative, against
@@ -78,7 +100,8 @@ foreach(fixture thin_rod_subpixel_conservative touching_wall_conservative restin
                 touching_wall_side_tolerance slide_tilted_table slide_tilted_table_conservative finger_past_walls
                 finger_past_walls_conservative real_milk_carton real_mug real_cracker_box captured_shelf
                 captured_clutter captured_open_box moveit_table_objects moveit_shelf moveit_old_format
-                panda_paper_cereal_box panda_fingers_past_ledges panda_box_fingers_past_ledges)
+                panda_paper_cereal_box panda_fingers_past_ledges panda_box_fingers_past_ledges
+                map_box_on_plane map_box_in_well)
   add_test(NAME exact.${fixture} COMMAND visaccess compare ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml --exact)
   set_tests_properties(exact.${fixture} PROPERTIES LABELS exact)
 endforeach()

@@ -25,6 +25,7 @@
 #include "visaccess/analysis/work_bound.hpp"
 #include "cli/cloud_commands.hpp"
 #include "cli/moveit_commands.hpp"
+#include "cli/map_command.hpp"
 #include "cli/world_commands.hpp"
 #include "visaccess/compare/paired_oracle.hpp"
 #include "visaccess/compare/result_diff.hpp"
@@ -124,6 +125,7 @@ struct Options {
     OctreeArguments octree;
     ConvertCloudArguments convert_cloud;
     ExportMoveitArguments export_moveit;
+    MapCommandLine map;
 };
 
 // Scene arguments as files: a folder stands for its *.yaml files, in name order (so a
@@ -207,6 +209,8 @@ Options parse(int argc, char** argv, int& help_exit) {
     CLI::App* export_moveit =
         app.add_subcommand("export-moveit", "write the scene's objects, planes, obstacles and octree cells as a MoveIt .scene file");
     add_export_moveit_options(*export_moveit, o.export_moveit);
+    CLI::App* map = app.add_subcommand("map", "the target's accessibility map over the sphere of directions: JSON, PNG, SVG");
+    add_map_options(*map, o.map);
     CLI::App* help = app.add_subcommand("help", "the options of a command");
     std::string help_topic;
     help->add_option("COMMAND", help_topic);
@@ -266,7 +270,7 @@ Options parse(int argc, char** argv, int& help_exit) {
     render->add_flag("--analyze", o.analyze_first, "analyse the scene first and draw its verdicts and chosen grasp");
     add_analysis_options(*render, o, raw);
 
-    for (CLI::App* c : {analyze, check, compare, diff, render, capture, octree, convert_cloud, export_moveit})
+    for (CLI::App* c : {analyze, check, compare, diff, render, capture, octree, convert_cloud, export_moveit, map})
         c->allow_extras();
     if (argc < 2) throw UsageError("no command (try 'visaccess --help')");
     try {
@@ -312,7 +316,8 @@ Options parse(int argc, char** argv, int& help_exit) {
         return o;
     }
     check_leftovers(*parsed, o.command);
-    if (parsed == capture || parsed == octree || parsed == convert_cloud || parsed == export_moveit) return o;  // they check their own values
+    if (parsed == capture || parsed == octree || parsed == convert_cloud || parsed == export_moveit || parsed == map)
+        return o;  // they check their own values
 
     if (o.oracle != "gl" && o.oracle != "raycast") throw UsageError("--oracle must be gl or raycast");
     if (!raw.backend.empty()) {
@@ -808,6 +813,7 @@ int main(int argc, char** argv) {
         if (o.command == "octree") return cmd_octree(o.octree);
         if (o.command == "convert-cloud") return cmd_convert_cloud(o.convert_cloud);
         if (o.command == "export-moveit") return cmd_export_moveit(o.export_moveit);
+        if (o.command == "map") return cmd_map(o.map, argv);
         return cmd_check(o);
     } catch (...) {
         return report_current_error("visaccess");
