@@ -58,7 +58,7 @@ add_test(NAME bench.counts_runs COMMAND visaccess-bench-counts --repeat 1
 set_tests_properties(bench.counts_runs PROPERTIES LABELS bench TIMEOUT 300)
 
 # visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
-visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp LINK visaccess_bench_common visaccess_exact)
+visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp fcl_methods.cpp LINK visaccess_bench_common visaccess_exact fcl octomap octomath)
 
 # The whole report once, quickly (label bench).
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}
@@ -71,7 +71,7 @@ set_tests_properties(bench.report_quick PROPERTIES LABELS bench TIMEOUT 600)
 # The thin-obstacle stress set (issue 10): generated scenes, both oracles and modes against
 # the exact geometry. ctest runs the quick subset: conservative mode must accept nothing
 # the exact geometry blocks, and keep its resting contacts free.
-visaccess_bench(visaccess-stress-thin thin_stress.cpp LINK visaccess_exact)
+visaccess_bench(visaccess-stress-thin thin_stress.cpp fcl_methods.cpp fcl_peer.cpp LINK visaccess_exact fcl octomap octomath)
 target_compile_definitions(visaccess-stress-thin PRIVATE VISACCESS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME bench.thin_stress_quick COMMAND visaccess-stress-thin --quick --out ${PROJECT_BINARY_DIR}/stress-thin-quick)
 set_tests_properties(bench.thin_stress_quick PROPERTIES LABELS "bench;exact")
@@ -102,3 +102,10 @@ target_compile_definitions(visaccess-mutate PRIVATE VISACCESS_BINARY_DIR="${PROJ
 add_test(NAME bench.mutate_sample COMMAND visaccess-mutate paper_cereal_box gripper_blocked_center
          --out ${PROJECT_BINARY_DIR}/mutate-sample)
 set_tests_properties(bench.mutate_sample PROPERTIES LABELS bench TIMEOUT 300)
+
+# FCL as its users call it (bench/fcl_methods): each method's verdicts on tiny sweeps whose
+# answers are known, what FCL 0.7 really does pinned (label exact).
+add_executable(test_fcl_methods test_fcl_methods.cpp fcl_methods.cpp)
+target_link_libraries(test_fcl_methods PRIVATE visaccess_exact fcl octomap octomath visaccess_warnings)
+target_include_directories(test_fcl_methods PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
+visaccess_check_cases(test_fcl_methods PREFIX bench.test_fcl_methods LABELS "bench;exact")

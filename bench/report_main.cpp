@@ -29,6 +29,7 @@
 #include "visaccess/core/error.hpp"
 #include "visaccess/core/safe_write.hpp"
 #include "visaccess/core/timers.hpp"
+#include "fcl_methods.hpp"
 #include "fcl_peer.hpp"
 #include "floor.hpp"
 #include "visaccess/io/scene_loader.hpp"
@@ -113,6 +114,11 @@ Contender fcl_contender(SweepMethod m) {
     return {c ? "fcl_continuous" : "fcl_discrete", c ? "FCL, continuous" : "FCL, discrete",
             [m] { return std::make_unique<FclPeerOracle>(m); }};
 }
+// FCL as its users call it (fcl_methods.hpp): continuousCollide, MoveIt-style discrete poses.
+Contender fcl_user_contender(FclUserMethod m) {
+    return {method_key(m), method_title(m), [m] { return std::make_unique<FclUserOracle>(m); }};
+}
+bool is_fcl(const std::string& key) { return key.rfind("fcl", 0) == 0; }
 
 // The worlds every part measures, at the paper's setting.
 struct Worlds {
@@ -224,6 +230,7 @@ std::vector<Series> sweep(const std::vector<Contender>& contenders, std::vector<
     std::vector<Series> series;
     for (const Contender& c : contenders) series.push_back({c.title, {}});
     series.push_back({contenders[0].title + ", fast counts", {}});  // oracles[0] is GL
+    std::vector<std::string> misses(contenders.size());
     for (const auto& [x, world] : points) {
         char label[64];
         std::snprintf(label, sizeof label, "%g", x);
@@ -234,7 +241,19 @@ std::vector<Series> sweep(const std::vector<Contender>& contenders, std::vector<
         runs.push_back([&oracles, &fast] { analyse(fast, *oracles[0]); });
         const auto m = measure_interleaved(plan, runs);
         for (std::size_t k = 0; k < series.size(); ++k) series[k].points.push_back({x, m[k].summary().median});
+        // The FCL columns' misses against the exact check at this point, for the plot's legend
+        // (fcl_continuous is the exact check: none by construction, not asked again).
+        for (std::size_t k = 0; k < contenders.size(); ++k)
+            if (is_fcl(contenders[k].key) && contenders[k].key != "fcl_continuous") {
+                const MethodMisses mm = misses_against_exact(world, *oracles[k]);
+                if (mm.false_accepts + mm.false_rejects == 0) continue;
+                misses[k] += (misses[k].empty() ? "" : ", ") + std::to_string(mm.false_accepts) + " missed" +
+                             (mm.false_rejects ? " + " + std::to_string(mm.false_rejects) + " false rejects" : "") +
+                             " at " + label;
+            }
     }
+    for (std::size_t k = 0; k < contenders.size(); ++k)
+        if (!misses[k].empty()) series[k].name += " (" + misses[k] + ")";
     return series;
 }
 
@@ -342,7 +361,12 @@ int run_report(const Args& a) {
                                                        : std::vector<std::size_t>{1'000, 10'000, 100'000};
     const std::vector<unsigned> thread_counts = quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4};
     const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
-                                               fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete)};
+                                               fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete),
+                                               fcl_user_contender(FclUserMethod::ccd_libccd),
+                                               fcl_user_contender(FclUserMethod::ccd_indep),
+                                               fcl_user_contender(FclUserMethod::moveit_segment),
+                                               fcl_user_contender(FclUserMethod::moveit_resolution),
+                                               fcl_user_contender(FclUserMethod::moveit_octree)};
     // Loading, the capture rows, the oracle rows, the EGL child, the figures, the sweeps'
     // points, the thread children, the overviews.
     Progress progress{0, 2 + oracle_row_steps(contenders.size()) + 2 +
@@ -405,6 +429,7 @@ int run_report(const Args& a) {
         {"GL, EGL", egl_renderer + (egl_software ? " (EGL's software path: no GPU on this machine)" : "")},
         {"ray caster", "Embree 3, " + std::to_string(std::thread::hardware_concurrency()) + " threads"},
         {"FCL", "FCL 0.7 (libfcl-dev), GJK solver GST_INDEP; discrete poses every resolution step"}};
+    for (const FclUserMethod m : fcl_user_methods) report["renderers"][method_title(m)] = method_meaning(m);
     const View paper_view = access_view(w.paper, w.paper.target_object().access.front());
     report["settings"] = {{"scene", w.paper.name},
                           {"resolution_cm", w.paper.settings.resolution * 100},
@@ -418,7 +443,11 @@ int run_report(const Args& a) {
                                      {{"key", "raycast"}, {"title", "ray caster"}},
                                      {{"key", "fcl_continuous"}, {"title", "FCL, continuous"}},
                                      {{"key", "fcl_discrete"}, {"title", "FCL, discrete"}}});
-    const std::vector<std::string> oracle_columns = {"gl_osmesa", "gl_egl", "raycast", "fcl_continuous", "fcl_discrete"};
+    std::vector<std::string> oracle_columns = {"gl_osmesa", "gl_egl", "raycast", "fcl_continuous", "fcl_discrete"};
+    for (const FclUserMethod m : fcl_user_methods) {
+        report["columns"].push_back({{"key", method_key(m)}, {"title", method_title(m)}});
+        oracle_columns.push_back(method_key(m));
+    }
     const auto oracle_row = [&](const std::string& key, const std::string& label, const std::string& source,
                                 std::optional<double> paper) {
         Json r = row(key, label, paper);
@@ -431,6 +460,8 @@ int run_report(const Args& a) {
         ratios += ratio_text("ray caster/GL", median_of(all, source, "raycast") / gl_ms) + "; ";
         ratios += ratio_text("FCL-c/GL", median_of(all, source, "fcl_continuous") / gl_ms) + "; ";
         ratios += ratio_text("FCL-d/GL", median_of(all, source, "fcl_discrete") / gl_ms);
+        for (const FclUserMethod m : fcl_user_methods)
+            ratios += "; " + ratio_text(method_key(m) + "/GL", median_of(all, source, method_key(m)) / gl_ms);
         r["ratios"] = ratios;
         return r;
     };
@@ -540,7 +571,7 @@ int run_report(const Args& a) {
         for (const std::string& c : oracle_columns) {
             const double r = median_of(all, "analysis", c) / median_of(all, "floor", c);
             floor_ratios[c] = r;
-            if (c.rfind("fcl", 0) != 0) text += (text.empty() ? "" : "; ") + ratio_text(c + " analysis/floor", r);
+            if (!is_fcl(c)) text += (text.empty() ? "" : "; ") + ratio_text(c + " analysis/floor", r);
         }
         table.back()["ratios"] = text;
         table.back()["note"] = "for the FCL peer the floor is the target's sweep per direction against an FCL world built "
@@ -575,6 +606,24 @@ int run_report(const Args& a) {
         if (s.world == &w.paper) {
             f["gl_over_13"] = g / 13;
             f["gl_over_20"] = quality_built ? Json(median_of(all, "quality", "gl_osmesa") / 20) : Json("not built yet");
+        }
+        // Every FCL column on this scene: its time beside GL fast counts, its misses against the exact check.
+        Json columns = Json::array();
+        std::optional<std::pair<std::string, double>> fastest_clean;  // the fastest FCL column without misses
+        for (std::size_t k = 0; k < contenders.size(); ++k) {
+            if (!is_fcl(contenders[k].key)) continue;
+            const std::string& key = contenders[k].key;
+            const double t = median_of(all, s.analysis, key);
+            const MethodMisses mm = misses_against_exact(*s.world, *oracles[k]);
+            columns.push_back({{"key", key}, {"title", contenders[k].title}, {"ms", t},
+                               {"over_gl_fast", t / median_of(all, s.fast, "gl_osmesa")}, {"queries", mm.queries},
+                               {"false_accepts", mm.false_accepts}, {"false_rejects", mm.false_rejects}, {"where", mm.where}});
+            if (mm.false_accepts + mm.false_rejects == 0 && (!fastest_clean || t < fastest_clean->second)) fastest_clean = {key, t};
+        }
+        f["fcl_columns"] = columns;
+        if (fastest_clean) {
+            f["fastest_clean_fcl"] = fastest_clean->first;
+            f["gl_fast_over_fastest_clean_fcl"] = median_of(all, s.fast, "gl_osmesa") / fastest_clean->second;
         }
         figures.push_back(f);
         const VerdictComparison c = compare_with_exact(*s.world, record_queries(*s.world, gl));

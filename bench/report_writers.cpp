@@ -135,6 +135,35 @@ std::string report_markdown(const Json& r) {
           << cell("fcl_continuous_over_gl_fast") << " |\n";
     }
 
+    o << "\n## Every FCL column against GL fast counts, with its misses\n\nEach FCL column's analysis time on each "
+         "scene (median), over GL's with fast counts (< 1: FCL faster), and its verdicts against the exact check "
+         "(FCL, continuous: its own prisms) on every query its own analysis asks: missed = blocked by the exact "
+         "check, free by the column (false accepts); false rejects the other way. What each column is: the "
+         "renderers above.\n\n";
+    o << "| scene | FCL column | median | / GL fast | queries | missed | false rejects | where |\n";
+    o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+    for (const Json& f : r["figures"]) {
+        if (!f.contains("fcl_columns")) continue;
+        for (const Json& c : f["fcl_columns"]) {
+            std::string where;
+            std::size_t shown = 0;
+            for (const Json& w : c["where"]) {
+                if (shown++ == 3) {
+                    where += "; and " + std::to_string(c["where"].size() - 3) + " more";
+                    break;
+                }
+                where += (where.empty() ? "" : "; ") + w.get<std::string>();
+            }
+            o << "| " << f["scene"].get<std::string>() << " | " << c["title"].get<std::string>() << " | "
+              << ms(c["ms"].get<double>()) << " | " << ratio(c["over_gl_fast"].get<double>()) << " | " << c["queries"] << " | "
+              << c["false_accepts"] << " | " << c["false_rejects"] << " | " << md_escape(where) << " |\n";
+        }
+        if (f.contains("fastest_clean_fcl"))
+            o << "| " << f["scene"].get<std::string>() << " | **GL fast / fastest FCL without misses ("
+              << f["fastest_clean_fcl"].get<std::string>() << ")** | | " << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>())
+              << " | | | | |\n";
+    }
+
     o << "\n## FCL's verdicts beside ours\n\nEvery query of the GL analysis decided again on exact geometry (FCL, "
          "GST_INDEP), continuously and as discrete poses every resolution step. FCL sees exact geometry: a "
          "disagreement is a sub-pixel miss of ours (we say free, the continuous check collides) or a step too coarse "
@@ -204,6 +233,10 @@ std::string report_headlines(const Json& r) {
               << ratio(f["fcl_continuous_over_gl_fast"].get<double>());
         o << "\n";
     }
+    for (const Json& f : r["figures"])
+        if (f.contains("fastest_clean_fcl"))
+            o << "  " << f["scene"].get<std::string>() << ": GL fast / fastest FCL without misses ("
+              << f["fastest_clean_fcl"].get<std::string>() << ") " << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>()) << "\n";
     for (const Json& v : r["verdicts"])
         o << "  FCL verdicts on " << v["scene"].get<std::string>() << ": " << v["agree"] << " of " << v["queries"]
           << " agree, " << v["subpixel_misses"] << " sub-pixel misses of ours, " << v["coarse_steps"]

@@ -31,6 +31,8 @@
 #include "visaccess/io/scene_loader.hpp"
 #include "visaccess/oracle/gl/gl_oracle.hpp"
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
+#include "fcl_methods.hpp"
+#include "fcl_peer.hpp"
 
 using namespace visaccess;
 namespace fs = std::filesystem;
@@ -239,6 +241,13 @@ int run(int argc, char** argv) {
     const std::vector<Run> runs{{"gl", false}, {"raycast", false}, {"gl", true}, {"raycast", true}};
 
     std::map<std::tuple<double, bool, std::string, Kind>, Tally> tallies;
+    // FCL as its users call it (fcl_methods.hpp) and the FCL peer's discrete poses, on the
+    // plain-mode scenes, against the same exact check: keyed by (resolution, column, kind).
+    std::vector<std::pair<std::string, std::unique_ptr<Oracle>>> fcl_columns;
+    for (const bench::FclUserMethod m : bench::fcl_user_methods)
+        fcl_columns.emplace_back(bench::method_key(m), std::make_unique<bench::FclUserOracle>(m));
+    fcl_columns.emplace_back("fcl_discrete", std::make_unique<bench::FclPeerOracle>(SweepMethod::discrete));
+    std::map<std::tuple<double, std::string, Kind>, Tally> fcl_tallies;
     MissCurves misses;
     std::size_t conservative_accepts = 0, conservative_contact_rejects = 0, plain_contact_rejects = 0;
     std::size_t fast_runs = 0, fast_coarse = 0, fast_differences = 0;
@@ -259,6 +268,12 @@ int run(int argc, char** argv) {
                     w.settings.conservative = conservative;
                     seal_meshes(w);  // a copied world's meshes start unsealed (world.hpp)
                     judges[conservative] = std::make_unique<QueryJudge>(w, SweepMethod::continuous);
+                }
+                for (const auto& [key, oracle] : fcl_columns) {
+                    const bench::MethodMisses m = bench::misses_against_exact(worlds[false], *oracle);
+                    Tally& t = fcl_tallies[{res, key, kind}];
+                    ++t.scenes;
+                    t.queries += m.queries, t.false_accepts += m.false_accepts, t.false_rejects += m.false_rejects;
                 }
                 for (const Run& r : runs) {
                     World& world = worlds[r.conservative];
@@ -345,6 +360,29 @@ int run(int argc, char** argv) {
                 std::snprintf(line, sizeof line, " %9zu %3zu %3zu\n", all.queries, all.false_accepts, all.false_rejects);
                 table << line;
             }
+    table << "\nFCL as its users call it (bench/fcl_methods.hpp) and the FCL peer's discrete poses (fcl_discrete), "
+             "plain-mode scenes: false accepts / false rejects against the same exact check\n";
+    std::snprintf(line, sizeof line, "%-6s %-22s", "res mm", "FCL column");
+    table << line;
+    for (const Kind k : kinds) {
+        std::snprintf(line, sizeof line, " %13s", kind_name(k));
+        table << line;
+    }
+    table << "   queries  FA  FR\n";
+    for (const double res : resolutions)
+        for (const auto& [key, oracle] : fcl_columns) {
+            std::snprintf(line, sizeof line, "%-6g %-22s", res * 1e3, key.c_str());
+            table << line;
+            Tally all;
+            for (const Kind k : kinds) {
+                const Tally& t = fcl_tallies[{res, key, k}];
+                std::snprintf(line, sizeof line, " %6zu / %4zu", t.false_accepts, t.false_rejects);
+                table << line;
+                all.queries += t.queries, all.false_accepts += t.false_accepts, all.false_rejects += t.false_rejects;
+            }
+            std::snprintf(line, sizeof line, " %9zu %3zu %3zu\n", all.queries, all.false_accepts, all.false_rejects);
+            table << line;
+        }
     table << "\nplain mode miss rate of blocked object sweeps by thickness (missed / blocked)\n";
     std::snprintf(line, sizeof line, "%-6s %-8s %-8s", "res mm", "oracle", "obstacle");
     table << line;
