@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "mesh_parts.hpp"
 #include "scratch_dir.hpp"
 #include "source_dir.hpp"
 #include "visaccess/analysis/grasp_output.hpp"
@@ -101,24 +102,6 @@ void check_fields(const Run& r, double approach_free, double retreat_free, doubl
     CHECK_EQ(g["allowed_touch_objects"][0].as<std::string>(), res.target);
 }
 
-// The gripper's parts (connected components), each as its vertex indices.
-std::vector<std::vector<std::uint32_t>> parts(const TriangleMesh& m) {
-    std::vector<std::uint32_t> parent(m.vertices.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    const auto find = [&](std::uint32_t v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];
-        return v;
-    };
-    for (const auto& t : m.triangles) {
-        parent[find(t[1])] = find(t[0]);
-        parent[find(t[2])] = find(t[0]);
-    }
-    std::map<std::uint32_t, std::vector<std::uint32_t>> by_root;
-    for (std::uint32_t v = 0; v < m.vertices.size(); ++v) by_root[find(v)].push_back(v);
-    std::vector<std::vector<std::uint32_t>> out;
-    for (auto& [root, vs] : by_root) out.push_back(std::move(vs));
-    return out;
-}
 
 // The gripper, placed by the file's pose, in the world: its fingers (the parts reaching past
 // the palm's inner face) lie one on each side of the contact point along the contact curve's
@@ -143,7 +126,7 @@ void check_fingers_around_the_target(const Run& r) {
     double target_low = 1e9, target_high = -1e9;  // the target's extent along c
     for (const Vec3& v : target.world.vertices) target_low = std::min(target_low, (v - p).dot(c)), target_high = std::max(target_high, (v - p).dot(c));
     int fingers = 0, above = 0, below = 0;
-    for (const auto& part : parts(local)) {
+    for (const auto& part : test::mesh_parts(local)) {
         double reach = -1e9, low = 1e9, high = -1e9;
         for (const std::uint32_t i : part) {
             const Vec3 v = pose * local.vertices[i];

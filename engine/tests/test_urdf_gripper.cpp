@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "mesh_parts.hpp"
 #include "scratch_dir.hpp"
 #include "source_dir.hpp"
 #include "visaccess/analysis/analysis.hpp"
@@ -76,20 +77,12 @@ std::string test_gripper(const std::string& frame = "{origin: [0, 0, 0], approac
 
 // The mesh's parts: its connected components (by shared vertices), each one's bounds.
 std::vector<AlignedBox> part_bounds(const TriangleMesh& m) {
-    std::vector<std::uint32_t> parent(m.vertices.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    const auto find = [&](std::uint32_t v) {
-        while (parent[v] != v) v = parent[v] = parent[parent[v]];
-        return v;
-    };
-    for (const auto& t : m.triangles) {
-        parent[find(t[1])] = find(t[0]);
-        parent[find(t[2])] = find(t[0]);
-    }
-    std::map<std::uint32_t, AlignedBox> parts;
-    for (std::uint32_t v = 0; v < m.vertices.size(); ++v) parts[find(v)].extend(m.vertices[v]);
     std::vector<AlignedBox> out;
-    for (const auto& [root, box] : parts) out.push_back(box);
+    for (const auto& part : test::mesh_parts(m)) {
+        AlignedBox box;
+        for (std::uint32_t v : part) box.extend(m.vertices[v]);
+        out.push_back(box);
+    }
     std::sort(out.begin(), out.end(), [](const AlignedBox& a, const AlignedBox& b) {
         return std::tuple(a.min.x(), a.min.z()) < std::tuple(b.min.x(), b.min.z());
     });
