@@ -105,49 +105,44 @@ bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
 
 }  // namespace
 
-std::string method_key(FclUserMethod m) {
-    switch (m) {
-    case FclUserMethod::ccd_libccd: return "fcl_ccd_libccd";
-    case FclUserMethod::ccd_indep: return "fcl_ccd_indep";
-    case FclUserMethod::moveit_segment: return "fcl_moveit_segment";
-    case FclUserMethod::moveit_resolution: return "fcl_moveit_resolution";
-    case FclUserMethod::moveit_octree: return "fcl_moveit_octree";
-    }
-    return "?";
+namespace {
+
+// Each method's key, title and meaning, in one place (indexed by FclUserMethod).
+struct MethodText {
+    FclUserMethod method;
+    const char *key, *title, *meaning;
+};
+#define VISACCESS_FCL_WORLD "; world: DynamicAABBTreeCollisionManager, boxes as fcl::Box, meshes as BVHModel<OBBRSS>"
+constexpr MethodText method_texts[] = {
+    {FclUserMethod::ccd_libccd, "fcl_ccd_libccd", "FCL ccd, libccd",
+     "fcl::continuousCollide, TranslationMotion (CCDM_TRANS), CCDC_CONSERVATIVE_ADVANCEMENT, GST_LIBCCD, "
+     "against the broadphase's candidates for the swept box" VISACCESS_FCL_WORLD ", cells as fcl::Box"},
+    {FclUserMethod::ccd_indep, "fcl_ccd_indep", "FCL ccd, INDEP",
+     "fcl::continuousCollide, TranslationMotion (CCDM_TRANS), CCDC_CONSERVATIVE_ADVANCEMENT, GST_INDEP, "
+     "against the broadphase's candidates for the swept box" VISACCESS_FCL_WORLD ", cells as fcl::Box"},
+    {FclUserMethod::moveit_segment, "fcl_moveit_segment", "FCL MoveIt 1%",
+     "fcl::collide through the manager at poses every 0.01 of the path (MoveIt's default "
+     "longest_valid_segment_fraction) and at its end, first collision stops" VISACCESS_FCL_WORLD ", cells as fcl::Box"},
+    {FclUserMethod::moveit_resolution, "fcl_moveit_resolution", "FCL MoveIt, resolution",
+     "fcl::collide through the manager at poses every resolution step and at the path's end, first "
+     "collision stops" VISACCESS_FCL_WORLD ", cells as fcl::Box"},
+    {FclUserMethod::moveit_octree, "fcl_moveit_octree", "FCL MoveIt 1%, OcTree",
+     "as MoveIt 1%, the cells as one fcl::OcTree (an octomap::OcTree at the finest cell edge, each cell's "
+     "voxels occupied), as MoveIt's occupancy map" VISACCESS_FCL_WORLD},
+};
+#undef VISACCESS_FCL_WORLD
+
+const MethodText& text_of(FclUserMethod m) {
+    for (const MethodText& t : method_texts)
+        if (t.method == m) return t;
+    return method_texts[0];  // unreachable: every method has its row
 }
 
-std::string method_title(FclUserMethod m) {
-    switch (m) {
-    case FclUserMethod::ccd_libccd: return "FCL ccd, libccd";
-    case FclUserMethod::ccd_indep: return "FCL ccd, INDEP";
-    case FclUserMethod::moveit_segment: return "FCL MoveIt 1%";
-    case FclUserMethod::moveit_resolution: return "FCL MoveIt, resolution";
-    case FclUserMethod::moveit_octree: return "FCL MoveIt 1%, OcTree";
-    }
-    return "?";
-}
+}  // namespace
 
-std::string method_meaning(FclUserMethod m) {
-    const std::string world = "; world: DynamicAABBTreeCollisionManager, boxes as fcl::Box, meshes as BVHModel<OBBRSS>";
-    switch (m) {
-    case FclUserMethod::ccd_libccd:
-        return "fcl::continuousCollide, TranslationMotion (CCDM_TRANS), CCDC_CONSERVATIVE_ADVANCEMENT, GST_LIBCCD, "
-               "against the broadphase's candidates for the swept box" + world + ", cells as fcl::Box";
-    case FclUserMethod::ccd_indep:
-        return "fcl::continuousCollide, TranslationMotion (CCDM_TRANS), CCDC_CONSERVATIVE_ADVANCEMENT, GST_INDEP, "
-               "against the broadphase's candidates for the swept box" + world + ", cells as fcl::Box";
-    case FclUserMethod::moveit_segment:
-        return "fcl::collide through the manager at poses every 0.01 of the path (MoveIt's default "
-               "longest_valid_segment_fraction) and at its end, first collision stops" + world + ", cells as fcl::Box";
-    case FclUserMethod::moveit_resolution:
-        return "fcl::collide through the manager at poses every resolution step and at the path's end, first "
-               "collision stops" + world + ", cells as fcl::Box";
-    case FclUserMethod::moveit_octree:
-        return "as MoveIt 1%, the cells as one fcl::OcTree (an octomap::OcTree at the finest cell edge, each cell's "
-               "voxels occupied), as MoveIt's occupancy map" + world;
-    }
-    return "?";
-}
+std::string method_key(FclUserMethod m) { return text_of(m).key; }
+std::string method_title(FclUserMethod m) { return text_of(m).title; }
+std::string method_meaning(FclUserMethod m) { return text_of(m).meaning; }
 
 struct FclUserWorld::Impl {
     std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;

@@ -118,7 +118,7 @@ struct Options {
     bool strip = false, conservative = false, exact = false;
     // render
     std::optional<std::string> picture_out, camera, look_at, scene_pictures;
-    int width = 1024, height = 768;
+    int width = ScenePictureOptions{}.width, height = ScenePictureOptions{}.height;
     bool analyze_first = false;
     // The world-model and cloud commands' own options (cli/world_commands.hpp, cloud_commands.hpp).
     CaptureArguments capture;
