@@ -91,10 +91,10 @@ int main(int argc, char** argv) try {
     for (int k = 0; k < 2; ++k) {
         const double a = median(analysis_ms[k]), m = median(map_ms[k]);
         const MapTiming& t = gl_map[k].timing;
-        std::printf("%-6s %14.2f %14.2f %11.1fx %14.4f %11.1fx  %zu passes, %zu queries, %zu proved free, %zu coarse\n",
+        std::printf("%-6s %14.2f %14.2f %11.1fx %14.4f %11.1fx  %zu passes, %zu queries, %zu proved free, %zu proved blocked, %zu coarse\n",
                     k ? "fast" : "full", a, m, m / a, m / double(directions.size()),
                     (a / double(stored)) / (m / double(directions.size())), t.environment_passes, t.oracle_queries,
-                    t.proved_free, t.coarse_decided);
+                    t.proved_free, t.proved_blocked, t.coarse_decided);
     }
     for (int k = 0; k < 2; ++k)
         for (std::size_t i = 0; i < directions.size(); ++i)

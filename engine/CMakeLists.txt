@@ -84,7 +84,7 @@ target_include_directories(visaccess_io SYSTEM PRIVATE ${VISACCESS_TINYXML_INCLU
 target_link_libraries(visaccess_io PRIVATE urdfdom::urdfdom_model)
 visaccess_layer(oracle oracle
   SOURCES oracle/view.cpp oracle/cell_selection.cpp oracle/conservative_environment.cpp oracle/environment_chunks.cpp
-          oracle/free_space_proof.cpp oracle/shaded_render.cpp
+          oracle/query_proof.cpp oracle/free_space_proof.cpp oracle/blocked_proof.cpp oracle/shaded_render.cpp
   PUBLIC visaccess_world)
 visaccess_layer(analysis analysis
   SOURCES analysis/contact_order.cpp analysis/quality.cpp analysis/analysis.cpp analysis/coarse_cells.cpp analysis/expectation.cpp

@@ -8,13 +8,13 @@
 
 #include "visaccess/core/stopwatch.hpp"
 #include "visaccess/core/timers.hpp"
-#include "visaccess/oracle/free_space_proof.hpp"
+#include "visaccess/oracle/query_proof.hpp"
 #include "visaccess/world/query_bodies.hpp"
 
 namespace visaccess {
 namespace {
 
-Stage map_stage("map"), map_oracle_stage("map.oracle"), map_proof_stage("map.free_space_proofs");
+Stage map_stage("map"), map_oracle_stage("map.oracle"), map_proof_stage("map.proofs");
 Counter map_passes_counter("map.environment_passes"), map_queries_counter("map.queries");
 
 }  // namespace
@@ -95,7 +95,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
     map.settings = s;
     MapTiming& timing = map.timing;
     const bool fast = s.counts == Counts::fast;
-    const bool prove = fast && !s.conservative && options.prove_free;
+    const bool prove = fast && !s.conservative && options.cpu_proofs;
     oracle.set_conservative(s.conservative);
 
     // The views, made before the first pass (a view must stay put while the oracle holds it).
@@ -139,23 +139,26 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
         return b;
     };
 
-    // Fast counts, plain counting: the free-space proof first, on the CPU.
+    // Fast counts, plain counting: the CPU proofs first, blocked then free.
     std::vector<std::size_t> open;  // directions not decided yet
     {
-        FreeSpaceProof proof;
+        QueryProof proof;
         for (std::size_t i = 0; i < directions.size(); ++i) {
             if (prove) {
                 const auto body = body_of(i);
                 if (body->triangles.size() <= map_proof_max_body_triangles) {
                     Stage::Scope p(map_proof_stage);
                     proof.use(fine[i], env, nullptr, s.contact_tolerance);
-                    const bool free = proof.proves_free(*body, target.pose);
-                    timing.proofs_ms += p.stop();
-                    if (free) {
-                        map.directions[i].counted = MapCount::proved_free;
+                    MapDirection& m = map.directions[i];
+                    if ((m.occluded_samples = proof.proved_blocked(*body, target.pose))) {
+                        m.counted = MapCount::proved_blocked;
+                        ++timing.proved_blocked;
+                    } else if (proof.proves_free(*body, target.pose)) {
+                        m.counted = MapCount::proved_free;
                         ++timing.proved_free;
-                        continue;
                     }
+                    timing.proofs_ms += p.stop();
+                    if (m.counted != MapCount::fine) continue;
                 }
             }
             open.push_back(i);

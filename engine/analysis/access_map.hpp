@@ -39,7 +39,7 @@ inline constexpr std::size_t map_proof_max_body_triangles = 4096;
 std::vector<Vec3> fibonacci_directions(std::size_t n, bool hemisphere);
 
 // How a map direction's count was reached (fast counts decide some without the fine grid).
-enum class MapCount { fine, coarse, proved_free };
+enum class MapCount { fine, coarse, proved_free, proved_blocked };
 
 struct MapDirection {
     Vec3 direction;  // world, unit: the access direction (the target leaves along -direction)
@@ -52,9 +52,9 @@ struct MapTiming {
     double total_ms = 0;
     double bodies_ms = 0;       // eroding the target per direction (side_tolerance)
     double views_ms = 0;        // making and reserving the views
-    double proofs_ms = 0;       // the free-space proofs (fast counts, plain counting)
+    double proofs_ms = 0;       // the CPU proofs, free and blocked (fast counts, plain counting)
     double oracle_ms = 0;       // environment passes, queries and read-backs
-    std::size_t environment_passes = 0, oracle_queries = 0, proved_free = 0, coarse_decided = 0;
+    std::size_t environment_passes = 0, oracle_queries = 0, proved_free = 0, proved_blocked = 0, coarse_decided = 0;
 };
 
 struct AccessMap {
@@ -67,9 +67,9 @@ struct AccessMap {
 
 struct MapOptions {
     std::size_t batch = 64;  // directions whose passes are drawn before one read-back
-    // Fast counts (plain counting) may prove a direction free on the CPU; off where every
-    // direction must reach the oracle.
-    bool prove_free = true;
+    // Fast counts (plain counting) may prove a direction free or blocked on the CPU; off
+    // where every direction must reach the oracle.
+    bool cpu_proofs = true;
     // Called after each batch with the directions done so far and the total (progress).
     std::function<void(std::size_t done, std::size_t total)> progress;
 };

@@ -9,7 +9,7 @@
 #include "visaccess/world/query_bodies.hpp"
 #include "visaccess/analysis/quality.hpp"
 #include "visaccess/core/timers.hpp"
-#include "visaccess/oracle/free_space_proof.hpp"
+#include "visaccess/oracle/query_proof.hpp"
 
 namespace visaccess {
 namespace {
@@ -17,18 +17,20 @@ namespace {
 // Registered where they happen (core/timers.hpp); the result's timing_ms is booked from the same scopes.
 Stage analysis_stage("analysis"), environment_stage("analysis.environment"), query_stage("analysis.queries");
 Stage proof_stage("analysis.free_space_proofs");  // part of analysis.queries
+Stage blocked_proof_stage("analysis.blocked_proofs");  // part of analysis.queries
 Counter passes_counter("analysis.environment_passes"), queries_counter("analysis.queries");
 
 // Runs oracle calls, keeps the split between environment passes and queries, and knows
 // which environment the oracle holds, so that a pass runs only when the next query needs
-// another one (fast counts move between a direction's coarse and fine grids). With a
-// free-space proof (fast counts, plain counting), a query it proves free counts 0 without
-// the oracle, and a pass is drawn only once a query needs the oracle.
+// another one (fast counts move between a direction's coarse and fine grids). With the CPU
+// proofs (fast counts, plain counting), a query proved free counts 0 without the oracle, an
+// object proved blocked counts its proved samples, and a pass is drawn only once a query
+// needs the oracle.
 class TimedOracle {
 public:
     TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove)
         : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance),
-          prove_(prove && options.prove_free && batches()) {}
+          prove_(prove && options.cpu_proofs && batches()) {}
 
     // The next queries run on `view` over `env`, with `joined` drawn in when given (the
     // target, for the gripper tests). Views are told apart by address: forget() before a
@@ -101,6 +103,21 @@ public:
             if (submitted[i]) counts[i] = asked[n++];
         return counts;
     }
+    // The object query of a direction decided on the CPU before any pass, on `view` (the
+    // fine grid): its proved samples (object_proved), or 0 proved free (the full count);
+    // nothing where neither proof holds, or proofs are off.
+    std::optional<std::uint64_t> prove_object(const View& view, const Environment& env, const BodyQuery& q) {
+        if (!prove_) return std::nullopt;
+        use(view, env);
+        {
+            Stage::Scope t(query_stage), p(blocked_proof_stage);
+            const std::uint64_t blocked = proof_.proved_blocked(*q.body, q.pose);
+            timing_.query_ms += t.stop();
+            if (blocked) return blocked;
+        }
+        if (proved_free(q)) return 0;
+        return std::nullopt;
+    }
     // A query the analysis used: counted and observed.
     void report(const View& view, const QueryId& id, std::uint64_t n, const QueryPicture* picture = nullptr) {
         ++timing_.queries;
@@ -164,7 +181,7 @@ private:
     double tolerance_;
     bool prove_;
     bool proving_ = false;  // the queries on the environment in use are tried
-    FreeSpaceProof proof_;
+    QueryProof proof_;
     Held wanted_, held_;  // the environment in use, and what the oracle holds: nothing, or that
     std::vector<bool> submitted_to_oracle_;  // per query submitted since the last collect: not proved free
 };
@@ -504,6 +521,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         Environment coarse_env;                      // the coarse object query's environment
         View object;                                 // the fine grid narrowed to the target (object_access_view)
         BodyQuery object_query;                      // the target as this direction tests it
+        std::optional<std::uint64_t> proved_object;  // fast counts: the object's count proved on the CPU
     };
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
@@ -514,7 +532,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         View fine = access_view(world, *access);
         View target_only = object_access_view(world, *access, fine);
         Grids g{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only),
-                BodyQuery{&bodies.object(*access), target.pose}};
+                BodyQuery{&bodies.object(*access), target.pose}, std::nullopt};
         if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
             g.coarse = coarse_access_view(world, *access, g.fine);
             if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
@@ -522,7 +540,13 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         }
         grids.push_back(std::move(g));
     }
+    // Fast counts, plain counting: objects proved blocked (or free) on the CPU need no
+    // coarse pass. Every direction is tried in near mode, the first in far mode (the rest
+    // as they come).
+    for (std::size_t a = 0; a < grids.size() && (a == 0 || s.mode == Mode::near); ++a)
+        grids[a].proved_object = timed.prove_object(grids[a].object, object_env, grids[a].object_query);
     for (const Grids& g : grids) {
+        if (g.proved_object) continue;
         oracle.reserve(g.fine);
         if (g.coarse) oracle.reserve(*g.coarse);
     }
@@ -533,14 +557,14 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     if (s.mode == Mode::near && timed.batches()) {
         const Stopwatch ahead;
         for (Grids& g : grids)
-            if (g.coarse) {
+            if (g.coarse && !g.proved_object) {
                 timed.use_coarse(*g.coarse, g.coarse_env);
                 timed.submit({&g.object_query, 1});
             }
         const std::vector<std::uint64_t> counts = timed.collect();
         std::size_t n = 0;
         for (Grids& g : grids)
-            if (g.coarse) g.coarse_object = counts[n++];
+            if (g.coarse && !g.proved_object) g.coarse_object = counts[n++];
         asked_ahead = n;
         ahead_ms = ahead.elapsed_ms();
     }
@@ -567,7 +591,14 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         // Object visibility (paper V): zero occluded back-face samples means retrievable.
         const BodyQuery& object = grids[a].object_query;
         const QueryId object_query{d.name, "object", std::nullopt, 0, 0, object};
-        if (coarse) {
+        if (s.mode == Mode::far && a > 0 && !grids[a].proved_object)
+            grids[a].proved_object = timed.prove_object(grids[a].object, object_env, object);
+        const std::optional<std::uint64_t>& proved = grids[a].proved_object;
+        if (proved) {
+            d.object_occluded_samples = *proved;
+            d.object_proved = *proved > 0;
+            timed.report(grids[a].object, object_query, *proved);
+        } else if (coarse) {
             QueryId coarse_query = object_query;
             coarse_query.coarse = true;
             if (grids[a].coarse_object) {
@@ -587,7 +618,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         SampleTester tester(world, bodies, timed, view, object_env, d);
         ContactCounts contacts(timed, tester, d, *access, contact_order(access->samples, s.contact_order), object_env,
                                target.world, view, d.object_coarse ? &*coarse : nullptr, s);
-        if (!d.object_coarse) {
+        if (!d.object_coarse && !proved) {
             // An object the coarse grid did not find blocked (plain counting) is most likely
             // free: in near mode its contact queries are asked with it, the target drawn in
             // between, so the direction waits once; they are reported only if it is free.

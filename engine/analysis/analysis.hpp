@@ -32,6 +32,8 @@ struct DirectionResult {
     bool evaluated = false;
     std::uint64_t object_occluded_samples = 0;
     bool object_coarse = false;  // object_occluded_samples counted on the coarse grid (analysis.counts: fast)
+    bool object_proved = false;  // object_occluded_samples proved on the CPU (analysis.counts: fast):
+                                 // samples one environment triangle occludes, at most the full count
     bool retrievable = false;
     std::vector<GripperTrial> gripper;  // in the order tried
     bool accessible = false;
@@ -91,11 +93,12 @@ using QueryObserver = std::function<void(const QueryId&, const View&, std::uint6
 struct AnalysisOptions {
     bool pictures = false;   // every query also fills a QueryPicture (a few extra passes)
     QueryObserver observer;  // optional
-    // Fast counts (plain counting) may report a query proved free on the CPU without asking
-    // the oracle (oracle/free_space_proof.hpp); off where every query must reach the oracle
+    // Fast counts (plain counting) may report a query proved free, or an object proved
+    // blocked, on the CPU without asking the oracle (oracle/query_proof.hpp); off where
+    // every query must reach the oracle
     // (`visaccess compare`, which pairs each with the ray caster's answer). Pictures too ask
     // the oracle for every query.
-    bool prove_free = true;
+    bool cpu_proofs = true;
 };
 
 // Access instances of the target in the order they are tried: priority, highest first;

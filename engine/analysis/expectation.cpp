@@ -79,15 +79,17 @@ std::vector<ExpectationCheck> check_expectations(const Expectation& x, const Ana
         }
         const DirectionResult* d = find_direction(result, e.name);
         std::optional<std::uint64_t> count;
-        bool coarse = false;
-        if (d && d->evaluated && !e.sample) count = d->object_occluded_samples, coarse = d->object_coarse;
+        bool coarse = false, proved = false;
+        if (d && d->evaluated && !e.sample)
+            count = d->object_occluded_samples, coarse = d->object_coarse, proved = d->object_proved;
         if (d && e.sample)
             for (const GripperTrial& t : d->gripper)
                 if (t.index == *e.sample) count = t.occluded_samples, coarse = t.coarse;
         const std::uint64_t tol = x.occluded_tolerance;
-        const bool met = count && !coarse && *count + tol >= e.samples && *count <= e.samples + tol;
+        const bool met = count && !coarse && !proved && *count + tol >= e.samples && *count <= e.samples + tol;
+        const char* partial = coarse ? " (coarse grid)" : proved ? " (proved on the CPU)" : "";
         out.push_back({what, std::to_string(e.samples) + (tol ? " +- " + std::to_string(tol) : ""),
-                       count ? std::to_string(*count) + (coarse ? " (coarse grid)" : "") : "(absent)", met});
+                       count ? std::to_string(*count) + partial : "(absent)", met});
     }
     return out;
 }

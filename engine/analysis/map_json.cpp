@@ -9,6 +9,7 @@ const char* counted_name(MapCount c) {
     switch (c) {
         case MapCount::coarse: return "coarse";
         case MapCount::proved_free: return "proved_free";
+        case MapCount::proved_blocked: return "proved_blocked";
         default: return "fine";
     }
 }
@@ -51,7 +52,7 @@ Json map_json(const AccessMap& map, const std::vector<StoredAccessVerdict>& acce
         j["timing_ms"] = {{"total", t.total_ms},          {"bodies", t.bodies_ms},
                           {"views", t.views_ms},          {"proofs", t.proofs_ms},
                           {"oracle", t.oracle_ms},        {"environment_passes", t.environment_passes},
-                          {"oracle_queries", t.oracle_queries}, {"proved_free", t.proved_free},
+                          {"oracle_queries", t.oracle_queries}, {"proved_free", t.proved_free}, {"proved_blocked", t.proved_blocked},
                           {"coarse_decided", t.coarse_decided}};
     }
     return j;

@@ -276,6 +276,11 @@ static bool coarse_mark(const Json& v) {
     if (!boolean(v)) throw ResultFormatError("", "is false; a count of the fine grid has no 'coarse'", false);
     return true;
 }
+// `proved: true` marks an object's blocked count proved on the CPU (analysis.counts: fast).
+static bool proved_mark(const Json& v) {
+    if (!boolean(v)) throw ResultFormatError("", "is false; a count the oracle gave has no 'proved'", false);
+    return true;
+}
 
 void from_json(const Json& j, GripperTrial& t) {
     const Members m(j, {"index", "point", "occluded_samples", "coarse", "accessible", "stand_off", "overlap", "clearance"});
@@ -295,6 +300,7 @@ void to_json(Json& j, const DirectionResult& d) {
         j["grid"] = {d.grid_width, d.grid_height};
         Json& object = j["object"] = {{"occluded_samples", d.object_occluded_samples}};
         if (d.object_coarse) object["coarse"] = true;
+        if (d.object_proved) object["proved"] = true;
         object["retrievable"] = d.retrievable;
     }
     j["gripper"] = Json::array();
@@ -316,9 +322,14 @@ void from_json(const Json& j, DirectionResult& d) {
         d.grid_width = grid[0];
         d.grid_height = grid[1];
         m("object", [&](const Json& v) {
-            const Members object(v, {"occluded_samples", "coarse", "retrievable"});
+            const Members object(v, {"occluded_samples", "coarse", "proved", "retrievable"});
             d.object_occluded_samples = object("occluded_samples", count);
             if (object.has("coarse")) d.object_coarse = object("coarse", coarse_mark);
+            if (object.has("proved")) d.object_proved = object("proved", proved_mark);
+            if (d.object_coarse && d.object_proved)
+                throw ResultFormatError("proved", "is there beside 'coarse'; a count is one or the other", false);
+            if (d.object_proved && d.object_occluded_samples == 0)
+                throw ResultFormatError("proved", "marks a count of 0; a proved count is of occluded samples", false);
             d.retrievable = object("retrievable", boolean);
         });
     } else {
@@ -459,9 +470,12 @@ void from_json(const Json& j, AnalysisResult& r) {
     if (m.has("octree")) r.octree = m("octree", part<OctreeSummary>);
     r.directions = m("directions", [](const Json& v) { return list(v, part<DirectionResult>); });
     if (r.settings.counts == Counts::full)
-        for (const DirectionResult& d : r.directions)
+        for (const DirectionResult& d : r.directions) {
             if (d.object_coarse || std::any_of(d.gripper.begin(), d.gripper.end(), [](const GripperTrial& t) { return t.coarse; }))
                 throw ResultFormatError("directions", "hold a count of the coarse grid, but settings.counts is not \"fast\"", false);
+            else if (d.object_proved)
+                throw ResultFormatError("directions", "hold a count proved on the CPU, but settings.counts is not \"fast\"", false);
+        }
     r.choice = m("result", [&](const Json& v) { return read_choice(v, r.directions); });
     if (m.has("timing_ms")) m("timing_ms", [&](const Json& v) { read_timing(v, r); });
 }

@@ -686,7 +686,7 @@ int cmd_compare(const Options& o, char** argv) {
                 "diff", "allowed", "verdict");
     std::size_t queries = 0, disagreements = 0;
     AnalysisOptions options;
-    options.prove_free = false;  // fast counts too: every query is asked of both oracles
+    options.cpu_proofs = false;  // fast counts too: every query is asked of both oracles
     options.observer = [&](const QueryId& id, const View& view, std::uint64_t, const QueryPicture*) {
         const QueryPair& q = paired.pair(view, id.query);
         const long long diff = static_cast<long long>(q.secondary) - static_cast<long long>(q.primary);

@@ -197,10 +197,10 @@ int cmd_map(const MapCommandLine& command_line, char** argv) {
     const MapTiming& t = map.timing;
     std::fprintf(out, "%s: target %s, %zu directions, free %.1f %% (oracle %s)\n", map.scene.c_str(), map.target.c_str(),
                  map.directions.size(), 100 * map.free_fraction(), map.oracle.c_str());
-    std::fprintf(out, "  map %.1f ms (%.3f ms a direction: %zu passes, %zu queries, %zu proved free, %zu decided coarse); "
-                      "analysis %.1f ms\n",
+    std::fprintf(out, "  map %.1f ms (%.3f ms a direction: %zu passes, %zu queries, %zu proved free, %zu proved blocked, "
+                      "%zu decided coarse); analysis %.1f ms\n",
                  t.total_ms, t.total_ms / double(map.directions.size()), t.environment_passes, t.oracle_queries,
-                 t.proved_free, t.coarse_decided, analysis_ms);
+                 t.proved_free, t.proved_blocked, t.coarse_decided, analysis_ms);
     for (const StoredAccessVerdict& v : access)
         std::fprintf(out, "  access %-10s %-9s (%llu occluded); nearest map direction %zu, %.2f deg away: %s -> %s\n",
                      v.name.c_str(), v.retrievable ? "free" : "blocked", static_cast<unsigned long long>(v.occluded_samples),

@@ -1,11 +1,10 @@
-#include "visaccess/oracle/free_space_proof.hpp"
+#include "visaccess/oracle/query_proof.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <limits>
 
 #include "visaccess/core/timers.hpp"
-#include "visaccess/oracle/cell_selection.hpp"
 
 namespace visaccess {
 namespace {
@@ -25,113 +24,9 @@ conservative::GridTriangle scaled(const conservative::GridTriangle& t, double in
 
 PixelRect grown(const PixelRect& r, int by) { return {r.x0 - by, r.y0 - by, r.x1 + by, r.y1 + by}; }
 
-// `clip` and `by` metres more on every side: never fewer triangles, nor less room, than the oracles'.
-Clip grown(const Clip& clip, double by) {
-    Clip g = clip;
-    g.workspace.min.array() -= by;
-    g.workspace.max.array() += by;
-    g.sphere_radius += by;
-    return g;
-}
-
-// Every chunk of a selection, whatever its kind.
-std::vector<std::uint32_t> all_chunks(const ChunkSelection& s) {
-    std::vector<std::uint32_t> all = s.closed;
-    all.insert(all.end(), s.inside_clip.begin(), s.inside_clip.end());
-    all.insert(all.end(), s.straddling.begin(), s.straddling.end());
-    return all;
-}
-
 }  // namespace
 
-void FreeSpaceProof::use(const View& view, const Environment& env, const TriangleMesh* joined, double contact_tolerance) {
-    const bool new_view = &view != view_;
-    if (new_view) ++generation_;  // every projection is of another grid
-    if (new_view || &env != env_) {
-        // The clip region on this grid: the workspace box's faces and the sphere's centre.
-        clip_ = grown(env.clip, view.resolution());
-        const TriangleMesh box = make_box(clip_.workspace.max - clip_.workspace.min, clip_.workspace.centre());
-        clip_box_.clear();
-        for (const auto& t : box.triangles)
-            clip_box_.push_back(conservative::to_grid(view, box.vertices[t[0]], box.vertices[t[1]], box.vertices[t[2]]));
-        if (clip_.sphere_centre) sphere_centre_ = view.to_grid(*clip_.sphere_centre);
-    }
-    view_ = &view, env_ = &env, joined_ = joined;
-    tolerance_ = contact_tolerance;
-    room_lost_ = 1e-5 * view.depth_range();
-}
-
-void FreeSpaceProof::forget() {
-    view_ = nullptr, env_ = nullptr, joined_ = nullptr;
-    parts_.clear();
-}
-
-// The part made of `source` (the environment, or the joined mesh when given), its chunks
-// found at its first proof.
-FreeSpaceProof::Part& FreeSpaceProof::part_of(const void* source, const Environment& env, const TriangleMesh* mesh) {
-    for (Part& p : parts_)
-        if (p.source == source) return p;
-    Part& part = parts_.emplace_back();
-    part.source = source;
-    // The GL oracle's own chunks: every triangle either oracle may count.
-    const TriangleMesh* meshes[] = {mesh};
-    part.chunks = mesh ? ChunkedEnvironment::shared(meshes, nullptr, env.clip)
-                       : ChunkedEnvironment::shared(env.meshes, env.cells, env.clip);
-    part.projected.assign(part.chunks->chunks.size(), 0);  // generations start at 1
-    part.first.assign(part.chunks->chunks.size(), 0);
-    return part;
-}
-
-// What the part holds of another view goes: its projections, and the chunks it saw.
-void FreeSpaceProof::refresh(Part& part) {
-    if (part.generation == generation_) return;
-    part.generation = generation_;
-    part.triangles.clear();
-    const std::vector<std::uint32_t> seen = all_chunks(part.chunks->select(*view_, tolerance_));
-    part.seen.reset();
-    if (seen.size() <= max_listed_chunks) part.seen = seen;
-}
-
-const FreeSpaceProof::GridTriangle* FreeSpaceProof::project(Part& part, std::uint32_t chunk) {
-    if (part.projected[chunk] != generation_) {
-        const ChunkedEnvironment& ce = *part.chunks;
-        const EnvironmentChunk& c = ce.chunks[chunk];
-        const auto vertex = [&](std::uint32_t index) {
-            const std::uint32_t v = ce.indices[index];
-            return Vec3(ce.positions[3 * v], ce.positions[3 * v + 1], ce.positions[3 * v + 2]);  // the float vertices drawn
-        };
-        part.projected[chunk] = generation_;
-        part.first[chunk] = static_cast<std::uint32_t>(part.triangles.size());
-        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3) {
-            GridTriangle t;
-            t.g = conservative::to_grid(*view_, vertex(i), vertex(i + 1), vertex(i + 2));
-            t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
-            t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
-            t.zmin = std::min({t.g.z[0], t.g.z[1], t.g.z[2]});
-            part.triangles.push_back(t);
-        }
-    }
-    return part.triangles.data() + part.first[chunk];
-}
-
-// The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass,
-// into `chunks`; returns their triangles.
-std::uint64_t FreeSpaceProof::near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const {
-    const ChunkedEnvironment& ce = *part.chunks;
-    if (part.seen) {  // as select() tests its chunks, over the few the view's region sees
-        chunks.clear();
-        const double cutoff = near.environment_cutoff(tolerance_);
-        for (const std::uint32_t k : *part.seen)
-            if (may_reach_region_before(near, ce.chunks[k].bounds, cutoff)) chunks.push_back(k);
-    } else {
-        chunks = all_chunks(ce.select(near, tolerance_));
-    }
-    std::uint64_t triangles = 0;
-    for (const std::uint32_t k : chunks) triangles += ce.chunks[k].count / 3;
-    return triangles;
-}
-
-bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
+bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     const PixelRect footprint = footprint_ = view_->query_footprint(body.bounds(), pose);
     if (footprint.empty()) return true;  // no pixel to count
 
@@ -196,7 +91,7 @@ bool FreeSpaceProof::proves_free(const TriangleMesh& body, const Pose& pose) {
 
 // The least depth at which rays through square (i, j) of `size` pixels enter the clip region
 // (grown); +inf where none does.
-double FreeSpaceProof::clip_entry(int i, int j, int size) const {
+double QueryProof::clip_entry(int i, int j, int size) const {
     const double inverse = 1.0 / size;
     double box = inf;  // the box's faces over the square: the nearest is a front face's
     for (const conservative::GridTriangle& t : clip_box_) {
@@ -214,7 +109,7 @@ double FreeSpaceProof::clip_entry(int i, int j, int size) const {
 
 // Whether square (i, j) of `size` pixels holds no occluded sample, given the triangles of
 // level `depth` that may reach it (its parent's).
-bool FreeSpaceProof::free_over(int i, int j, int size, std::size_t depth) {
+bool QueryProof::free_over(int i, int j, int size, std::size_t depth) {
     // Only pixels of the footprint are counted (the oracles look nowhere else).
     if (intersection({i * size, j * size, (i + 1) * size, (j + 1) * size}, footprint_).empty()) return true;
     const double inverse = 1.0 / size;

@@ -76,10 +76,10 @@ visaccess_check_cases(test_start_up PREFIX unit.test_start_up LABELS unit SKIP_R
 target_compile_definitions(test_start_up PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 
 # The free-space proof of fast counts: what it proves free, both oracles count 0.
-add_executable(test_free_space_proof test_free_space_proof.cpp)
-target_link_libraries(test_free_space_proof PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
-visaccess_check_cases(test_free_space_proof PREFIX unit.test_free_space_proof LABELS unit)
-target_compile_definitions(test_free_space_proof PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+add_executable(test_query_proof test_query_proof.cpp)
+target_link_libraries(test_query_proof PRIVATE visaccess_engine visaccess_gl visaccess_raycast visaccess_warnings)
+visaccess_check_cases(test_query_proof PREFIX unit.test_query_proof LABELS unit)
+target_compile_definitions(test_query_proof PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 
 # Accessibility maps: the lattice, erosion along any direction, the closed-form fixtures
 # (scenes/map_box_*.yaml) on both oracles, fast counts, the picture.

@@ -237,14 +237,17 @@ TEST_CASE(box_in_well_matches_its_closed_form_on_gl) {
 
 TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     // Fast counts on the paper fixture (its 0.05 cm grid: every view's region is large
-    // enough for the coarse grid): the same verdicts, most blocked directions decided on the
-    // coarse grid, each of those asked once there and never on the fine grid.
+    // enough for the coarse grid), without the CPU proofs: the same verdicts, most blocked
+    // directions decided on the coarse grid, each of those asked once there and never on
+    // the fine grid.
     auto oracle = gl_or_skip();
     World world = load_scene(scene("paper_cereal_box"));
     const std::vector<Vec3> d = fibonacci_directions(100, false);
     const AccessMap full = compute_access_map(world, *oracle, d);
     world.settings.counts = Counts::fast;
-    const AccessMap fast = compute_access_map(world, *oracle, d);
+    MapOptions no_proofs;
+    no_proofs.cpu_proofs = false;
+    const AccessMap fast = compute_access_map(world, *oracle, d, no_proofs);
     std::size_t blocked = 0;
     for (std::size_t i = 0; i < d.size(); ++i) {
         CHECK_EQ(full.directions[i].retrievable, fast.directions[i].retrievable);
@@ -262,6 +265,31 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     CHECK(fast.timing.oracle_queries >= 100u - fast.timing.proved_free + fine);
     CHECK(fast.timing.oracle_queries <= 300u - 2 * fast.timing.proved_free - fast.timing.coarse_decided);
     CHECK_EQ(fast.timing.environment_passes, fast.timing.oracle_queries);
+    CHECK_EQ(fast.timing.proved_free + fast.timing.proved_blocked, 0u);
+
+    // With them: most blocked directions proved blocked on the CPU, by at most their full
+    // counts, the rest as above, and the same verdicts.
+    const AccessMap proved = compute_access_map(world, *oracle, d);
+    std::size_t proved_blocked = 0, proved_free = 0, asked = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        const MapDirection& m = proved.directions[i];
+        CHECK_EQ(full.directions[i].retrievable, m.retrievable);
+        if (m.counted == MapCount::proved_blocked) {
+            ++proved_blocked;
+            CHECK(m.occluded_samples > 0u && m.occluded_samples <= full.directions[i].occluded_samples);
+        }
+        if (m.counted == MapCount::proved_free) {
+            ++proved_free;
+            CHECK_EQ(m.occluded_samples, 0u);
+        }
+        asked += m.counted == MapCount::fine || m.counted == MapCount::coarse;
+    }
+    std::printf("  proved blocked %zu, proved free %zu, asked %zu of 100\n", proved_blocked, proved_free, asked);
+    CHECK(proved_blocked > 75u);
+    CHECK_EQ(proved_blocked, proved.timing.proved_blocked);
+    CHECK_EQ(proved_free, proved.timing.proved_free);
+    CHECK_EQ(asked, 100u - proved_blocked - proved_free);
+    CHECK(proved.timing.environment_passes <= 3 * asked);
 }
 
 TEST_CASE(stored_access_agrees_with_the_nearest_direction) {

@@ -47,22 +47,37 @@ World paper_fixture(bool conservative, Counts counts) {
     return w;
 }
 
+// The analysis without the CPU proofs (oracle/query_proof.hpp): every query reaches the
+// oracle, so the coarse grid decides what the proofs would have.
+AnalysisOptions without_proofs() {
+    AnalysisOptions o;
+    o.cpu_proofs = false;
+    return o;
+}
+
 // Full and fast counts of the paper fixture on `oracle`: the same verdicts, and each count
 // marked coarse exactly where the coarse grid decides (plain: a block, proven by an
 // occluded coarse sample, which is one of the fine grid's, so at most the full count;
-// conservative: freedom, a zero).
-void full_and_fast_agree(Oracle& oracle, bool conservative) {
+// conservative: freedom, a zero). With the CPU proofs (plain counting), the blocked objects
+// are proved on the CPU instead, at most their full counts too, and no count is coarse.
+void full_and_fast_agree(Oracle& oracle, bool conservative, bool proofs) {
     const AnalysisResult full = analyse(paper_fixture(conservative, Counts::full), oracle);
-    const AnalysisResult fast = analyse(paper_fixture(conservative, Counts::fast), oracle);
+    const AnalysisResult fast =
+        analyse(paper_fixture(conservative, Counts::fast), oracle, proofs ? AnalysisOptions{} : without_proofs());
     for (const std::string& line : diff_results(full, fast, verdicts_only)) std::printf("  %s\n", line.c_str());
     CHECK(diff_results(full, fast, verdicts_only).empty());
     CHECK_EQ(fast.settings.counts, Counts::fast);
-    std::size_t coarse = 0;
+    std::size_t coarse = 0, proved = 0;
+    const bool proving = proofs && !conservative;
     for (std::size_t i = 0; i < fast.directions.size(); ++i) {
         const DirectionResult& f = fast.directions[i];
         const DirectionResult& e = full.directions[i];
-        CHECK_EQ(f.object_coarse, coarse_count_decides(f.object_occluded_samples, conservative));
-        if (f.object_coarse) {
+        CHECK_EQ(f.object_coarse, !proving && coarse_count_decides(f.object_occluded_samples, conservative));
+        CHECK_EQ(f.object_proved, proving && f.object_occluded_samples > 0);
+        if (f.object_proved) {
+            ++proved;
+            CHECK(f.object_occluded_samples <= e.object_occluded_samples);
+        } else if (f.object_coarse) {
             ++coarse;
             CHECK(conservative ? f.object_occluded_samples == 0 : f.object_occluded_samples <= e.object_occluded_samples);
         } else {
@@ -75,9 +90,10 @@ void full_and_fast_agree(Oracle& oracle, bool conservative) {
             if (!f.gripper[k].coarse) CHECK_EQ(f.gripper[k].occluded_samples, e.gripper[k].occluded_samples);
         }
     }
-    // The fixture's three blocked directions (plain), or its free one's object and 9 contacts
-    // (conservative), are decided on the coarse grid.
-    CHECK_EQ(coarse, conservative ? 10u : 3u);
+    // The fixture's three blocked directions (plain: on the coarse grid, or proved on the
+    // CPU), or its free one's object and 9 contacts (conservative), are decided there.
+    CHECK_EQ(coarse, conservative ? 10u : proving ? 0u : 3u);
+    CHECK_EQ(proved, proving ? 3u : 0u);
     // The blocks are found on a ninth of the pixels: fewer samples counted.
     if (!conservative)
         for (std::size_t i = 0; i < fast.directions.size(); ++i)
@@ -203,12 +219,13 @@ TEST_CASE(a_coarse_pass_over_many_cells_draws_those_nearest_the_target) {
 }
 
 // Against part of the cells, the blocked direction is still proven blocked on the coarse
-// grid, with fewer samples than against all of them, and both oracles give full verdicts.
+// grid, with fewer samples than against all of them, and both oracles give full verdicts
+// (without the CPU proofs, which would prove it blocked before any pass).
 TEST_CASE(fast_counts_over_part_of_the_cells_give_full_verdicts) {
     std::vector<std::uint64_t> blocked_counts;
     for (const auto& oracle : test::both_oracles()) {
         const AnalysisResult full = analyse(wall_of_cells(Counts::full), *oracle);
-        const AnalysisResult fast = analyse(wall_of_cells(Counts::fast), *oracle);
+        const AnalysisResult fast = analyse(wall_of_cells(Counts::fast), *oracle, without_proofs());
         for (const std::string& line : diff_results(full, fast, verdicts_only)) std::printf("  %s\n", line.c_str());
         CHECK(diff_results(full, fast, verdicts_only).empty());
         for (std::size_t i = 0; i < fast.directions.size(); ++i) {
@@ -224,14 +241,18 @@ TEST_CASE(fast_counts_over_part_of_the_cells_give_full_verdicts) {
 
 TEST_CASE(fast_counts_give_full_verdicts_on_the_ray_caster) {
     auto rc = make_raycast_oracle(2);
-    full_and_fast_agree(*rc, false);
-    full_and_fast_agree(*rc, true);
+    for (const bool proofs : {false, true}) {
+        full_and_fast_agree(*rc, false, proofs);
+        full_and_fast_agree(*rc, true, proofs);
+    }
 }
 
 TEST_CASE(fast_counts_give_full_verdicts_on_gl) {
     auto gl = osmesa_or_skip();
-    full_and_fast_agree(*gl, false);
-    full_and_fast_agree(*gl, true);
+    for (const bool proofs : {false, true}) {
+        full_and_fast_agree(*gl, false, proofs);
+        full_and_fast_agree(*gl, true, proofs);
+    }
 }
 
 // The analysis tells the oracle every view before the first (Oracle::reserve): GL allocates
@@ -243,6 +264,7 @@ TEST_CASE(an_analysis_allocates_the_gl_framebuffer_once) {
         AnalysisOptions options;
         options.pictures = pictures;
         options.observer = [](const QueryId&, const View&, std::uint64_t, const QueryPicture*) {};
+        options.cpu_proofs = false;  // the coarse views are drawn
         const StatsSnapshot before = StatsSnapshot::now();
         analyse(paper_fixture(false, Counts::fast), *gl, options);
         analyse(paper_fixture(false, Counts::full), *gl, options);  // the same views: no more
@@ -256,14 +278,14 @@ TEST_CASE(a_run_of_smaller_views_shrinks_the_gl_framebuffer_once) {
     auto gl = osmesa_or_skip();
     World fine = paper_fixture(false, Counts::fast);
     fine.settings.resolution = 0.00025;  // 2400 x 2400: four times the pixels
-    analyse(fine, *gl);
+    analyse(fine, *gl, without_proofs());  // every view drawn
     const World paper = paper_fixture(false, Counts::fast);
     const StatsSnapshot before = StatsSnapshot::now();
-    const AnalysisResult shrunk = analyse(paper, *gl);
-    analyse(paper, *gl);  // the same views again: no more
+    const AnalysisResult shrunk = analyse(paper, *gl, without_proofs());
+    analyse(paper, *gl, without_proofs());  // the same views again: no more
     CHECK_EQ(StatsSnapshot::now().since(before).counter("gl.framebuffer_allocations"), 1u);
     auto fresh = osmesa_or_skip();
-    CHECK(diff_results(analyse(paper, *fresh), shrunk, exact_counts).empty());
+    CHECK(diff_results(analyse(paper, *fresh, without_proofs()), shrunk, exact_counts).empty());
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

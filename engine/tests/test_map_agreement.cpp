@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
         const auto raycast = make_raycast_oracle();
         const std::vector<Vec3> directions = fibonacci_directions(n, false);
         MapOptions options;
-        options.prove_free = false;  // every direction asked of both oracles
+        options.cpu_proofs = false;  // every direction asked of both oracles
         const AccessMap a = compute_access_map(world, *gl, directions, options);
         const AccessMap b = compute_access_map(world, *raycast, directions, options);
         std::size_t verdicts = 0, beyond = 0, counts = 0;

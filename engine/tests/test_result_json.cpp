@@ -74,20 +74,29 @@ TEST_CASE(a_full_result_reads_and_writes_back_byte_for_byte) {
     }
 }
 
-TEST_CASE(a_result_of_fast_counts_reads_and_writes_back_with_its_coarse_marks) {
+TEST_CASE(a_result_of_fast_counts_reads_and_writes_back_with_its_coarse_and_proved_marks) {
     World world = load_scene(source_dir() / "scenes" / "paper_cereal_box.yaml");
     world.settings.counts = Counts::fast;
     const auto oracle = make_raycast_oracle(1);
-    const AnalysisResult r = analyse(world, *oracle);
-    const std::string text = written(r);
-    CHECK(text.find("\"counts\": \"fast\"") != std::string::npos);
-    const AnalysisResult back = Json::parse(text).get<AnalysisResult>();
-    CHECK(written(back) == text);
-    CHECK_EQ(back.settings.counts, Counts::fast);
-    REQUIRE(back.directions.size() == 4);
-    // -x, +x and +y are blocked on the coarse grid, -y free on the fine one.
-    for (const std::size_t i : {0u, 1u, 3u}) CHECK(back.directions[i].object_coarse);
-    CHECK(!back.directions[2].object_coarse);
+    for (const bool proofs : {false, true}) {
+        AnalysisOptions options;
+        options.cpu_proofs = proofs;
+        const AnalysisResult r = analyse(world, *oracle, options);
+        const std::string text = written(r);
+        CHECK(text.find("\"counts\": \"fast\"") != std::string::npos);
+        CHECK_EQ(text.find("\"proved\": true") != std::string::npos, proofs);
+        const AnalysisResult back = Json::parse(text).get<AnalysisResult>();
+        CHECK(written(back) == text);
+        CHECK_EQ(back.settings.counts, Counts::fast);
+        REQUIRE(back.directions.size() == 4);
+        // -x, +x and +y are blocked on the coarse grid (or proved blocked on the CPU), -y
+        // free on the fine one (or proved free: unmarked, the full count).
+        for (const std::size_t i : {0u, 1u, 3u}) {
+            CHECK_EQ(back.directions[i].object_coarse, !proofs);
+            CHECK_EQ(back.directions[i].object_proved, proofs);
+        }
+        CHECK(!back.directions[2].object_coarse && !back.directions[2].object_proved);
+    }
 }
 
 TEST_CASE(a_side_tolerance_in_force_is_written_and_read_back) {
@@ -171,6 +180,18 @@ TEST_CASE(a_document_that_is_no_result_is_refused_where_it_is_wrong) {
          "its 'directions[0].object.coarse' is false; a count of the fine grid has no 'coarse'", false},
         {"a coarse count in a result of full counts", [](Json& j) { j["directions"][2]["gripper"][0]["coarse"] = true; },
          "its 'directions' hold a count of the coarse grid, but settings.counts is not \"fast\"", false},
+        {"a proved mark of false", [](Json& j) { j["directions"][0]["object"]["proved"] = false; },
+         "its 'directions[0].object.proved' is false; a count the oracle gave has no 'proved'", false},
+        {"a proved count of 0", [](Json& j) { j["directions"][2]["object"]["proved"] = true; },
+         "its 'directions[2].object.proved' marks a count of 0; a proved count is of occluded samples", false},
+        {"a proved count beside a coarse mark",
+         [](Json& j) {
+             j["directions"][0]["object"]["coarse"] = true;
+             j["directions"][0]["object"]["proved"] = true;
+         },
+         "its 'directions[0].object.proved' is there beside 'coarse'; a count is one or the other", false},
+        {"a proved count in a result of full counts", [](Json& j) { j["directions"][0]["object"]["proved"] = true; },
+         "its 'directions' hold a count proved on the CPU, but settings.counts is not \"fast\"", false},
     };
     for (const Bad& bad : table) {
         Json j = paper_golden();

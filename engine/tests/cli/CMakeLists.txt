@@ -42,9 +42,14 @@ cli_test(bad_counts_override RC 2
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --counts quick
   STDERR "visaccess: error: --counts must be full or fast")
 # Fast counts: the paper's blocked directions counted on the coarse grid, the same verdicts.
-cli_test(fast_counts_mark_their_coarse_counts RC 0
+# Plain counting: the blocked objects proved on the CPU; conservative: the free direction's
+# zeros from the coarse squares.
+cli_test(fast_counts_mark_their_proved_counts RC 0
   COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --counts fast --json -
-  STDOUT "occluded_samples.: [0-9]+,[ \n]*.coarse.: true,[ \n]*.retrievable.: false")
+  STDOUT "occluded_samples.: [1-9][0-9]*,[ \n]*.proved.: true,[ \n]*.retrievable.: false")
+cli_test(fast_counts_mark_their_coarse_counts RC 0
+  COMMAND $<TARGET_FILE:visaccess> analyze ${paper} --counts fast --conservative --json -
+  STDOUT "occluded_samples.: 0,[ \n]*.coarse.: true,[ \n]*.retrievable.: true")
 cli_test(fast_and_full_goldens_differ_in_counts_only RC 0
   COMMAND $<TARGET_FILE:visaccess> diff ${PROJECT_SOURCE_DIR}/golden/paper_cereal_box.json
           ${PROJECT_SOURCE_DIR}/golden/fast/paper_cereal_box.json --tolerance verdicts

@@ -1,10 +1,11 @@
 #pragma once
-// A proof, on the CPU and without rendering, that a query counts 0 on the plain pixel rule
+// Proofs on the CPU, without rendering, of what a query counts on the plain pixel rule
 // (oracle.hpp), whichever oracle would answer it: fast counts (analysis.counts: fast) then
-// report the 0 without asking. Where nothing lies near a body's footprint but the target,
-// a handful of triangles decide what a GL pass and a read-back of the rasterizer, or a few
-// thousand rays, would (the free direction of a scene, every sample of it).
+// report the answer without asking. A handful of triangles decide what a GL pass and a
+// read-back of the rasterizer, or a few thousand rays, would.
 //
+// Free (proves_free: the query counts 0, the full count itself). Where nothing lies near a
+// body's footprint but the target, the free direction of a scene, every sample of it.
 // The bound is the conservative rule's (conservative_rule.hpp) on squares as large as the
 // body's footprint and halves of them down to single pixels: over a square, every back face
 // of the body lies no deeper than the far bound of the body's triangles there, and every
@@ -21,8 +22,32 @@
 //   samples the same planes within a pixel centre's half pixel of its square, and 1e-5 of
 //   the view's depth range is taken off the room for float depths (the GL oracle's depth
 //   buffer holds 32-bit floats in [0, 1]: its rounding is a hundred times less).
-// Not for the conservative counting of analysis.conservative, whose environment is cut to
-// the clip region and counted by its own rule.
+//
+// Blocked (proved_blocked: some samples the full grid counts, the mirror of the free
+// proof). A sample is one back face of the body at one pixel centre; it is occluded when
+// the environment there lies nearer than the back face by more than the tolerance, and
+// any one environment triangle there bounds the environment's depth from above (more
+// triangles only lie nearer). So a pixel centre proves a sample occluded where, with room
+// for everything the oracles round:
+// - a back face of the body and an environment triangle both cover it by 1/16 pixel more
+//   than their edges (a rasterizer snaps vertices to 1/256 pixel, float grid coordinates
+//   err by 1e-3 pixel at the largest grid; Embree hits a triangle that covers its ray);
+// - the back face's plane there lies deeper than the triangle's by more than the
+//   tolerance, plus each plane's depth change over 1/64 pixel (the snapping), plus 1e-4 of
+//   the view's depth range (float depths, and the ray caster's merging of back-face hits
+//   within 256 float epsilons of the range, which keeps the nearest);
+// - the triangle's point there lies inside the clip region by an eighth of a pixel (both
+//   oracles drop environment outside it), and, for octree cells' cubes (whose back faces
+//   the GL oracle culls), faces the view.
+// The centres tried are a lattice of at most 16 x 16 of the footprint's pixels (and the
+// centre nearest each environment triangle's centroid, where it lies in the footprint);
+// the environment's chunks near the footprint are tried one by one, and the first triangle
+// that proves a sample gives the count: the samples of the lattice it alone proves, each
+// one of the full count's, so the count is at most the full one. At most
+// max_blocking_triangles are tried; then nothing is proved and the oracle is asked.
+//
+// Neither is for the conservative counting of analysis.conservative, whose environment is
+// cut to the clip region and counted by its own rule.
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -38,13 +63,17 @@
 
 namespace visaccess {
 
-class FreeSpaceProof {
+class QueryProof {
 public:
     // A body whose footprint has more environment triangles near it (before the cut-off)
     // is left to the oracle untried: clutter that close mostly blocks, and finding the
     // blocked pixel cost 0.07-0.16 ms a query against 600-1900 triangles (the report's
     // 1000 boxes in the sweeps and clutter clouds), more than the query it would save.
     static constexpr std::uint64_t max_environment_triangles = 512;
+
+    // Tried against at most this many environment triangles near a footprint (nearest
+    // chunks first), a blocked proof gives up: a free query costs every one of them.
+    static constexpr std::uint64_t max_blocking_triangles = 4096;
 
     // The environment the next proofs are against: `env`, and `joined` when given (the
     // target, for the gripper), on `view`'s grid; before the first proof. Each must outlive
@@ -53,6 +82,9 @@ public:
     // True only where the query counts 0 on the plain pixel rule; false proves nothing.
     // The footprint is checked as the oracles check it (View::query_footprint throws).
     bool proves_free(const TriangleMesh& body, const Pose& pose);
+    // Samples of the query proved occluded (at least 1, at most its count on the plain
+    // pixel rule); 0 proves nothing. The footprint is checked as proves_free checks it.
+    std::uint64_t proved_blocked(const TriangleMesh& body, const Pose& pose);
     // Before the view or environment in use goes out of scope: the next use() starts afresh.
     void forget();
 
@@ -82,6 +114,7 @@ private:
     std::uint64_t near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const;
     bool free_over(int i, int j, int size, std::size_t depth);
     double clip_entry(int i, int j, int size) const;
+    std::uint64_t blocked_by(const GridTriangle& t, bool closed) const;
 
     // What use() was given.
     const View* view_ = nullptr;
@@ -89,6 +122,7 @@ private:
     const TriangleMesh* joined_ = nullptr;
     double tolerance_ = 0, room_lost_ = 0;
     Clip clip_;  // the environment's, grown by a pixel
+    Clip inner_clip_;  // the environment's, shrunk by an eighth of a pixel (and Clip::slack)
     std::vector<conservative::GridTriangle> clip_box_;  // its workspace's faces on the grid
     Eigen::Vector3d sphere_centre_;                    // its sphere's centre on the grid
     std::uint32_t generation_ = 0;  // of the view in use: what parts hold for older ones is stale
@@ -99,6 +133,10 @@ private:
     std::vector<const GridTriangle*> near_;
     std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
     std::vector<std::uint32_t> near_chunks_[2];  // per part used: the chunks near a footprint
+    // A blocked proof's lattice of pixel centres, and per lattice point the deepest back
+    // face of the body there, less its snapping room (-inf: none covers it).
+    std::vector<int> lattice_x_, lattice_y_;
+    std::vector<double> lattice_depth_;
 };
 
 }  // namespace visaccess

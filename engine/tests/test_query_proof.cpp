@@ -1,10 +1,11 @@
-// The free-space proof (oracle/free_space_proof.hpp) errs only one way: a query it proves
-// free counts 0 on both oracles. Hand cases at 1 mm pixels in a 100 mm workspace, looking
-// down -z, a 0.5 mm tolerance; then random worlds of boxes, a tilted plane, octree cells
-// and a joined target, seen along random directions, with bodies laid on the environment's
-// surfaces within a pixel of the tolerance, where a loose bound would show first. Then the
-// analysis: fast counts prove the paper fixture's free direction without the oracle, with
-// the counts of full counts, and full counts never use the proof.
+// The CPU proofs (oracle/query_proof.hpp) err only one way: a query proved free counts 0
+// on both oracles, and a query proved blocked counts at least its proved samples on both.
+// Hand cases at 1 mm pixels in a 100 mm workspace, looking down -z, a 0.5 mm tolerance;
+// then random worlds of boxes, a tilted plane, octree cells and a joined target, seen
+// along random directions, with bodies laid on the environment's surfaces within a pixel
+// of the tolerance, where a loose bound would show first. Then the analysis: fast counts
+// decide the paper fixture without a pass (its blocked directions proved blocked, its free
+// direction proved free), with the verdicts of full counts, and full counts never prove.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -18,7 +19,7 @@
 #include "visaccess/core/splitmix64.hpp"
 #include "visaccess/core/timers.hpp"
 #include "visaccess/io/scene_loader.hpp"
-#include "visaccess/oracle/free_space_proof.hpp"
+#include "visaccess/oracle/query_proof.hpp"
 #include "visaccess/world/octree.hpp"
 
 using namespace visaccess;
@@ -62,7 +63,7 @@ struct PlateScene {
 TEST_CASE(a_body_above_the_surface_by_less_than_the_tolerance_is_proved_free) {
     PlateScene s;
     auto oracles = test::both_oracles();
-    FreeSpaceProof proof;
+    QueryProof proof;
     proof.use(s.view, s.env, nullptr, tolerance);
     // Bottom at z 42 - 0.4 mm: into the plate by less than the tolerance (free); at 42 - 0.6:
     // by more (every sample of the bottom counts); at 42 + 5: well clear.
@@ -78,12 +79,18 @@ TEST_CASE(a_body_above_the_surface_by_less_than_the_tolerance_is_proved_free) {
     CHECK(proof.proves_free(*queries[0].body, queries[0].pose));
     CHECK(!proof.proves_free(*queries[1].body, queries[1].pose));
     CHECK(proof.proves_free(*queries[2].body, queries[2].pose));
+    // Blocked: only the body into the plate by more than the tolerance, by samples of the
+    // bottom face that one of the plate's top triangles proves (all 36 lie under the top).
+    const std::uint64_t blocked = proof.proved_blocked(*queries[1].body, queries[1].pose);
+    CHECK(blocked >= 10u && blocked <= 36u);
+    CHECK_EQ(proof.proved_blocked(*queries[0].body, queries[0].pose), 0u);
+    CHECK_EQ(proof.proved_blocked(*queries[2].body, queries[2].pose), 0u);
 }
 
 TEST_CASE(a_body_two_pixels_beside_a_taller_box_is_proved_free_pixel_by_pixel) {
     PlateScene s;
     auto oracles = test::both_oracles();
-    FreeSpaceProof proof;
+    QueryProof proof;
     proof.use(s.view, s.env, nullptr, tolerance);
     // The tower's top (z 80) lies nearer than the body's bottom over the tower only: a body
     // 2 mm beside it (x 52-58) is free, one overlapping it by 2 mm (x 42-48 ... 48-54) is not.
@@ -99,6 +106,29 @@ TEST_CASE(a_body_two_pixels_beside_a_taller_box_is_proved_free_pixel_by_pixel) {
     const StatsSnapshot done = StatsSnapshot::now().since(before);
     CHECK_EQ(done.counter("free_space.proven"), 1u);
     CHECK_EQ(done.counter("free_space.not_proven"), 1u);
+    // Blocked where it overlaps the tower: the 2 x 6 pixels over the tower's top, fewer
+    // those within 1/16 pixel of its edge (none: the edge lies on pixel edges).
+    CHECK_EQ(proof.proved_blocked(*queries[1].body, queries[1].pose) > 0u, true);
+    CHECK(proof.proved_blocked(*queries[1].body, queries[1].pose) <= 12u);
+    CHECK_EQ(proof.proved_blocked(*queries[0].body, queries[0].pose), 0u);
+}
+
+TEST_CASE(environment_outside_the_clip_region_proves_no_block) {
+    // The workspace ends at z 70: the tower's top (z 80) lies outside it, so both oracles
+    // see the plate under a body whose bottom is at z 57 (0 samples), and so does the proof.
+    PlateScene s;
+    s.env.clip.workspace.max.z() = 0.07;
+    auto oracles = test::both_oracles();
+    const std::vector<BodyQuery> queries{{&s.body, at_mm(45, 45, 60)}};
+    for (const auto& c : oracle_counts(oracles, s.view, s.env, nullptr, queries)) CHECK_EQ(c[0], 0u);
+    QueryProof proof;
+    proof.use(s.view, s.env, nullptr, tolerance);
+    CHECK_EQ(proof.proved_blocked(*queries[0].body, queries[0].pose), 0u);
+    // With the workspace's top above the tower again, its top blocks all 36 samples.
+    s.env.clip.workspace.max.z() = 0.1;
+    QueryProof again;
+    again.use(s.view, s.env, nullptr, tolerance);
+    CHECK(again.proved_blocked(*queries[0].body, queries[0].pose) > 0u);
 }
 
 TEST_CASE(a_query_outside_the_region_throws_as_the_oracles_do) {
@@ -108,7 +138,7 @@ TEST_CASE(a_query_outside_the_region_throws_as_the_oracles_do) {
     corner.min = Vec3::Zero();
     corner.max = Vec3(0.03, 0.03, 0.1);
     narrowed.narrow_region(narrowed.footprint(corner));
-    FreeSpaceProof proof;
+    QueryProof proof;
     proof.use(narrowed, s.env, nullptr, tolerance);
     CHECK(proof.proves_free(s.body, at_mm(10, 10, 60)));
     CHECK_THROWS(OracleFailure, proof.proves_free(s.body, at_mm(70, 70, 60)));
@@ -129,7 +159,7 @@ TEST_CASE(clutter_near_the_footprint_is_left_to_the_oracle_untried) {
         m.seal();
         env.meshes.push_back(&m);
     }
-    FreeSpaceProof proof;
+    QueryProof proof;
     proof.use(s.view, env, nullptr, tolerance);
     const StatsSnapshot before = StatsSnapshot::now();
     CHECK(!proof.proves_free(s.body, at_mm(20, 20, 60)));
@@ -197,7 +227,7 @@ struct RandomWorld {
     }
 };
 
-TEST_CASE(a_proved_query_counts_zero_on_both_oracles_in_random_worlds) {
+TEST_CASE(proved_queries_count_as_proved_on_both_oracles_in_random_worlds) {
     auto oracles = test::both_oracles();
     SplitMix64 rng{20261215};
     const TriangleMesh body = [] {
@@ -205,7 +235,7 @@ TEST_CASE(a_proved_query_counts_zero_on_both_oracles_in_random_worlds) {
         b.seal();
         return b;
     }();
-    std::size_t queries = 0, zero = 0, proved = 0, close_proved = 0;
+    std::size_t queries = 0, zero = 0, proved = 0, close_proved = 0, blocked = 0, close_blocked = 0;
     for (int world = 0; world < 60; ++world) {
         const RandomWorld w(rng);
         for (int v = 0; v < 3; ++v) {
@@ -240,33 +270,42 @@ TEST_CASE(a_proved_query_counts_zero_on_both_oracles_in_random_worlds) {
                 close.push_back(laid);
             }
             const auto counts = oracle_counts(oracles, view, w.env, &w.target, asked);
-            FreeSpaceProof proof;
+            QueryProof proof;
             proof.use(view, w.env, &w.target, tolerance);
             for (std::size_t q = 0; q < asked.size(); ++q) {
                 const bool free = proof.proves_free(*asked[q].body, asked[q].pose);
+                const std::uint64_t occluded = proof.proved_blocked(*asked[q].body, asked[q].pose);
+                CHECK(!(free && occluded));
                 bool all_zero = true;
                 for (std::size_t o = 0; o < oracles.size(); ++o) {
                     all_zero = all_zero && counts[o][q] == 0;
-                    if (free && counts[o][q] != 0)
-                        std::printf("  world %d view %d query %zu: proved free, %s counts %llu\n", world, v, q,
+                    if ((free && counts[o][q] != 0) || counts[o][q] < occluded)
+                        std::printf("  world %d view %d query %zu: proved %s, %s counts %llu\n", world, v, q,
+                                    free ? "free" : ("blocked by " + std::to_string(occluded)).c_str(),
                                     oracles[o]->name().c_str(), static_cast<unsigned long long>(counts[o][q]));
                     CHECK(!free || counts[o][q] == 0);
+                    CHECK(counts[o][q] >= occluded);
                 }
                 ++queries;
                 zero += all_zero;
                 proved += free;
                 close_proved += free && close[q];
+                blocked += occluded > 0;
+                close_blocked += occluded > 0 && close[q];
             }
         }
     }
-    std::printf("  %zu queries: %zu count 0 on both oracles, %zu of them proved (%zu laid on a surface)\n", queries, zero,
-                proved, close_proved);
-    // The test means something: queries of both kinds, and the proof shows most free ones,
-    // those laid within a pixel of the tolerance too.
+    std::printf("  %zu queries: %zu count 0 on both oracles, %zu of them proved (%zu laid on a surface); "
+                "%zu proved blocked (%zu laid on a surface)\n",
+                queries, zero, proved, close_proved, blocked, close_blocked);
+    // The test means something: queries of both kinds, and the proofs show most free ones
+    // and most blocked ones, those laid within a pixel of the tolerance too.
     CHECK(queries >= 1000u);
     CHECK(zero >= queries / 4 && zero <= queries - queries / 4);
     CHECK(proved >= zero / 2);
     CHECK(close_proved >= 50u);
+    CHECK(blocked >= (queries - zero) / 2);
+    CHECK(close_blocked >= 50u);
 }
 
 World paper_fixture(Counts counts) {
@@ -275,30 +314,38 @@ World paper_fixture(Counts counts) {
     return w;
 }
 
-TEST_CASE(fast_counts_prove_the_paper_fixtures_free_direction_without_the_oracle) {
+TEST_CASE(fast_counts_decide_the_paper_fixture_without_the_oracle) {
     for (auto& oracle : test::both_oracles()) {
         const AnalysisResult full = analyse(paper_fixture(Counts::full), *oracle);
         StatsSnapshot before = StatsSnapshot::now();
         const AnalysisResult fast = analyse(paper_fixture(Counts::fast), *oracle);
         const StatsSnapshot work = StatsSnapshot::now().since(before);
-        std::printf("  %s: %llu proved free, %llu environment passes\n", oracle->name().c_str(),
+        std::printf("  %s: %llu proved free, %llu proved blocked, %llu environment passes\n", oracle->name().c_str(),
                     static_cast<unsigned long long>(work.counter("free_space.proven")),
+                    static_cast<unsigned long long>(work.counter("blocked_proof.proven")),
                     static_cast<unsigned long long>(work.counter("analysis.environment_passes")));
         CHECK(diff_results(full, fast, verdicts_only).empty());
         // The free direction: its object and its nine contacts, each proved; their counts
-        // are full counts' (0), not coarse ones.
+        // are full counts' (0), not coarse ones. The three blocked ones: each object proved
+        // blocked, by at most its full count.
         CHECK_EQ(work.counter("free_space.proven"), 10u);
+        CHECK_EQ(work.counter("blocked_proof.proven"), 3u);
         for (std::size_t i = 0; i < fast.directions.size(); ++i) {
             const DirectionResult& d = fast.directions[i];
-            if (!d.retrievable) continue;
             CHECK(!d.object_coarse);
+            CHECK_EQ(d.object_proved, !d.retrievable);
+            if (!d.retrievable) {
+                CHECK(d.object_occluded_samples > 0u);
+                CHECK(d.object_occluded_samples <= full.directions[i].object_occluded_samples);
+                continue;
+            }
             CHECK_EQ(d.object_occluded_samples, full.directions[i].object_occluded_samples);
             CHECK_EQ(d.gripper.size(), full.directions[i].gripper.size());
             for (std::size_t k = 0; k < d.gripper.size(); ++k)
                 CHECK_EQ(d.gripper[k].occluded_samples, full.directions[i].gripper[k].occluded_samples);
         }
-        // Only the four coarse object passes are drawn, no fine one.
-        CHECK_EQ(work.counter("analysis.environment_passes"), 4u);
+        // No pass is drawn at all.
+        CHECK_EQ(work.counter("analysis.environment_passes"), 0u);
 
         // Full counts, and fast counts with pictures (which every query draws), never prove.
         before = StatsSnapshot::now();
@@ -308,7 +355,8 @@ TEST_CASE(fast_counts_prove_the_paper_fixtures_free_direction_without_the_oracle
         analyse(paper_fixture(Counts::fast), *oracle, pictures);
         const StatsSnapshot unproved = StatsSnapshot::now().since(before);
         CHECK_EQ(unproved.counter("free_space.proven") + unproved.counter("free_space.not_proven") +
-                     unproved.counter("free_space.too_dense"),
+                     unproved.counter("free_space.too_dense") + unproved.counter("blocked_proof.proven") +
+                     unproved.counter("blocked_proof.not_proven"),
                  0u);
     }
 }
