@@ -28,7 +28,7 @@ bool covers(const conservative::GridTriangle& t, double x, double y, double marg
         const int l = (k + 1) % 3;
         const double ex = t.x[l] - t.x[k], ey = t.y[l] - t.y[k];
         const double inside = side * (ex * (y - t.y[k]) - ey * (x - t.x[k]));
-        if (!(inside >= margin * std::hypot(ex, ey))) return false;
+        if (!(inside >= margin * std::sqrt(ex * ex + ey * ey))) return false;
     }
     return true;
 }
@@ -117,10 +117,11 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     std::vector<Candidate> candidates;
     for (std::size_t p = 0; p < (joined_ ? 2u : 1u); ++p) {
         refresh(*parts[p]);
-        near_footprint(*parts[p], near, near_chunks_[p]);
+        near_footprint(*parts[p], near, near_chunks_[p], false);
         for (const std::uint32_t k : near_chunks_[p]) {
-            double nearest = inf;
-            for (const Vec3& c : parts[p]->chunks->chunks[k].bounds.corners()) nearest = std::min(nearest, view_->to_grid(c).z());
+            const AlignedBox& b = parts[p]->chunks->chunks[k].bounds;
+            const Vec3 half = 0.5 * (b.max - b.min);
+            const double nearest = view_->to_grid(b.centre()).z() - view_->forward().cwiseAbs().dot(half);
             candidates.push_back({nearest, p, k});
         }
     }

@@ -72,9 +72,8 @@ void QueryProof::refresh(Part& part) {
     if (part.generation == generation_) return;
     part.generation = generation_;
     part.triangles.clear();
-    const std::vector<std::uint32_t> seen = all_chunks(part.chunks->select(*view_, tolerance_));
     part.seen.reset();
-    if (seen.size() <= max_listed_chunks) part.seen = seen;
+    part.seen_listed = false;
 }
 
 const QueryProof::GridTriangle* QueryProof::project(Part& part, std::uint32_t chunk) {
@@ -100,9 +99,16 @@ const QueryProof::GridTriangle* QueryProof::project(Part& part, std::uint32_t ch
 }
 
 // The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass,
-// into `chunks`; returns their triangles.
-std::uint64_t QueryProof::near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const {
+// into `chunks`; returns their triangles. With `listing`, the chunks the whole view's region
+// sees are listed first, when few, and later footprints of the view test those alone (many
+// queries on one view); without, the tree is searched for this footprint only.
+std::uint64_t QueryProof::near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks, bool listing) const {
     const ChunkedEnvironment& ce = *part.chunks;
+    if (listing && !part.seen_listed) {
+        part.seen_listed = true;
+        std::vector<std::uint32_t> seen = all_chunks(ce.select(*view_, tolerance_));
+        if (seen.size() <= max_listed_chunks) part.seen = std::move(seen);
+    }
     if (part.seen) {  // as select() tests its chunks, over the few the view's region sees
         chunks.clear();
         const double cutoff = near.environment_cutoff(tolerance_);

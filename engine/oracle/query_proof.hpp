@@ -105,13 +105,14 @@ private:
         std::vector<GridTriangle> triangles;
         // The chunks the view's region may see, when few: a proof tests those instead of the tree.
         std::optional<std::vector<std::uint32_t>> seen;
+        bool seen_listed = false;  // whether `seen` was looked for, for this view
     };
     // Beyond this many chunks in a view's region, a proof searches the chunks' tree.
     static constexpr std::size_t max_listed_chunks = 256;
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
     void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
-    std::uint64_t near_footprint(const Part& part, const View& near, std::vector<std::uint32_t>& chunks) const;
+    std::uint64_t near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks, bool listing) const;
     bool free_over(int i, int j, int size, std::size_t depth);
     double clip_entry(int i, int j, int size) const;
     std::uint64_t blocked_by(const GridTriangle& t, bool closed) const;

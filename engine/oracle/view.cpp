@@ -90,12 +90,13 @@ View View::cropped_to_region() const {
 }
 
 PixelRect View::footprint(const AlignedBox& box_world) const {
-    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-    for (const auto& c : box_world.corners()) {
-        const Eigen::Vector3d g = to_grid(c);
-        x0 = std::min(x0, g.x()); x1 = std::max(x1, g.x());
-        y0 = std::min(y0, g.y()); y1 = std::max(y1, g.y());
-    }
+    if (box_world.empty()) return {};
+    // The box's projection on each grid axis: its centre's, widened by the half extents
+    // along that axis (the corners' bounds, up to rounding the pixel of slack dwarfs).
+    const Vec3 half = 0.5 * (box_world.max - box_world.min);
+    const Eigen::Vector3d g = to_grid(box_world.centre());
+    const double hu = u_.cwiseAbs().dot(half) / res_, hv = v_.cwiseAbs().dot(half) / res_;
+    const double x0 = g.x() - hu, x1 = g.x() + hu, y0 = g.y() - hv, y1 = g.y() + hv;
     // Pixel i's centre is at i + 0.5: covered centres lie in [x0 - 0.5, x1 - 0.5]; one pixel of slack.
     PixelRect r;
     r.x0 = std::clamp(to_pixels(std::ceil(x0 - 0.5)) - 1, 0, width_);
