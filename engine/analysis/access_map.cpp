@@ -95,7 +95,9 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
     map.settings = s;
     MapTiming& timing = map.timing;
     const bool fast = s.counts == Counts::fast;
-    const bool prove = fast && !s.conservative && options.cpu_proofs;
+    // Plain counting: directions proved free on the CPU (the full count), and with fast
+    // counts, proved blocked (part of it).
+    const bool prove = !s.conservative && options.cpu_proofs, prove_blocked = prove && fast;
     oracle.set_conservative(s.conservative);
 
     // The views, made before the first pass (a view must stay put while the oracle holds it).
@@ -139,7 +141,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
         return b;
     };
 
-    // Fast counts, plain counting: the CPU proofs first, blocked then free.
+    // Plain counting: the CPU proofs first, blocked (fast counts) then free.
     std::vector<std::size_t> open;  // directions not decided yet
     {
         QueryProof proof;
@@ -150,7 +152,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
                     Stage::Scope p(map_proof_stage);
                     proof.use(fine[i], env, nullptr, s.contact_tolerance);
                     MapDirection& m = map.directions[i];
-                    if ((m.occluded_samples = proof.proved_blocked(*body, target.pose))) {
+                    if (prove_blocked && (m.occluded_samples = proof.proved_blocked(*body, target.pose))) {
                         m.counted = MapCount::proved_blocked;
                         ++timing.proved_blocked;
                     } else if (proof.proves_free(*body, target.pose)) {

@@ -23,14 +23,15 @@ Counter passes_counter("analysis.environment_passes"), queries_counter("analysis
 // Runs oracle calls, keeps the split between environment passes and queries, and knows
 // which environment the oracle holds, so that a pass runs only when the next query needs
 // another one (fast counts move between a direction's coarse and fine grids). With the CPU
-// proofs (fast counts, plain counting), a query proved free counts 0 without the oracle, an
-// object proved blocked counts its proved samples, and a pass is drawn only once a query
-// needs the oracle.
+// proofs (plain counting), a query proved free counts 0 without the oracle (full and fast
+// counts: it is the full count), an object proved blocked counts its proved samples (fast
+// counts only), and a pass is drawn only once a query needs the oracle.
 class TimedOracle {
 public:
-    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove)
+    TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove_free,
+                bool prove_blocked)
         : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance),
-          prove_(prove && options.cpu_proofs && batches()) {}
+          prove_(prove_free && options.cpu_proofs && batches()), prove_blocked_(prove_ && prove_blocked) {}
 
     // The next queries run on `view` over `env`, with `joined` drawn in when given (the
     // target, for the gripper tests). Views are told apart by address: forget() before a
@@ -105,9 +106,10 @@ public:
     }
     // The object query of a direction decided on the CPU before any pass, on `view` (the
     // fine grid): its proved samples (object_proved), or 0 proved free (the full count);
-    // nothing where neither proof holds, or proofs are off.
+    // nothing where neither proof holds, or blocked proofs are off (full counts: a blocked
+    // count is the oracle's).
     std::optional<std::uint64_t> prove_object(const View& view, const Environment& env, const BodyQuery& q) {
-        if (!prove_) return std::nullopt;
+        if (!prove_blocked_) return std::nullopt;
         use(view, env);
         {
             Stage::Scope t(query_stage), p(blocked_proof_stage);
@@ -179,7 +181,8 @@ private:
     Timing& timing_;
     const AnalysisOptions& options_;
     double tolerance_;
-    bool prove_;
+    bool prove_;          // queries proved free (plain counting)
+    bool prove_blocked_;  // objects proved blocked (plain counting, fast counts)
     bool proving_ = false;  // the queries on the environment in use are tried
     QueryProof proof_;
     Held wanted_, held_;  // the environment in use, and what the oracle holds: nothing, or that
@@ -505,8 +508,10 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     result.timing.planes_ms = world.build_timing.planes_ms;
     result.timing.objects_ms = world.build_timing.objects_ms;
     result.timing.octree_ms = world.build_timing.octree_ms;
-    // Fast counts (plain counting) report a query proved free on the CPU without asking.
-    TimedOracle timed(oracle, result.timing, options, s.contact_tolerance, s.counts == Counts::fast && !s.conservative);
+    // Plain counting reports a query proved free on the CPU without asking (the full count),
+    // and fast counts an object proved blocked (part of it).
+    TimedOracle timed(oracle, result.timing, options, s.contact_tolerance, !s.conservative,
+                      s.counts == Counts::fast && !s.conservative);
     oracle.set_conservative(s.conservative);
 
     const Environment object_env = object_test_environment(world);

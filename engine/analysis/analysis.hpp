@@ -93,11 +93,10 @@ using QueryObserver = std::function<void(const QueryId&, const View&, std::uint6
 struct AnalysisOptions {
     bool pictures = false;   // every query also fills a QueryPicture (a few extra passes)
     QueryObserver observer;  // optional
-    // Fast counts (plain counting) may report a query proved free, or an object proved
-    // blocked, on the CPU without asking the oracle (oracle/query_proof.hpp); off where
-    // every query must reach the oracle
-    // (`visaccess compare`, which pairs each with the ray caster's answer). Pictures too ask
-    // the oracle for every query.
+    // Plain counting may report a query proved free on the CPU without asking the oracle
+    // (its full count, 0), and fast counts an object proved blocked (oracle/query_proof.hpp);
+    // off where every query must reach the oracle (`visaccess compare`, which pairs each
+    // with the ray caster's answer). Pictures too ask the oracle for every query.
     bool cpu_proofs = true;
 };
 

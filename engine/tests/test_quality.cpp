@@ -30,6 +30,13 @@ public:
     }
 };
 
+// The scripted oracle's answers are not the geometry's: no CPU proof may answer for it.
+AnalysisOptions scripted() {
+    AnalysisOptions o;
+    o.cpu_proofs = false;
+    return o;
+}
+
 // A 4 cm cube on z in [0, 0.04] reached from the top at two samples; a gripper of one
 // 2 x 2 x 6 cm finger, closing along world x.
 World cube_world() {
@@ -110,7 +117,7 @@ TEST_CASE(quality_bisects_the_stand_off_and_reports_the_overlap) {
     ScriptedOracle oracle;
     oracle.target = &w.objects[0].local;
     oracle.free_z = 0.04 + 0.0213;  // free from a stand-off of 21.3 mm
-    const AnalysisResult r = analyse(w, oracle);
+    const AnalysisResult r = analyse(w, oracle, scripted());
     const auto& trials = r.directions[0].gripper;
     CHECK_EQ(trials.size(), 2u);
     for (const auto& t : trials) {
@@ -132,19 +139,19 @@ TEST_CASE(min_overlap_rejects_and_a_free_contact_point_asks_no_more) {
     ScriptedOracle oracle;
     oracle.target = &w.objects[0].local;
     oracle.free_z = 0.04 + 0.03;  // overlap 0.5 at best
-    AnalysisResult r = analyse(w, oracle);
+    AnalysisResult r = analyse(w, oracle, scripted());
     CHECK(!r.choice);
     CHECK(!r.directions[0].gripper[0].accessible);
     CHECK_NEAR(*r.directions[0].gripper[0].overlap, 0.5, 0.001 / 0.06);
     oracle.free_z = 0;
     oracle.asked.clear();
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK_EQ(oracle.asked.size(), 2u);  // free at the contact point: nothing to bisect
     CHECK_NEAR(*r.directions[0].gripper[0].overlap, 0.04 / 0.06, 1e-12);
     // Blocked even a finger length back: no stand-off, overlap 0, two queries.
     oracle.free_z = 1;
     oracle.asked.clear();
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK_EQ(oracle.asked.size(), 4u);
     CHECK(!r.directions[0].gripper[0].stand_off);
     CHECK_NEAR(*r.directions[0].gripper[0].overlap, 0.0, 0.0);
@@ -156,18 +163,18 @@ TEST_CASE(clearance_is_the_largest_free_growth_and_min_clearance_rejects) {
     ScriptedOracle oracle;
     oracle.target = &w.objects[0].local;
     oracle.free_width = 0.02 + 2 * 0.0123;  // free up to 12.3 mm on each side
-    AnalysisResult r = analyse(w, oracle);
+    AnalysisResult r = analyse(w, oracle, scripted());
     const GripperTrial& t = r.directions[0].gripper[0];
     CHECK(t.accessible);
     CHECK_EQ(oracle.asked.size(), 2u * (1 + 6));  // 5 cm is never asked: a step below it was blocked
     CHECK(*t.clearance <= 0.0123 && 0.0123 - *t.clearance <= 0.001);
     CHECK(!t.overlap);
     w.settings.min_clearance = 0.02;
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK(!r.choice);
     oracle.free_width = 1;
     oracle.asked.clear();
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK_NEAR(*r.directions[0].gripper[0].clearance, max_clearance, 0.0);
     CHECK_EQ(oracle.asked.size(), 2u * (1 + 6 + 1));  // per sample: as it is, 6 steps, then 5 cm itself
 }
@@ -184,19 +191,19 @@ TEST_CASE(with_quality_equal_priorities_compete_by_overlap) {
     ScriptedOracle oracle;
     oracle.target = &w.objects[0].local;
     oracle.free_z = 0.04 + 0.0213;
-    AnalysisResult r = analyse(w, oracle);
+    AnalysisResult r = analyse(w, oracle, scripted());
     CHECK_EQ(r.directions[0].name, std::string("-z low"));
     CHECK(r.directions[0].accessible);
     CHECK_EQ(r.directions[r.choice->direction].name, std::string("-z"));
     CHECK(*r.directions[0].gripper[0].overlap < *r.directions[1].gripper[0].overlap);
     // A higher priority wins over a higher overlap.
     w.objects[0].access[0].priority = 1;
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK_EQ(r.directions[r.choice->direction].name, std::string("-z low"));
     // Far mode stops at the first accessible sample, overlap measured but not compared.
     w.objects[0].access[0].priority = 0;
     w.settings.mode = Mode::far;
-    r = analyse(w, oracle);
+    r = analyse(w, oracle, scripted());
     CHECK_EQ(r.directions[r.choice->direction].name, std::string("-z low"));
     CHECK(!r.directions[1].evaluated);
 }

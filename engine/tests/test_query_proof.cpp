@@ -5,7 +5,8 @@
 // along random directions, with bodies laid on the environment's surfaces within a pixel
 // of the tolerance, where a loose bound would show first. Then the analysis: fast counts
 // decide the paper fixture without a pass (its blocked directions proved blocked, its free
-// direction proved free), with the verdicts of full counts, and full counts never prove.
+// direction proved free), with the verdicts of full counts; full counts prove free queries
+// only, with every count as without proofs.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -347,13 +348,25 @@ TEST_CASE(fast_counts_decide_the_paper_fixture_without_the_oracle) {
         // No pass is drawn at all.
         CHECK_EQ(work.counter("analysis.environment_passes"), 0u);
 
-        // Full counts, and fast counts with pictures (which every query draws), never prove.
+        // Full counts prove the same free queries, with every count of a full analysis
+        // without proofs, and never prove a block: the three blocked objects are full passes.
+        AnalysisOptions no_proofs;
+        no_proofs.cpu_proofs = false;
         before = StatsSnapshot::now();
-        analyse(paper_fixture(Counts::full), *oracle);
+        const AnalysisResult full_proved = analyse(paper_fixture(Counts::full), *oracle);
+        const StatsSnapshot full_work = StatsSnapshot::now().since(before);
+        CHECK(diff_results(full, full_proved, exact_counts).empty());
+        CHECK_EQ(full_work.counter("free_space.proven"), 10u);
+        CHECK_EQ(full_work.counter("blocked_proof.proven") + full_work.counter("blocked_proof.not_proven"), 0u);
+        CHECK_EQ(full_work.counter("analysis.environment_passes"), 3u);
+        // Without proofs, and with pictures (which every query draws), nothing is proved.
+        before = StatsSnapshot::now();
+        const AnalysisResult unproved_full = analyse(paper_fixture(Counts::full), *oracle, no_proofs);
         AnalysisOptions pictures;
         pictures.pictures = true;
         analyse(paper_fixture(Counts::fast), *oracle, pictures);
         const StatsSnapshot unproved = StatsSnapshot::now().since(before);
+        CHECK(diff_results(full, unproved_full, exact_counts).empty());
         CHECK_EQ(unproved.counter("free_space.proven") + unproved.counter("free_space.not_proven") +
                      unproved.counter("free_space.too_dense") + unproved.counter("blocked_proof.proven") +
                      unproved.counter("blocked_proof.not_proven"),
