@@ -111,6 +111,7 @@ set_tests_properties(bench.mutate_sample PROPERTIES LABELS bench TIMEOUT 300)
 # FCL as its users call it (bench/fcl_methods): each method's verdicts on tiny sweeps whose
 # answers are known, what FCL 0.7 really does pinned (label exact).
 add_executable(test_fcl_methods test_fcl_methods.cpp fcl_methods.cpp)
-target_link_libraries(test_fcl_methods PRIVATE visaccess_exact fcl octomap octomath visaccess_warnings)
+target_link_libraries(test_fcl_methods PRIVATE visaccess_exact visaccess_engine fcl octomap octomath visaccess_warnings)
+target_compile_definitions(test_fcl_methods PRIVATE VISACCESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(test_fcl_methods PRIVATE ${PROJECT_SOURCE_DIR}/engine/tests)  # check.hpp
 visaccess_check_cases(test_fcl_methods PREFIX bench.test_fcl_methods LABELS "bench;exact")

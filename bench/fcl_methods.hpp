@@ -67,6 +67,7 @@ public:
     explicit FclUserOracle(FclUserMethod method);
     ~FclUserOracle() override;
     std::string name() const override { return method_key(method_); }
+    bool counts_on_the_grid() const override { return false; }  // sweeps, not pixels: no CPU proof answers for it
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;

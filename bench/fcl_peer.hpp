@@ -24,6 +24,7 @@ public:
     // Discrete poses every `step` metres; 0: the analysis resolution of each view.
     explicit FclPeerOracle(SweepMethod method, double step = 0.0);
     std::string name() const override;
+    bool counts_on_the_grid() const override { return false; }  // sweeps, not pixels: no CPU proof answers for it
     void prepare(const View& view, const Environment& env, double contact_tolerance) override;
     void add_to_environment(const TriangleMesh& mesh_world) override;
     std::uint64_t occluded_samples(const TriangleMesh& body, const Pose& pose, QueryPicture* picture) override;

@@ -5,6 +5,9 @@
 #include <string>
 
 #include "fcl_methods.hpp"
+#include "visaccess/analysis/analysis.hpp"
+#include "visaccess/core/timers.hpp"
+#include "visaccess/io/scene_loader.hpp"
 #include "visaccess/world/octree.hpp"
 #include "check.hpp"  // engine/tests/
 
@@ -129,6 +132,26 @@ TEST_CASE(the_world_as_moveit_builds_it) {
     const FclUserWorld octree({{"a", &thin_plate}, {"b", &mesh}}, &cells, workspace(), 0.001, true);
     CHECK_EQ(octree.objects(), 3u);
     CHECK_EQ(octree.boxes(), 1u);
+}
+
+// The CPU proofs of the analysis answer the pixel rule's question, not a sweep's: an FCL
+// column is asked every query (the paper fixture's 13 with full counts, 4 objects and the
+// free direction's coarse and fine object and 9 contacts with fast counts), and none is proved.
+TEST_CASE(every_query_of_an_analysis_reaches_the_fcl_column) {
+    for (const Counts counts : {Counts::full, Counts::fast}) {
+        World w = load_scene(std::string(VISACCESS_SOURCE_DIR) + "/scenes/paper_cereal_box.yaml");
+        w.settings.counts = counts;
+        FclUserOracle oracle(FclUserMethod::moveit_segment);
+        CHECK(!oracle.counts_on_the_grid());
+        const StatsSnapshot before = StatsSnapshot::now();
+        const AnalysisResult r = analyse(w, oracle);
+        const StatsSnapshot work = StatsSnapshot::now().since(before);
+        CHECK_EQ(work.counter("free_space.proven") + work.counter("free_space.not_proven") +
+                     work.counter("blocked_proof.proven") + work.counter("blocked_proof.not_proven"),
+                 0u);
+        CHECK_EQ(r.timing.queries, counts == Counts::full ? 13u : 14u);  // fast: the free direction's coarse query too
+        CHECK_EQ(r.choice.has_value(), true);
+    }
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -97,7 +97,7 @@ AccessMap compute_access_map(const World& world, Oracle& oracle, std::span<const
     const bool fast = s.counts == Counts::fast;
     // Plain counting: directions proved free on the CPU (the full count), and with fast
     // counts, proved blocked (part of it).
-    const bool prove = !s.conservative && options.cpu_proofs, prove_blocked = prove && fast;
+    const bool prove = !s.conservative && options.cpu_proofs && oracle.counts_on_the_grid(), prove_blocked = prove && fast;
     oracle.set_conservative(s.conservative);
 
     // The views, made before the first pass (a view must stay put while the oracle holds it).

@@ -31,7 +31,8 @@ public:
     TimedOracle(Oracle& oracle, Timing& timing, const AnalysisOptions& options, double tolerance, bool prove_free,
                 bool prove_blocked)
         : oracle_(oracle), timing_(timing), options_(options), tolerance_(tolerance),
-          prove_(prove_free && options.cpu_proofs && batches()), prove_blocked_(prove_ && prove_blocked) {}
+          prove_(prove_free && options.cpu_proofs && oracle.counts_on_the_grid() && batches()),
+          prove_blocked_(prove_ && prove_blocked) {}
 
     // The next queries run on `view` over `env`, with `joined` drawn in when given (the
     // target, for the gripper tests). Views are told apart by address: forget() before a

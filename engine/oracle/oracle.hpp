@@ -42,6 +42,11 @@ public:
     // version); an oracle with nothing more to say is described by its name.
     virtual std::string renderer() const { return name(); }
 
+    // Whether its counts answer the question above on the view's pixel grid, so that the
+    // analysis's CPU proofs (oracle/query_proof.hpp: a 0 proved free, samples proved
+    // occluded) may answer for it. A peer that answers another question (FCL's exact sweeps:
+    // 1 for a collision) says no, and every query reaches it.
+    virtual bool counts_on_the_grid() const { return true; }
     // From the next prepare() on: count by the conservative pixel rule (conservative_rule.hpp)
     // instead of at pixel centres. Oracles without it refuse to be set.
     virtual void set_conservative(bool on) {
