@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/centre_geometry.hpp"
 #include "visaccess/oracle/query_proof.hpp"
 
 namespace visaccess {
@@ -18,33 +19,6 @@ constexpr double cover_margin = 1.0 / 16;   // pixels inside every edge
 constexpr double snap_room = 1.0 / 64;      // pixels a vertex may move
 constexpr double depth_room = 1e-4;         // of the view's depth range
 constexpr std::size_t centroid_body_faces = 64;  // bodies with more back faces try the lattice only
-
-// Whether the triangle covers (x, y) with `margin` pixels to spare from each edge.
-bool covers(const conservative::GridTriangle& t, double x, double y, double margin) {
-    const double area2 = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
-    if (!(std::abs(area2) > 0)) return false;
-    const double side = area2 > 0 ? 1.0 : -1.0;  // the interior lies left of each edge when counter-clockwise
-    for (int k = 0; k < 3; ++k) {
-        const int l = (k + 1) % 3;
-        const double ex = t.x[l] - t.x[k], ey = t.y[l] - t.y[k];
-        const double inside = side * (ex * (y - t.y[k]) - ey * (x - t.x[k]));
-        if (!(inside >= margin * std::sqrt(ex * ex + ey * ey))) return false;
-    }
-    return true;
-}
-
-// The triangle's plane depth at (x, y), and how far it may move when the rasterizer snaps
-// the vertices (its change over snap_room pixels). For a triangle that covers (x, y).
-struct PlaneDepth {
-    double depth, room;
-};
-PlaneDepth plane_depth(const conservative::GridTriangle& t, double x, double y) {
-    const double e1x = t.x[1] - t.x[0], e1y = t.y[1] - t.y[0], e2x = t.x[2] - t.x[0], e2y = t.y[2] - t.y[0];
-    const double det = e1x * e2y - e1y * e2x;
-    const double dz1 = t.z[1] - t.z[0], dz2 = t.z[2] - t.z[0];
-    const double gx = (dz1 * e2y - dz2 * e1y) / det, gy = (e1x * dz2 - e2x * dz1) / det;
-    return {t.z[0] + gx * (x - t.x[0]) + gy * (y - t.y[0]), (std::abs(gx) + std::abs(gy)) * snap_room};
-}
 
 // Up to lattice_edge pixels spread over [lo, hi), each pixel where there are fewer.
 void spread(int lo, int hi, std::vector<int>& out) {
@@ -91,10 +65,9 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
                 const double x = lattice_x_[i] + 0.5, y = lattice_y_[j] + 0.5;
-                if (!covers(t.g, x, y, cover_margin)) continue;
-                const PlaneDepth p = plane_depth(t.g, x, y);
+                if (!centre::covers(t.g, x, y, cover_margin)) continue;
                 double& d = lattice_depth_[j * columns + i];
-                d = std::max(d, p.depth - p.room);
+                d = std::max(d, centre::depth_bound(t.g, x, y, snap_room, true));
                 deepest = std::max(deepest, d);
             }
     }
@@ -156,10 +129,14 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
     const double room = tolerance_ + depth_room * view_->depth_range();
     const auto proves = [&](int x, int y, double body_depth) {
         const double cx = x + 0.5, cy = y + 0.5;
-        if (!covers(t.g, cx, cy, cover_margin)) return false;
-        const PlaneDepth p = plane_depth(t.g, cx, cy);
-        if (!(body_depth - (p.depth + p.room) > room)) return false;
-        return inner_clip_.contains(view_->pixel_ray_origin(x, y) + p.depth * view_->forward());
+        if (!centre::covers(t.g, cx, cy, cover_margin)) return false;
+        // Where the triangle's fragment there may lie: every point between inside the clip
+        // region (convex: both ends are enough), and deeper than none of the back face's room.
+        const double nearest = centre::depth_bound(t.g, cx, cy, snap_room, true);
+        const double farthest = centre::depth_bound(t.g, cx, cy, snap_room, false);
+        if (!(body_depth - farthest > room)) return false;
+        const Vec3 ray = view_->pixel_ray_origin(x, y);
+        return inner_clip_.contains(ray + nearest * view_->forward()) && inner_clip_.contains(ray + farthest * view_->forward());
     };
     std::uint64_t proved = 0;
     const std::size_t columns = lattice_x_.size();
@@ -178,10 +155,8 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
         return proved;  // counted above
     double body_depth = -inf;
     for (const GridTriangle& b : body_)
-        if (covers(b.g, x + 0.5, y + 0.5, cover_margin)) {
-            const PlaneDepth p = plane_depth(b.g, x + 0.5, y + 0.5);
-            body_depth = std::max(body_depth, p.depth - p.room);
-        }
+        if (centre::covers(b.g, x + 0.5, y + 0.5, cover_margin))
+            body_depth = std::max(body_depth, centre::depth_bound(b.g, x + 0.5, y + 0.5, snap_room, true));
     return proved + (body_depth > -inf && proves(x, y, body_depth) ? 1 : 0);
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "visaccess/core/timers.hpp"
+#include "visaccess/oracle/centre_geometry.hpp"
 
 namespace visaccess {
 namespace {
@@ -107,6 +108,28 @@ double QueryProof::clip_entry(int i, int j, int size) const {
     return std::max(box, sphere_centre_.z() - std::sqrt(r * r - off_axis * off_axis));
 }
 
+// Whether pixel (i, j), whose square the bounds did not show free, holds no occluded sample
+// at its centre, given the triangles of level `depth` that reach its square: the plain rule
+// samples only there. A triangle counts where the centre lies within centre_margin of it (a
+// rasterizer snaps vertices by 1/256 pixel, float grid coordinates err by 1e-3 pixel at the
+// largest grid), with its depth bound over that reach and the snapping; a sliver of a
+// surface seen edge-on beside the centre then takes no room from it (a box sliding along
+// its table, seen along the table).
+bool QueryProof::free_at_centre(int i, int j, std::size_t depth) const {
+    const double x = i + 0.5, y = j + 0.5, reach = centre_margin + 1.0 / 64;
+    double far = -inf;
+    for (const GridTriangle* t : body_at_[depth])
+        if (centre::outside(t->g, x, y) <= centre_margin) far = std::max(far, centre::depth_bound(t->g, x, y, reach, false));
+    if (far == -inf) return true;
+    const double harmless = far - tolerance_ + room_lost_;
+    double nearest = inf;
+    for (const GridTriangle* t : env_at_[depth])
+        if (t->zmin < harmless && centre::outside(t->g, x, y) <= centre_margin)
+            nearest = std::min(nearest, centre::depth_bound(t->g, x, y, reach, true));
+    if (nearest < harmless) nearest = std::max(nearest, clip_entry(i, j, 1));
+    return nearest >= harmless;
+}
+
 // Whether square (i, j) of `size` pixels holds no occluded sample, given the triangles of
 // level `depth` that may reach it (its parent's).
 bool QueryProof::free_over(int i, int j, int size, std::size_t depth) {
@@ -142,7 +165,7 @@ bool QueryProof::free_over(int i, int j, int size, std::size_t depth) {
     // the square's rays enter it.
     if (nearest < harmless) nearest = std::max(nearest, clip_entry(i, j, size));
     if (nearest >= harmless) return true;
-    if (size == 1) return false;
+    if (size == 1) return free_at_centre(i, j, depth + 1);
     const int half = size / 2;
     for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di)

@@ -13,7 +13,10 @@
 // there. A sample at a pixel centre is occluded only where its back face lies deeper than
 // the environment there by more than the tolerance; a square whose bounds leave no such
 // room holds no occluded sample. Squares are split until the room is shown everywhere
-// (proved) or a single pixel lacks it (not proved: the oracle is asked). It errs one way:
+// (proved) or a single pixel lacks it; there only the triangles within 1/16 pixel of its
+// centre count, bounded over that reach (the plain rule samples centres only: a surface
+// seen edge-on beside the centre takes no room), and a pixel still lacking room is not
+// proved (the oracle is asked). It errs one way:
 // - every triangle of the body counts, front faces and edge-on ones too, and every
 //   environment triangle that reaches the clip region (the GL oracle's chunks, shared):
 //   more triangles can only hide room, never make it; the environment lies no nearer
@@ -114,6 +117,8 @@ private:
     const GridTriangle* project(Part& part, std::uint32_t chunk);
     std::uint64_t near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks, bool listing) const;
     bool free_over(int i, int j, int size, std::size_t depth);
+    bool free_at_centre(int i, int j, std::size_t depth) const;
+    static constexpr double centre_margin = 1.0 / 16;  // pixels
     double clip_entry(int i, int j, int size) const;
     std::uint64_t blocked_by(const GridTriangle& t, bool closed) const;
 
