@@ -250,7 +250,7 @@ int run(int argc, char** argv) {
     std::map<std::tuple<double, std::string, Kind>, Tally> fcl_tallies;
     MissCurves misses;
     std::size_t conservative_accepts = 0, conservative_contact_rejects = 0, plain_contact_rejects = 0;
-    std::size_t fast_runs = 0, fast_coarse = 0, fast_differences = 0;
+    std::size_t fast_runs = 0, fast_coarse = 0, fast_proved = 0, fast_differences = 0;
     Rng rng{std::mt19937_64(seed)};
     for (const double res : resolutions) {
         for (const Kind kind : kinds) {
@@ -322,6 +322,7 @@ int run(int argc, char** argv) {
                     ++fast_runs;
                     for (const DirectionResult& d : fast.directions) {
                         fast_coarse += d.object_coarse;
+                        fast_proved += d.object_proved;
                         for (const GripperTrial& g : d.gripper) fast_coarse += g.coarse;
                     }
                     for (const std::string& l : diff_results(full, fast, verdicts_only)) {
@@ -407,8 +408,8 @@ int run(int argc, char** argv) {
     table << line;
     std::snprintf(line, sizeof line,
                   "fast counts (at a third of each resolution): %zu analyses, full and fast, %zu counts decided on "
-                  "the coarse grid, %zu verdict differences\n",
-                  fast_runs, fast_coarse, fast_differences);
+                  "the coarse grid, %zu objects proved blocked on the CPU, %zu verdict differences\n",
+                  fast_runs, fast_coarse, fast_proved, fast_differences);
     table << line;
     std::printf("%s", table.str().c_str());
     fs::create_directories(out);

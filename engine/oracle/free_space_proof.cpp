@@ -13,6 +13,8 @@ namespace {
 Counter proven_counter("free_space.proven");          // queries shown to count 0
 Counter unproven_counter("free_space.not_proven");    // tried, left to the oracle
 Counter dense_counter("free_space.too_dense");        // not tried: too many triangles near
+Counter squares_counter("free_space.squares");        // squares bounded, over every proof
+Counter costly_counter("free_space.too_costly");      // given up after max_squares
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -79,6 +81,7 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     body_at_[0].clear();
     for (const GridTriangle& t : body_) body_at_[0].push_back(&t);
     env_at_[0] = near_;
+    squares_left_ = max_squares;
     const auto square = [top](int v) { return v >= 0 ? v / top : -((-v + top - 1) / top); };
     for (int j = square(footprint.y0); j * top < footprint.y1; ++j)
         for (int i = square(footprint.x0); i * top < footprint.x1; ++i)
@@ -135,6 +138,11 @@ bool QueryProof::free_at_centre(int i, int j, std::size_t depth) const {
 bool QueryProof::free_over(int i, int j, int size, std::size_t depth) {
     // Only pixels of the footprint are counted (the oracles look nowhere else).
     if (intersection({i * size, j * size, (i + 1) * size, (j + 1) * size}, footprint_).empty()) return true;
+    squares_counter.add();
+    if (squares_left_-- == 0) {  // costlier than the query it would save: the oracle decides
+        costly_counter.add();
+        return false;
+    }
     const double inverse = 1.0 / size;
     std::vector<const GridTriangle*>& body = body_at_[depth + 1];
     body.clear();

@@ -74,6 +74,10 @@ public:
     // 1000 boxes in the sweeps and clutter clouds), more than the query it would save.
     static constexpr std::uint64_t max_environment_triangles = 512;
 
+    // A free proof bounds at most this many squares, then gives up: a surface within the
+    // tolerance along a long contact line (a box on its table, seen obliquely) takes tens
+    // of thousands, costlier than the pass and query they would save.
+    static constexpr std::size_t max_squares = 2048;
     // Tried against at most this many environment triangles near a footprint (nearest
     // chunks first), a blocked proof gives up: a free query costs every one of them.
     static constexpr std::uint64_t max_blocking_triangles = 4096;
@@ -138,6 +142,7 @@ private:
     std::vector<GridTriangle> body_;
     std::vector<const GridTriangle*> near_;
     std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
+    std::size_t squares_left_ = 0;  // of the free proof under way
     std::vector<std::uint32_t> near_chunks_[2];  // per part used: the chunks near a footprint
     // A blocked proof's lattice of pixel centres, and per lattice point the deepest back
     // face of the body there, less its snapping room (-inf: none covers it).
