@@ -52,13 +52,8 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     body_.clear();
     double deepest = -inf;
     for (const auto& tri : body.triangles) {
-        GridTriangle t;
-        t.g = conservative::to_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]],
-                                    pose * body.vertices[tri[2]]);
+        const GridTriangle t = on_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]], pose * body.vertices[tri[2]]);
         if (!t.g.back_facing()) continue;
-        t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
-        t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
-        t.zmin = 0;  // unused for the body
         body_.push_back(t);
         const auto [i0, i1] = lattice_range(lattice_x_, t.x0, t.x1);
         const auto [j0, j1] = lattice_range(lattice_y_, t.y0, t.y1);

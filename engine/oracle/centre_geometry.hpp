@@ -46,10 +46,7 @@ inline bool covers(const conservative::GridTriangle& t, double x, double y, doub
 inline double depth_bound(const conservative::GridTriangle& t, double x, double y, double reach, bool nearest) {
     const double zmin = std::min({t.z[0], t.z[1], t.z[2]}), zmax = std::max({t.z[0], t.z[1], t.z[2]});
     if (t.edge_on()) return nearest ? zmin : zmax;
-    const double e1x = t.x[1] - t.x[0], e1y = t.y[1] - t.y[0], e2x = t.x[2] - t.x[0], e2y = t.y[2] - t.y[0];
-    const double det = e1x * e2y - e1y * e2x;
-    const double dz1 = t.z[1] - t.z[0], dz2 = t.z[2] - t.z[0];
-    const double gx = (dz1 * e2y - dz2 * e1y) / det, gy = (e1x * dz2 - e2x * dz1) / det;
+    const auto [gx, gy] = conservative::depth_gradient(t);
     const double z = t.z[0] + gx * (x - t.x[0]) + gy * (y - t.y[0]), room = (std::abs(gx) + std::abs(gy)) * reach;
     return std::clamp(nearest ? z - room : z + room, zmin, zmax);
 }

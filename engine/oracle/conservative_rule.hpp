@@ -71,13 +71,21 @@ inline bool overlaps_pixel(const GridTriangle& t, int i, int j) {
     return true;
 }
 
-inline double depth_bound(const GridTriangle& t, int i, int j, bool nearest) {
-    const double zmin = std::min({t.z[0], t.z[1], t.z[2]}), zmax = std::max({t.z[0], t.z[1], t.z[2]});
-    if (t.edge_on()) return nearest ? zmin : zmax;
+// The triangle's depth plane: its change per pixel along x and y (not for an edge-on one).
+struct DepthGradient {
+    double gx, gy;
+};
+inline DepthGradient depth_gradient(const GridTriangle& t) {
     const double e1x = t.x[1] - t.x[0], e1y = t.y[1] - t.y[0], e2x = t.x[2] - t.x[0], e2y = t.y[2] - t.y[0];
     const double det = e1x * e2y - e1y * e2x;
     const double dz1 = t.z[1] - t.z[0], dz2 = t.z[2] - t.z[0];
-    const double gx = (dz1 * e2y - dz2 * e1y) / det, gy = (e1x * dz2 - e2x * dz1) / det;
+    return {(dz1 * e2y - dz2 * e1y) / det, (e1x * dz2 - e2x * dz1) / det};
+}
+
+inline double depth_bound(const GridTriangle& t, int i, int j, bool nearest) {
+    const double zmin = std::min({t.z[0], t.z[1], t.z[2]}), zmax = std::max({t.z[0], t.z[1], t.z[2]});
+    if (t.edge_on()) return nearest ? zmin : zmax;
+    const auto [gx, gy] = depth_gradient(t);
     const double zc = t.z[0] + gx * (i + 0.5 - t.x[0]) + gy * (j + 0.5 - t.y[0]);
     const double s = 0.5 * (std::abs(gx) + std::abs(gy));
     return std::clamp(nearest ? zc - s : zc + s, zmin, zmax);

@@ -36,12 +36,8 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     body_.clear();
     double deepest = -inf;
     for (const auto& tri : body.triangles) {
-        GridTriangle t;
-        t.g = conservative::to_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]],
-                                    pose * body.vertices[tri[2]]);
-        t.x0 = t.x1 = t.y0 = t.y1 = t.zmin = 0;  // unused for the body
-        deepest = std::max({deepest, t.g.z[0], t.g.z[1], t.g.z[2]});
-        body_.push_back(t);
+        body_.push_back(on_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]], pose * body.vertices[tri[2]]));
+        deepest = std::max({deepest, body_.back().g.z[0], body_.back().g.z[1], body_.back().g.z[2]});
     }
 
     // The environment near the footprint: chunks wholly beyond the cut-off of a view as

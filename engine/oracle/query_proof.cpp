@@ -51,6 +51,15 @@ void QueryProof::forget() {
     parts_.clear();
 }
 
+QueryProof::GridTriangle QueryProof::on_grid(const View& view, const Vec3& a, const Vec3& b, const Vec3& c) {
+    GridTriangle t;
+    t.g = conservative::to_grid(view, a, b, c);
+    t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
+    t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
+    t.zmin = std::min({t.g.z[0], t.g.z[1], t.g.z[2]});
+    return t;
+}
+
 // The part made of `source` (the environment, or the joined mesh when given), its chunks
 // found at its first proof.
 QueryProof::Part& QueryProof::part_of(const void* source, const Environment& env, const TriangleMesh* mesh) {
@@ -86,14 +95,8 @@ const QueryProof::GridTriangle* QueryProof::project(Part& part, std::uint32_t ch
         };
         part.projected[chunk] = generation_;
         part.first[chunk] = static_cast<std::uint32_t>(part.triangles.size());
-        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3) {
-            GridTriangle t;
-            t.g = conservative::to_grid(*view_, vertex(i), vertex(i + 1), vertex(i + 2));
-            t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
-            t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
-            t.zmin = std::min({t.g.z[0], t.g.z[1], t.g.z[2]});
-            part.triangles.push_back(t);
-        }
+        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3)
+            part.triangles.push_back(on_grid(*view_, vertex(i), vertex(i + 1), vertex(i + 2)));
     }
     return part.triangles.data() + part.first[chunk];
 }

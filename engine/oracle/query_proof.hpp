@@ -116,6 +116,8 @@ private:
     };
     // Beyond this many chunks in a view's region, a proof searches the chunks' tree.
     static constexpr std::size_t max_listed_chunks = 256;
+    // A triangle on the view's grid, with its bounds there and its nearest depth.
+    static GridTriangle on_grid(const View& view, const Vec3& a, const Vec3& b, const Vec3& c);
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
     void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
