@@ -159,8 +159,9 @@ void add_analysis_options(CLI::App& c, Options& o, RawOptions& raw) {
                  "unless VISACCESS_EGL_DEVICE=software)");
     c.add_option("--mode", o.mode, "near|far: override analysis.mode");
     c.add_option("--counts", o.counts,
-                 "full|fast: override analysis.counts (fast: the same verdicts, blocked counts from a 3x coarser "
-                 "grid where it decides, free ones proved on the CPU where they can be; README, Fast counts)")->type_name("full|fast");
+                 "full|fast: override analysis.counts (fast: the same verdicts, blocked objects proved on the CPU "
+                 "where they can be (marked proved), else blocked counts from a 3x coarser grid where it decides "
+                 "(marked coarse); README, Fast counts)")->type_name("full|fast");
     c.add_option("--priority", o.priorities,
                  "NAME=P: replace the priority of the target's access NAME (repeatable; over analysis.priorities)")
         ->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->type_name("NAME=P");
