@@ -11,9 +11,11 @@ namespace {
 
 constexpr double plot_width = 530, height = 440;  // the frame and its axes' margins; the legend is added on the right
 constexpr double left = 78, top = 40, bottom = 70;
-const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
-const char* const dashes[] = {"", "6,3", "2,3", "8,3,2,3", "", "6,3", "2,3"};
-const char* const markers[] = {"circle", "square", "diamond", "triangle", "circle", "square", "diamond"};
+// Ten of each: the report's sweeps have ten series (GL full and fast, the ray caster, seven FCL columns).
+const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                               "#8c564b", "#17becf", "#e377c2", "#7f7f7f", "#bcbd22"};
+const char* const dashes[] = {"", "6,3", "2,3", "8,3,2,3", "", "6,3", "2,3", "8,3,2,3", "", "6,3"};
+const char* const markers[] = {"circle", "square", "diamond", "triangle", "circle", "square", "diamond", "triangle", "square", "circle"};
 
 std::string escape(const std::string& s) {
     std::string out;
@@ -100,7 +102,9 @@ std::string render_svg(const Plot& plot) {
     }
     const Axis ax(plot.log_x, x_min, x_max, whole_x), ay(plot.log_y, y_min, y_max);
     const double pw = plot_width - left, ph = height - top - bottom;
-    const double width = plot_width + 60 + 7.2 * static_cast<double>(longest_name);  // room for the legend's names
+    // Room for the legend's names, and for the note under the plot (10 px type).
+    const double width = std::max(plot_width + 60 + 7.2 * static_cast<double>(longest_name),
+                                  left + 20 + 5.6 * static_cast<double>(plot.note.size()));
     const auto px = [&](double x) { return left + pw * ax.fraction(x); };
     const auto py = [&](double y) { return top + ph * (1 - ay.fraction(y)); };
 
@@ -146,6 +150,32 @@ std::string render_svg(const Plot& plot) {
           << "' stroke-width='2' stroke-dasharray='" << dashes[k % std::size(dashes)] << "'/>\n";
         marker(s, markers[k % std::size(markers)], lx + 13, ly, colour);
         s << "<text x='" << lx + 32 << "' y='" << ly + 4 << "'>" << escape(series.name) << "</text>\n";
+    }
+    // Marks over every line: a ring at the point, its label beside it (left of the point in the
+    // plot's right part, so that it stays in the frame), moved down past labels already drawn.
+    struct Placed {
+        double x0, x1, y0, y1;
+    };
+    std::vector<Placed> placed;
+    for (std::size_t k = 0; k < plot.series.size(); ++k) {
+        const char* colour = colours[k % std::size(colours)];
+        for (const PointMark& m : plot.series[k].marks) {
+            if (!shown(m.x, m.y)) continue;
+            const double x = px(m.x), y = py(m.y);
+            const bool on_left = x > left + 0.6 * pw;
+            const double w = 6.0 * static_cast<double>(m.label.size());
+            const double x0 = on_left ? x - 11 - w : x + 11, x1 = x0 + w;
+            double ly = y - 9;
+            for (bool moved = true; moved;) {
+                moved = false;
+                for (const Placed& p : placed)
+                    if (x0 < p.x1 && p.x0 < x1 && ly - 10 < p.y1 && p.y0 < ly + 2) ly = p.y1 + 10, moved = true;
+            }
+            placed.push_back({x0, x1, ly - 10, ly + 2});
+            s << "<g class='mark'><circle cx='" << x << "' cy='" << y << "' r='8' fill='none' stroke='" << colour
+              << "' stroke-width='1.5'/><text x='" << (on_left ? x - 11 : x + 11) << "' y='" << ly << "' font-size='10' fill='"
+              << colour << "' text-anchor='" << (on_left ? "end" : "start") << "'>" << escape(m.label) << "</text></g>\n";
+        }
     }
     s << "</svg>\n";
     return s.str();

@@ -1,15 +1,23 @@
 #pragma once
 // Line plots drawn as SVG by the project (no plotting service): axes with units, ticks,
-// a legend, and log scales where the data spans decades.
+// a legend, log scales where the data spans decades, and marked points (a ring and a label:
+// the FCL columns' misses where they happen).
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace visaccess::bench {
 
+// A point of a series drawn ringed, with a short label beside it ("2 missed").
+struct PointMark {
+    double x = 0, y = 0;
+    std::string label;
+};
+
 struct Series {
     std::string name;
     std::vector<std::pair<double, double>> points;  // (x, y), in x order
+    std::vector<PointMark> marks = {};              // drawn in the series' colour
 };
 
 struct Plot {
@@ -20,7 +28,8 @@ struct Plot {
     std::string note;  // a line under the plot (what was measured, how often)
 };
 
-// A self-contained SVG document. Points that a log axis cannot show (<= 0) are left out.
+// A self-contained SVG document. Points and marks that a log axis cannot show (<= 0) are left
+// out; a mark's label is moved down until it clears the labels drawn before it.
 std::string render_svg(const Plot& plot);
 
 }  // namespace visaccess::bench

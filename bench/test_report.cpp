@@ -1,5 +1,6 @@
 // The report's own drawing and writing: SVG plots (log and whole-number axes, legend,
 // points a log axis cannot show), and the Markdown and CSV views of a hand-made report.
+#include <set>
 #include <string>
 
 #include "report_writers.hpp"
@@ -55,6 +56,49 @@ TEST_CASE(counts_get_whole_number_ticks) {
     const std::string svg = render_svg(p);
     CHECK(svg.find(">1.2</text>") == std::string::npos);
     CHECK(svg.find(">2</text>") != std::string::npos);
+}
+
+TEST_CASE(ten_series_get_ten_colours) {
+    Plot p;
+    for (int k = 0; k < 10; ++k) p.series.push_back({std::string(1, static_cast<char>('a' + k)), {{1, 1.0 + k}, {2, 2.0 + k}}});
+    const std::string svg = render_svg(p);
+    std::set<std::string> colours;
+    for (std::size_t i = svg.find("<path "); i != std::string::npos; i = svg.find("<path ", i + 1)) {
+        const std::size_t c = svg.find("stroke='", i) + 8;
+        colours.insert(svg.substr(c, svg.find('\'', c) - c));
+    }
+    CHECK_EQ(colours.size(), 10u);
+}
+
+TEST_CASE(a_marked_point_gets_a_ring_and_its_label) {
+    Plot p;
+    p.log_x = p.log_y = true;
+    p.series = {{"GL", {{10, 1}, {1000, 2}}},
+                {"FCL ccd, INDEP (2 missed at 1000)", {{10, 3}, {1000, 40}}, {{1000, 40, "2 missed"}}}};
+    const std::string svg = render_svg(p);
+    CHECK_EQ(occurrences(svg, "<g class='mark'>"), 1u);
+    CHECK_EQ(occurrences(svg, "r='8' fill='none' stroke='#d62728'"), 1u);  // the ring, in the second series' colour
+    CHECK(svg.find(">2 missed</text></g>") != std::string::npos);
+    CHECK(svg.find(">FCL ccd, INDEP (2 missed at 1000)</text>") != std::string::npos);  // the legend keeps the note
+}
+
+TEST_CASE(marks_a_log_axis_cannot_show_are_left_out_and_labels_do_not_overlap) {
+    Plot p;
+    p.log_x = p.log_y = true;
+    // Two columns missing at the same point, one at y = 0 (no place on a log axis).
+    p.series = {{"a", {{10, 5}, {100, 5}}, {{100, 5, "1 missed"}}},
+                {"b", {{10, 5}, {100, 5}}, {{100, 5, "3 missed"}}},
+                {"c", {{10, 5}, {100, 0}}, {{100, 0, "9 missed"}}}};
+    const std::string svg = render_svg(p);
+    CHECK_EQ(occurrences(svg, "<g class='mark'>"), 2u);
+    CHECK(svg.find(">9 missed<") == std::string::npos);
+    // The second label is moved below the first: their baselines differ.
+    const auto baseline = [&](const std::string& label) {
+        const std::size_t end = svg.find(">" + label + "<");
+        const std::size_t y = svg.rfind(" y='", end);
+        return std::stod(svg.substr(y + 4));
+    };
+    CHECK(baseline("3 missed") - baseline("1 missed") >= 12);
 }
 
 TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
