@@ -337,6 +337,10 @@ std::uint64_t FclUserOracle::occluded_samples(const TriangleMesh& body, const Po
 
 MethodMisses misses_against_exact(const World& world, Oracle& oracle) {
     QueryJudge judge(world, SweepMethod::continuous);
+    return misses_against_exact(world, oracle, judge);
+}
+
+MethodMisses misses_against_exact(const World& world, Oracle& oracle, QueryJudge& judge) {
     MethodMisses m;
     AnalysisOptions options;
     options.observer = [&](const QueryId& id, const View&, std::uint64_t occluded, const QueryPicture*) {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "visaccess/exact/exact_sweep.hpp"
+#include "visaccess/exact/query_judge.hpp"
 #include "visaccess/oracle/oracle.hpp"
 
 namespace visaccess::bench {
@@ -90,5 +91,7 @@ struct MethodMisses {
     std::vector<std::string> where;  // one line per disagreement: the query and what each said
 };
 MethodMisses misses_against_exact(const World& world, Oracle& oracle);
+// The same with a judge of `world` shared between columns (it keeps its verdicts).
+MethodMisses misses_against_exact(const World& world, Oracle& oracle, QueryJudge& judge);
 
 }  // namespace visaccess::bench
