@@ -59,7 +59,7 @@ add_test(NAME bench.counts_runs COMMAND visaccess-bench-counts --repeat 1
 set_tests_properties(bench.counts_runs PROPERTIES LABELS bench TIMEOUT 300)
 
 # visaccess-report: the paper's Table I (Markdown, CSV, JSON), sweeps with SVG plots, overviews.
-visaccess_bench(visaccess-report report_main.cpp fcl_peer.cpp fcl_methods.cpp LINK visaccess_bench_common visaccess_exact fcl octomap octomath)
+visaccess_bench(visaccess-report report_main.cpp report_sweeps.cpp fcl_peer.cpp fcl_methods.cpp LINK visaccess_bench_common visaccess_exact fcl octomap octomath)
 
 # The whole report once, quickly (label bench).
 add_test(NAME bench.report_quick COMMAND ${CMAKE_COMMAND}

@@ -38,6 +38,7 @@
 #include "visaccess/oracle/raycast/raycast_oracle.hpp"
 #include "visaccess/report/query_picture.hpp"
 #include "report_maps.hpp"
+#include "report_sweeps.hpp"
 #include "report_writers.hpp"
 #include "svg_plot.hpp"
 
@@ -49,13 +50,15 @@ namespace {
 
 const char* description = R"(Measures the paper's Table I on this machine and writes, into DIR (default out/report):
   table1.md, table1.csv, table1.json   the table: rows as the paper's, columns GL on OSMesa and
-                                       on EGL, the ray caster, the FCL peer (continuous, discrete)
-  plots/*.svg                          time against resolution, scene size, octree cells, LP_NUM_THREADS
+                                       on EGL, the ray caster, the FCL peer and the FCL columns
+  fcl_columns.csv                      every FCL column against GL fast counts, scene by scene
+  plots/*.svg                          time against resolution, boxes in and out of the sweeps
+                                       (10 to 10000), cloud points (10k to 1M), LP_NUM_THREADS
   overviews/*.png                      every direction of an analysis, as the paper's Figs. 4 and 5
   maps/*.png, maps/*.svg               accessibility maps of the paper fixture and a captured scene
 Each column is run once to warm up, then N times (default 15; --quick: 5, and fewer sweep
-points), interleaved. A progress line per step goes to stderr; the headline rows go to
-stdout at the end. SCENES defaults to the source tree's scenes/. --fixtures DIR adds a
+points), interleaved; each sweep point 5 times (--quick: 2), fewer where analyses are slow.
+A progress line per step goes to stderr; the headline rows go to stdout at the end. SCENES defaults to the source tree's scenes/. --fixtures DIR adds a
 table of the result JSONs there (visaccess analyze --json of every bundled scene).
 )";
 
@@ -70,22 +73,6 @@ struct Args {
     std::optional<fs::path> fixtures;  // result JSONs of the bundled scenes
 };
 
-// One progress line per step on stderr.
-struct Progress {
-    int step = 0, total = 0;
-    std::string part;  // " egl" in a child
-    void operator()(const std::string& what) {
-        ++step;
-        std::fprintf(stderr, "[visaccess-report%s %2d/%d] %s\n", part.c_str(), step, total, what.c_str());
-    }
-    // At the end: a total that was not the count of steps is a defect of this program.
-    void done() const {
-        if (step != total)
-            throw std::logic_error("visaccess-report counted " + std::to_string(step) + " steps against a total of " +
-                                   std::to_string(total));
-    }
-};
-
 // measure_oracle_rows' steps: one per contender (its context), one per interleaved row.
 constexpr int interleaved_oracle_rows = 10;
 int oracle_row_steps(std::size_t contenders) { return static_cast<int>(contenders) + interleaved_oracle_rows; }
@@ -96,12 +83,6 @@ struct CaptureTimes {
     std::vector<double> load_ms = {}, planes_ms = {}, objects_ms = {}, octree_ms = {};
     CaptureSummary summary = {};
     std::size_t cells = 0;
-};
-
-// An oracle the report times, and how to make one.
-struct Contender {
-    std::string key, title;
-    std::function<std::unique_ptr<Oracle>()> make;
 };
 
 Contender gl_contender(GlBackend b) {
@@ -120,21 +101,12 @@ Contender fcl_contender(SweepMethod m) {
 Contender fcl_user_contender(FclUserMethod m) {
     return {method_key(m), method_title(m), [m] { return std::make_unique<FclUserOracle>(m); }};
 }
-bool is_fcl(const std::string& key) { return key.rfind("fcl", 0) == 0; }
 
 // The worlds every part measures, at the paper's setting.
 struct Worlds {
     fs::path paper_path, cloud_path;
     World paper, paper_quality, paper_fast, clutter, clutter_fast, cloud, cloud_fast;
 };
-
-// A copy of `w` with fast counts (the same verdicts, README: Speed: fast counts).
-World with_fast_counts(const World& w) {
-    World fast = w;
-    fast.settings.counts = Counts::fast;
-    seal_meshes(fast);  // a copied world's meshes start unsealed
-    return fast;
-}
 
 Worlds load_worlds(const Args& a) {
     Worlds w;
@@ -225,48 +197,6 @@ double median_of(const Json& rows, const std::string& row, const std::string& co
     return rows[row][col]["median"].get<double>();
 }
 
-// The analysis time of each contender on each world: one plot series per contender.
-std::vector<Series> sweep(const std::vector<Contender>& contenders, std::vector<std::unique_ptr<Oracle>>& oracles,
-                          const std::vector<std::pair<double, World>>& points, const RepeatPlan& plan,
-                          Progress& progress, const std::string& what) {
-    std::vector<Series> series;
-    for (const Contender& c : contenders) series.push_back({c.title, {}});
-    series.push_back({contenders[0].title + ", fast counts", {}});  // oracles[0] is GL
-    std::vector<std::string> misses(contenders.size());
-    for (const auto& [x, world] : points) {
-        char label[64];
-        std::snprintf(label, sizeof label, "%g", x);
-        progress(what + " " + label);
-        const World fast = with_fast_counts(world);
-        std::vector<std::function<void()>> runs;
-        for (auto& o : oracles) runs.push_back([&o, &world] { analyse(world, *o); });
-        runs.push_back([&oracles, &fast] { analyse(fast, *oracles[0]); });
-        const auto m = measure_interleaved(plan, runs);
-        for (std::size_t k = 0; k < series.size(); ++k) series[k].points.push_back({x, m[k].summary().median});
-        // The FCL columns' misses against the exact check at this point, for the plot's legend
-        // (fcl_continuous is the exact check: none by construction, not asked again).
-        for (std::size_t k = 0; k < contenders.size(); ++k)
-            if (is_fcl(contenders[k].key) && contenders[k].key != "fcl_continuous") {
-                const MethodMisses mm = misses_against_exact(world, *oracles[k]);
-                if (mm.false_accepts + mm.false_rejects == 0) continue;
-                misses[k] += (misses[k].empty() ? "" : ", ") + std::to_string(mm.false_accepts) + " missed" +
-                             (mm.false_rejects ? " + " + std::to_string(mm.false_rejects) + " false rejects" : "") +
-                             " at " + label;
-            }
-    }
-    for (std::size_t k = 0; k < contenders.size(); ++k)
-        if (!misses[k].empty()) series[k].name += " (" + misses[k] + ")";
-    return series;
-}
-
-Json plot_entry(const fs::path& out, const std::string& file, const Plot& plot, const std::string& caption) {
-    fs::create_directories(out / "plots");
-    write_file_atomically(out / "plots" / file, render_svg(plot));
-    Json series = Json::array();
-    for (const Series& s : plot.series) series.push_back({{"name", s.name}, {"points", s.points}});
-    return {{"title", plot.title}, {"file", "plots/" + file}, {"caption", caption}, {"series", series}};
-}
-
 // An overview of an analysis: every direction's object query picture (environment with
 // the target outlined and its verdict), as the paper's Figs. 4 and 5.
 Json write_overview(const fs::path& out, const World& world, Oracle& oracle, const std::string& file) {
@@ -355,12 +285,24 @@ std::string ratio_text(const std::string& what, double v) {
 int run_report(const Args& a) {
     const bool quick = a.quick;
     const RepeatPlan plan{1, a.repeat};
-    const RepeatPlan sweep_plan{1, quick ? 2 : 5};
-    // The sweeps' points and the thread counts, fixed here so that the progress knows its total.
-    const std::vector<double> resolutions_cm = {0.2, 0.1, 0.05, 0.025};
-    const std::vector<std::size_t> box_counts = quick ? std::vector<std::size_t>{10, 1000} : std::vector<std::size_t>{10, 100, 1000};
-    const std::vector<std::size_t> cloud_sizes = quick ? std::vector<std::size_t>{1'000, 30'000}
-                                                       : std::vector<std::size_t>{1'000, 10'000, 100'000};
+    // The sweeps: each contender timed for about a second a point at most (quick: 0.3 s), at
+    // least once; the points of the goal table (issue 26) among them.
+    SweepSettings sweeps;
+    sweeps.plan = {{1, quick ? 2 : 5}, quick ? 300.0 : 1000.0};
+    sweeps.resolutions_cm = {0.2, 0.1, 0.05, 0.025};
+    sweeps.box_counts = quick ? std::vector<std::size_t>{10, 1000} : std::vector<std::size_t>{10, 100, 1000, 10'000};
+    sweeps.cloud_points = quick ? std::vector<std::size_t>{10'000, 100'000}
+                                : std::vector<std::size_t>{10'000, 30'000, 100'000, 300'000, 1'000'000};
+    sweeps.goal_box_counts = {1000, 10'000};
+    sweeps.goal_cloud_points = {100'000, 1'000'000};
+    // The real captures of the goal table: every bundled scenes/real_*.yaml; --quick leaves out
+    // real_cracker_box, whose ccd columns take over a second an analysis.
+    std::vector<fs::path> real_captures;
+    for (const auto& e : fs::directory_iterator(a.scenes))
+        if (e.path().extension() == ".yaml" && e.path().filename().string().rfind("real_", 0) == 0 &&
+            !(quick && e.path().stem() == "real_cracker_box"))
+            real_captures.push_back(e.path());
+    std::sort(real_captures.begin(), real_captures.end());
     const std::vector<unsigned> thread_counts = quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4};
     const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
                                                fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete),
@@ -370,10 +312,9 @@ int run_report(const Args& a) {
                                                fcl_user_contender(FclUserMethod::moveit_resolution),
                                                fcl_user_contender(FclUserMethod::moveit_octree)};
     // Loading, the capture rows, the oracle rows, the EGL child, the figures, the sweeps'
-    // points, the thread children, the overviews, the maps.
-    Progress progress{0, 2 + oracle_row_steps(contenders.size()) + 2 +
-                             static_cast<int>(resolutions_cm.size() + 2 * box_counts.size() + cloud_sizes.size() +
-                                              thread_counts.size()) + 2,
+    // points, the real captures, the thread children, the overviews, the maps.
+    Progress progress{0, 2 + oracle_row_steps(contenders.size()) + 2 + sweeps.steps() +
+                             static_cast<int>(real_captures.size() + thread_counts.size()) + 2,
                       ""};
     progress("loading the scenes");
     const Worlds w = load_worlds(a);
@@ -585,7 +526,7 @@ int run_report(const Args& a) {
 
     // Figures to reach: the same ratios on three scenes.
     progress("figures and FCL verdicts");
-    Json figures = Json::array(), verdicts = Json::array();
+    Json figures = Json::array(), verdicts = Json::array(), table_goal_rows = Json::array();
     const struct { const World* world; std::string analysis, fast, floor; } scenes[] = {
         {&w.paper, "analysis", "fast", "floor"},
         {&w.clutter, "clutter", "clutter_fast", "clutter_floor"},
@@ -610,23 +551,17 @@ int run_report(const Args& a) {
             f["gl_over_20"] = quality_built ? Json(median_of(all, "quality", "gl_osmesa") / 20) : Json("not built yet");
         }
         // Every FCL column on this scene: its time beside GL fast counts, its misses against the exact check.
-        Json columns = Json::array();
-        std::optional<std::pair<std::string, double>> fastest_clean;  // the fastest FCL column without misses
-        for (std::size_t k = 0; k < contenders.size(); ++k) {
-            if (!is_fcl(contenders[k].key)) continue;
-            const std::string& key = contenders[k].key;
-            const double t = median_of(all, s.analysis, key);
-            const MethodMisses mm = misses_against_exact(*s.world, *oracles[k]);
-            columns.push_back({{"key", key}, {"title", contenders[k].title}, {"ms", t},
-                               {"over_gl_fast", t / median_of(all, s.fast, "gl_osmesa")}, {"queries", mm.queries},
-                               {"false_accepts", mm.false_accepts}, {"false_rejects", mm.false_rejects}, {"where", mm.where}});
-            if (mm.false_accepts + mm.false_rejects == 0 && (!fastest_clean || t < fastest_clean->second)) fastest_clean = {key, t};
-        }
-        f["fcl_columns"] = columns;
-        if (fastest_clean) {
-            f["fastest_clean_fcl"] = fastest_clean->first;
-            f["gl_fast_over_fastest_clean_fcl"] = median_of(all, s.fast, "gl_osmesa") / fastest_clean->second;
-        }
+        std::vector<FclColumnResult> columns;
+        QueryJudge judge(*s.world, SweepMethod::continuous);  // one for all columns: it keeps its verdicts
+        for (std::size_t k = 0; k < contenders.size(); ++k)
+            if (is_fcl(contenders[k].key)) {
+                const MethodMisses m = misses_against_exact(*s.world, *oracles[k], judge);
+                columns.push_back({contenders[k].key, contenders[k].title, median_of(all, s.analysis, contenders[k].key),
+                                   all[s.analysis][contenders[k].key]["runs"].get<std::size_t>(), m.queries, m.false_accepts,
+                                   m.false_rejects, m.where});
+            }
+        table_goal_rows.push_back(fcl_goal_entry(s.world->name, "Table I rows", median_of(all, s.fast, "gl_osmesa"),
+                                                 all[s.fast]["gl_osmesa"]["runs"].get<std::size_t>(), columns));
         figures.push_back(f);
         const VerdictComparison c = compare_with_exact(*s.world, record_queries(*s.world, gl));
         verdicts.push_back({{"scene", s.world->name}, {"queries", c.queries}, {"agree", c.agree},
@@ -637,49 +572,33 @@ int run_report(const Args& a) {
     report["verdicts"] = verdicts;
 
     // Sweeps, each point interleaved between the contenders.
-    Json plots = Json::array();
-    const std::string runs_note = "medians of " + std::to_string(sweep_plan.repeat) + " interleaved runs after a warm-up; " +
-                                  machine.cpu;
-    {
-        std::vector<std::pair<double, World>> points;
-        for (const double cm : resolutions_cm) {
-            World x = w.paper;
-            x.settings.resolution = cm / 100;
-            points.push_back({cm, std::move(x)});
-        }
-        const Plot p{"Analysis time against resolution (paper fixture)", "resolution (cm per pixel)", "analysis time (ms)",
-                     true, true, sweep(contenders, oracles, points, sweep_plan, progress, "resolution (cm)"), runs_note};
-        plots.push_back(plot_entry(a.out, "resolution.svg", p,
-                                   "0.2 cm (300 x 300 pixels) down to 0.025 cm (2400 x 2400); the paper ran 0.05 cm. "
-                                   "FCL's discrete poses are one resolution step apart."));
+    const std::string runs_note = "medians of " + std::to_string(sweeps.plan.plan.repeat) +
+                                  " interleaved runs after a warm-up (fewer where slow: caption); " + machine.cpu;
+    const SweepsOut swept = run_sweeps(sweeps, contenders, oracles, w.paper, a.out, runs_note, progress);
+    Json plots = swept.plots;
+
+    // The goal table: Table I's scenes, the sweeps' points listed above, the real captures.
+    Json goal_rows = Json::array({table_goal_rows[0], table_goal_rows[1]});
+    for (const Json& e : swept.goal_rows) goal_rows.push_back(e);
+    goal_rows.push_back(table_goal_rows[2]);
+    std::vector<SweepPoint> reals;
+    for (const fs::path& f : real_captures) {
+        World x = load_scene(f);
+        x.settings.resolution = w.paper.settings.resolution;  // the paper's 0.05 cm, as captured_shelf
+        reals.push_back({0, x.name, std::move(x)});
     }
-    {
-        const std::vector<std::size_t>& counts = box_counts;
-        for (const Placement placement : {Placement::in_sweeps, Placement::out_of_sweeps}) {
-            const bool in = placement == Placement::in_sweeps;
-            std::vector<std::pair<double, World>> points;
-            for (const std::size_t n : counts) points.push_back({double(n), with_boxes(w.paper, n, placement, 20 + n)});
-            const Plot p{std::string("Analysis time against obstacles ") + (in ? "in" : "out of") + " the sweeps",
-                         "box obstacles added to the paper fixture (12 triangles each)", "analysis time (ms)", true, true,
-                         sweep(contenders, oracles, points, sweep_plan, progress, in ? "boxes in sweeps" : "boxes out of sweeps"),
-                         runs_note};
-            plots.push_back(plot_entry(a.out, in ? "boxes_in_sweeps.svg" : "boxes_out_of_sweeps.svg", p,
-                                       in ? "Boxes of 1-4 cm placed where some access view's region sees them (clear of the target)."
-                                          : "Boxes placed where no access view's region reaches: what nothing draws should cost nothing."));
-        }
-    }
-    {
-        std::vector<std::pair<double, World>> points;
-        for (const std::size_t n : cloud_sizes) {
-            World x = with_points(w.paper, clutter_points(n, {-0.3, -0.3, 0.0}, {0.3, 0.3, 0.58}, 5), octree_levels(0.004));
-            points.push_back({double(x.cells->cells.size()), std::move(x)});
-        }
-        const Plot p{"Analysis time against emitted octree cells", "octree cells emitted (4 / 8 / 16 mm levels)",
-                     "analysis time (ms)", true, true, sweep(contenders, oracles, points, sweep_plan, progress, "octree cells"),
-                     runs_note};
-        plots.push_back(plot_entry(a.out, "octree_cells.svg", p,
-                                   "Clutter points all over the paper fixture's workspace, part of them in the sweeps."));
-    }
+    for (const PointTimes& t : measure_points(contenders, oracles, reals, sweeps.plan, progress, "real capture"))
+        goal_rows.push_back(fcl_goal_entry(contenders, t, "real capture"));
+    std::string goal_scenes;
+    for (const Json& e : goal_rows) goal_scenes += (goal_scenes.empty() ? "" : ", ") + e["scene"].get<std::string>();
+    report["fcl_against_gl_fast"] = {
+        {"scenes", goal_rows},
+        {"note", std::string(quick ? "--quick: a subset of the scenes (the full report adds 10000 boxes in and out of the "
+                                     "sweeps, 1M cloud points and real_cracker_box): "
+                                   : "every scene of issue 26's goals: ") +
+                     goal_scenes + ". Table I's scenes: its rows' runs; the others: the sweeps' interleaved runs (" +
+                     std::to_string(sweeps.plan.plan.repeat) + ", fewer where one analysis takes long: the runs column)"}};
+
     {
         Series g{"GL, OSMesa (LP_NUM_THREADS)", {}}, r{"ray caster (as many threads)", {}};
         for (const unsigned t : thread_counts) {
@@ -718,8 +637,9 @@ int run_report(const Args& a) {
     write_file_atomically(a.out / "table1.json", report.dump(2) + "\n");
     write_file_atomically(a.out / "table1.md", report_markdown(report) + maps_markdown(report));
     write_file_atomically(a.out / "table1.csv", report_csv(report));
+    write_file_atomically(a.out / "fcl_columns.csv", report_fcl_csv(report));
     std::printf("%s", report_headlines(report).c_str());
-    std::printf("wrote %s/table1.md, table1.csv, table1.json, plots/ and overviews/\n", a.out.c_str());
+    std::printf("wrote %s/table1.md, table1.csv, table1.json, fcl_columns.csv, plots/ and overviews/\n", a.out.c_str());
     return 0;
 }
 

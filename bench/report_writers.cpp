@@ -48,6 +48,28 @@ std::string counters_text(const Json& cell) {
     return out;
 }
 
+// "2 missed, 1 false reject": an FCL column's disagreements with the exact check.
+std::string misses_text(const Json& column) {
+    const auto fa = column["false_accepts"].get<std::size_t>(), fr = column["false_rejects"].get<std::size_t>();
+    std::string s = fa ? std::to_string(fa) + " missed" : "";
+    if (fr) s += (s.empty() ? "" : ", ") + std::to_string(fr) + " false reject" + (fr > 1 ? "s" : "");
+    return s;
+}
+
+// The first three places of a column's disagreements, and how many more.
+std::string where_text(const Json& where) {
+    std::string out;
+    std::size_t shown = 0;
+    for (const Json& w : where) {
+        if (shown++ == 3) {
+            out += "; and " + std::to_string(where.size() - 3) + " more";
+            break;
+        }
+        out += (out.empty() ? "" : "; ") + w.get<std::string>();
+    }
+    return out;
+}
+
 std::string md_escape(std::string s) {
     std::string out;
     for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
@@ -71,6 +93,27 @@ Json timing_cell(const Summary& s, const StatsSnapshot& counted) {
 }
 
 Json text_cell(const std::string& why) { return {{"text", why}}; }
+
+Json fcl_goal_entry(const std::string& scene, const std::string& source, double gl_fast_ms, std::size_t gl_fast_runs,
+                    const std::vector<FclColumnResult>& columns) {
+    Json cols = Json::array();
+    const FclColumnResult* fastest = nullptr;
+    for (const FclColumnResult& c : columns) {
+        cols.push_back({{"key", c.key}, {"title", c.title}, {"ms", c.ms}, {"runs", c.runs}, {"over_gl_fast", c.ms / gl_fast_ms},
+                        {"queries", c.queries}, {"false_accepts", c.false_accepts}, {"false_rejects", c.false_rejects},
+                        {"where", c.where}});
+        if (c.false_accepts + c.false_rejects == 0 && (!fastest || c.ms < fastest->ms)) fastest = &c;
+    }
+    Json e = {{"scene", scene}, {"source", source}, {"gl_fast_ms", gl_fast_ms}, {"gl_fast_runs", gl_fast_runs},
+              {"fcl_columns", cols}};
+    if (fastest) {
+        e["fastest_clean_fcl"] = fastest->key;
+        e["fastest_clean_fcl_title"] = fastest->title;
+        e["fastest_clean_fcl_ms"] = fastest->ms;
+        e["gl_fast_over_fastest_clean_fcl"] = gl_fast_ms / fastest->ms;
+    }
+    return e;
+}
 
 std::string report_markdown(const Json& r) {
     std::ostringstream o;
@@ -135,33 +178,43 @@ std::string report_markdown(const Json& r) {
           << cell("fcl_continuous_over_gl_fast") << " |\n";
     }
 
-    o << "\n## Every FCL column against GL fast counts, with its misses\n\nEach FCL column's analysis time on each "
-         "scene (median), over GL's with fast counts (< 1: FCL faster), and its verdicts against the exact check "
-         "(FCL, continuous: its own prisms) on every query its own analysis asks: missed = blocked by the exact "
-         "check, free by the column (false accepts); false rejects the other way. What each column is: the "
-         "renderers above.\n\n";
-    o << "| scene | FCL column | median | / GL fast | queries | missed | false rejects | where |\n";
-    o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
-    for (const Json& f : r["figures"]) {
-        if (!f.contains("fcl_columns")) continue;
-        for (const Json& c : f["fcl_columns"]) {
-            std::string where;
-            std::size_t shown = 0;
-            for (const Json& w : c["where"]) {
-                if (shown++ == 3) {
-                    where += "; and " + std::to_string(c["where"].size() - 3) + " more";
-                    break;
-                }
-                where += (where.empty() ? "" : "; ") + w.get<std::string>();
-            }
-            o << "| " << f["scene"].get<std::string>() << " | " << c["title"].get<std::string>() << " | "
-              << ms(c["ms"].get<double>()) << " | " << ratio(c["over_gl_fast"].get<double>()) << " | " << c["queries"] << " | "
-              << c["false_accepts"] << " | " << c["false_rejects"] << " | " << md_escape(where) << " |\n";
+    if (r.contains("fcl_against_gl_fast")) {
+        const Json& goal = r["fcl_against_gl_fast"];
+        o << "\n## Every FCL column against GL fast counts, with its misses\n\nThe goal: GL with fast counts no slower "
+             "than the fastest FCL column without misses, on every scene. Each FCL column's analysis time (median), over "
+             "GL's with fast counts (< 1: FCL faster), and its verdicts against the exact check (FCL, continuous: its own "
+             "prisms) on every query its own analysis asks: missed = blocked by the exact check, free by the column "
+             "(false accepts); false rejects the other way. What each column is: the renderers above. "
+          << goal.value("note", "") << ".\n\n";
+        o << "| scene | measured | GL fast | fastest FCL without misses | its median | GL fast / it | FCL columns with misses |\n";
+        o << "| --- | --- | ---: | --- | ---: | ---: | --- |\n";
+        for (const Json& f : goal["scenes"]) {
+            std::string missing;
+            for (const Json& c : f["fcl_columns"])
+                if (c["false_accepts"].get<std::size_t>() + c["false_rejects"].get<std::size_t>() > 0)
+                    missing += (missing.empty() ? "" : "; ") + c["title"].get<std::string>() + ": " + misses_text(c);
+            const bool clean = f.contains("fastest_clean_fcl");
+            o << "| " << md_escape(f["scene"].get<std::string>()) << " | " << f["source"].get<std::string>() << ", "
+              << f["gl_fast_runs"] << (f["gl_fast_runs"].get<std::size_t>() == 1 ? " run | " : " runs | ")
+              << ms(f["gl_fast_ms"].get<double>()) << " | "
+              << (clean ? f["fastest_clean_fcl_title"].get<std::string>() : std::string("none without misses")) << " | "
+              << (clean ? ms(f["fastest_clean_fcl_ms"].get<double>()) : std::string()) << " | "
+              << (clean ? ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>()) : std::string()) << " | "
+              << md_escape(missing.empty() ? "none" : missing) << " |\n";
         }
-        if (f.contains("fastest_clean_fcl"))
-            o << "| " << f["scene"].get<std::string>() << " | **GL fast / fastest FCL without misses ("
-              << f["fastest_clean_fcl"].get<std::string>() << ")** | | " << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>())
-              << " | | | | |\n";
+        o << "\n| scene | FCL column | median | runs | / GL fast | queries | missed | false rejects | where |\n";
+        o << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+        for (const Json& f : goal["scenes"]) {
+            const std::string scene = md_escape(f["scene"].get<std::string>());
+            for (const Json& c : f["fcl_columns"])
+                o << "| " << scene << " | " << c["title"].get<std::string>() << " | " << ms(c["ms"].get<double>()) << " | "
+                  << c["runs"] << " | " << ratio(c["over_gl_fast"].get<double>()) << " | " << c["queries"] << " | "
+                  << c["false_accepts"] << " | " << c["false_rejects"] << " | " << md_escape(where_text(c["where"])) << " |\n";
+            if (f.contains("fastest_clean_fcl"))
+                o << "| " << scene << " | **GL fast (" << ms(f["gl_fast_ms"].get<double>())
+                  << " ms) / fastest FCL without misses (" << f["fastest_clean_fcl_title"].get<std::string>() << ")** | | | "
+                  << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>()) << " | | | | |\n";
+        }
     }
 
     o << "\n## FCL's verdicts beside ours\n\nEvery query of the GL analysis decided again on exact geometry (FCL, "
@@ -233,10 +286,22 @@ std::string report_headlines(const Json& r) {
               << ratio(f["fcl_continuous_over_gl_fast"].get<double>());
         o << "\n";
     }
-    for (const Json& f : r["figures"])
-        if (f.contains("fastest_clean_fcl"))
-            o << "  " << f["scene"].get<std::string>() << ": GL fast / fastest FCL without misses ("
-              << f["fastest_clean_fcl"].get<std::string>() << ") " << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>()) << "\n";
+    if (r.contains("fcl_against_gl_fast"))
+        for (const Json& f : r["fcl_against_gl_fast"]["scenes"]) {
+            o << "  " << f["scene"].get<std::string>() << ": GL fast " << ms(f["gl_fast_ms"].get<double>()) << " ms";
+            if (f.contains("fastest_clean_fcl"))
+                o << " / fastest FCL without misses (" << f["fastest_clean_fcl_title"].get<std::string>() << ", "
+                  << ms(f["fastest_clean_fcl_ms"].get<double>()) << " ms) "
+                  << ratio(f["gl_fast_over_fastest_clean_fcl"].get<double>());
+            else
+                o << ", every FCL column has misses";
+            std::string missing;
+            for (const Json& c : f["fcl_columns"])
+                if (c["false_accepts"].get<std::size_t>() + c["false_rejects"].get<std::size_t>() > 0)
+                    missing += (missing.empty() ? "" : ", ") + c["key"].get<std::string>() + " " + misses_text(c);
+            if (!missing.empty()) o << "; misses: " << missing;
+            o << "\n";
+        }
     for (const Json& v : r["verdicts"])
         o << "  FCL verdicts on " << v["scene"].get<std::string>() << ": " << v["agree"] << " of " << v["queries"]
           << " agree, " << v["subpixel_misses"] << " sub-pixel misses of ours, " << v["coarse_steps"]
@@ -260,6 +325,22 @@ std::string report_csv(const Json& r) {
             if (!row["paper_ms"].is_null()) o << row["paper_ms"].get<double>();
             o << ","
               << csv_field(cell.value("text", "")) << "\n";
+        }
+    return o.str();
+}
+
+std::string report_fcl_csv(const Json& r) {
+    std::ostringstream o;
+    o << "scene,measured,gl_fast_ms,gl_fast_runs,column,median_ms,runs,over_gl_fast,queries,false_accepts,false_rejects,where\n";
+    if (!r.contains("fcl_against_gl_fast")) return o.str();
+    for (const Json& f : r["fcl_against_gl_fast"]["scenes"])
+        for (const Json& c : f["fcl_columns"]) {
+            std::string where;
+            for (const Json& w : c["where"]) where += (where.empty() ? "" : "; ") + w.get<std::string>();
+            o << csv_field(f["scene"].get<std::string>()) << "," << csv_field(f["source"].get<std::string>()) << ","
+              << f["gl_fast_ms"].get<double>() << "," << f["gl_fast_runs"] << "," << csv_field(c["title"].get<std::string>()) << ","
+              << c["ms"].get<double>() << "," << c["runs"] << "," << c["over_gl_fast"].get<double>() << "," << c["queries"] << ","
+              << c["false_accepts"] << "," << c["false_rejects"] << "," << csv_field(where) << "\n";
         }
     return o.str();
 }

@@ -139,4 +139,53 @@ TEST_CASE(markdown_and_csv_carry_every_row_and_reason) {
     CHECK(head.find("; fast counts: GL 2.50 ms, FCL-c/GL 1.2x") != std::string::npos);
 }
 
+// A report with only what the goal table's writers read: two scenes, one with a column that misses.
+Json goal_report() {
+    Json r;
+    const std::vector<std::string> where = {"-y object: missed (exact: blocked by obstacles[3])",
+                                            "+x gripper s1: missed (exact: blocked by cell)", "-z object: false reject (exact: free)"};
+    const Json a = fcl_goal_entry("paper + 1000 boxes in the sweeps", "sweep: boxes in the sweeps", 0.5, 5,
+                                  {{"fcl_continuous", "FCL, continuous", 40.0, 2, 4, 0, 0, {}},
+                                   {"fcl_discrete", "FCL, discrete", 0.25, 5, 4, 0, 0, {}},
+                                   {"fcl_ccd_indep", "FCL ccd, INDEP", 0.1, 5, 4, 2, 1, where}});
+    const Json b = fcl_goal_entry("real_mug", "real capture", 2.0, 5, {{"fcl_ccd_libccd", "FCL ccd, libccd", 1.0, 1, 4, 2, 1, where}});
+    r["fcl_against_gl_fast"] = {{"scenes", {a, b}}, {"note", "--quick: a subset"}};
+    return r;
+}
+
+TEST_CASE(the_goal_entry_picks_the_fastest_column_without_misses) {
+    const Json r = goal_report();
+    const Json& a = r["fcl_against_gl_fast"]["scenes"][0];
+    CHECK_EQ(a["fastest_clean_fcl"].get<std::string>(), std::string("fcl_discrete"));  // ccd INDEP is faster, but misses
+    CHECK_EQ(a["gl_fast_over_fastest_clean_fcl"].get<double>(), 2.0);
+    CHECK_EQ(a["fcl_columns"][2]["over_gl_fast"].get<double>(), 0.2);
+    CHECK(!r["fcl_against_gl_fast"]["scenes"][1].contains("fastest_clean_fcl"));  // its one column misses
+}
+
+TEST_CASE(the_goal_table_in_markdown_csv_and_headlines) {
+    Json r = goal_report();
+    r["machine"] = {{"cpu", "Test CPU"}, {"cores", 2}, {"mesa", "22.3.6"}, {"llvm", "15.0.6"}, {"lp_num_threads", "1"},
+                    {"commit", "abc123"}};
+    r["renderers"] = Json::object();
+    r["settings"] = {{"scene", "paper"}, {"resolution_cm", 0.05}, {"grid", {1200, 1200}}, {"warmup", 1}, {"repeat", 3}, {"quick", true}};
+    r["columns"] = Json::array();
+    r["rows"] = r["figures"] = r["verdicts"] = Json::array();
+    const std::string md = report_markdown(r);
+    CHECK(md.find("--quick: a subset.") != std::string::npos);  // the table's note: which scenes
+    CHECK(md.find("| paper + 1000 boxes in the sweeps | sweep: boxes in the sweeps, 5 runs | 0.50 | FCL, discrete | 0.25 | 2.0x | "
+                  "FCL ccd, INDEP: 2 missed, 1 false reject |") != std::string::npos);
+    CHECK(md.find("| real_mug | real capture, 5 runs | 2.00 | none without misses |  |  | FCL ccd, libccd: 2 missed, 1 false reject |") !=
+          std::string::npos);
+    CHECK(md.find("| paper + 1000 boxes in the sweeps | FCL ccd, INDEP | 0.10 | 5 | 0.20x | 4 | 2 | 1 | -y object") != std::string::npos);
+    CHECK(md.find("| real_mug | FCL ccd, libccd | 1.00 | 1 | 0.50x |") != std::string::npos);
+    CHECK(md.find("**GL fast (0.50 ms) / fastest FCL without misses (FCL, discrete)** | | | 2.0x |") != std::string::npos);
+    const std::string csv = report_fcl_csv(r);
+    CHECK_EQ(occurrences(csv, "\n"), 1u + 4u);  // the header and four columns
+    CHECK(csv.find("real_mug,real capture,2,5,\"FCL ccd, libccd\",1,1,0.5,4,2,1,") != std::string::npos);
+    const std::string head = report_headlines(r);
+    CHECK(head.find("paper + 1000 boxes in the sweeps: GL fast 0.50 ms / fastest FCL without misses (FCL, discrete, 0.25 ms) "
+                    "2.0x; misses: fcl_ccd_indep 2 missed, 1 false reject") != std::string::npos);
+    CHECK(head.find("real_mug: GL fast 2.00 ms, every FCL column has misses") != std::string::npos);
+}
+
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }
