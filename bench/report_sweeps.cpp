@@ -118,7 +118,7 @@ std::string fewer_runs_note(const std::vector<Contender>& contenders, const std:
     char budget[96];
     std::snprintf(budget, sizeof budget, "Fewer runs where analyses take long (a run only while its runs fit in %.0f ms): ",
                   plan.budget_ms);
-    return budget + note + ".";
+    return " " + (budget + note) + ".";
 }
 
 Json plot_entry(const fs::path& out, const std::string& file, const Plot& plot, const std::string& caption,
@@ -174,7 +174,7 @@ SweepsOut run_sweeps(const SweepSettings& s, const std::vector<Contender>& conte
                      true, true, sweep_series(contenders, times), runs_note + marks_note};
         r.plots.push_back(plot_entry(out, "resolution.svg", p,
                                      "0.2 cm (300 x 300 pixels) down to 0.025 cm (2400 x 2400); the paper ran 0.05 cm. "
-                                     "FCL's discrete poses are one resolution step apart. " +
+                                     "FCL's discrete poses are one resolution step apart." +
                                          fewer_runs_note(contenders, times, s.plan),
                                      times, contenders));
     }
@@ -192,8 +192,8 @@ SweepsOut run_sweeps(const SweepSettings& s, const std::vector<Contender>& conte
                      "box obstacles added to the paper fixture (12 triangles each)", "analysis time (ms)", true, true,
                      sweep_series(contenders, times), runs_note + marks_note};
         r.plots.push_back(plot_entry(out, in ? "boxes_in_sweeps.svg" : "boxes_out_of_sweeps.svg", p,
-                                     (in ? "Boxes of 1-4 cm placed where some access view's region sees them (clear of the target). "
-                                         : "Boxes placed where no access view's region reaches: what nothing draws should cost nothing. ") +
+                                     (in ? "Boxes of 1-4 cm placed where some access view's region sees them (clear of the target)."
+                                         : "Boxes placed where no access view's region reaches: what nothing draws should cost nothing.") +
                                          fewer_runs_note(contenders, times, s.plan),
                                      times, contenders));
         for (const PointTimes& t : times)
@@ -215,7 +215,7 @@ SweepsOut run_sweeps(const SweepSettings& s, const std::vector<Contender>& conte
                      "analysis time (ms)", true, true, sweep_series(contenders, times), runs_note + marks_note};
         Json entry = plot_entry(out, "cloud_points.svg", p,
                                 "Clutter points all over the paper fixture's workspace, part of them in the sweeps, as octree "
-                                "cells of 4 / 8 / 16 mm by distance from the target (" + cells + "). " +
+                                "cells of 4 / 8 / 16 mm by distance from the target (" + cells + ")." +
                                     fewer_runs_note(contenders, times, s.plan),
                                 times, contenders);
         for (std::size_t i = 0; i < points.size(); ++i) entry["x_points"][i]["cells"] = points[i].world.cells->cells.size();

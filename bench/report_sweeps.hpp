@@ -82,7 +82,8 @@ std::vector<PointTimes> measure_points(const std::vector<Contender>& contenders,
 // mark at each point where it has some, and named in its legend.
 std::vector<Series> sweep_series(const std::vector<Contender>& contenders, const std::vector<PointTimes>& points);
 
-// "FCL, continuous: 1 run at 10000 (its warm-up 612 ms)", or "" where every contender had them all.
+// " Fewer runs where ...: FCL, continuous 2 runs at 10k (its first 426 ms).", to append to a
+// caption, or "" where every contender had them all.
 std::string fewer_runs_note(const std::vector<Contender>& contenders, const std::vector<PointTimes>& points,
                             const SweepPlan& plan);
 
