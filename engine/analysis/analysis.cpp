@@ -501,8 +501,7 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
         o.points = world.cells->points;
         o.leaves = world.cells->leaves;
         o.cells = world.cells->cells.size();
-        o.cells_per_level.assign(world.octree->levels.size(), 0);
-        for (const Cell& c : world.cells->cells) ++o.cells_per_level[c.level];
+        o.cells_per_level = world.cells->count_per_level(world.octree->levels.size());
         result.octree = o;
     }
     result.timing.load_ms = world.build_timing.load_ms;
@@ -532,25 +531,27 @@ AnalysisResult analyse(const World& world, Oracle& oracle, const AnalysisOptions
     const std::vector<const AccessInstance*> order = access_in_priority_order(target);
     std::vector<Grids> grids;
     grids.reserve(order.size());
-    std::optional<CellSelector> cell_selector;  // for the coarse passes' parts of many cells
-    if (s.counts == Counts::fast && !s.conservative && coarse_part_worth_trying(object_env)) cell_selector.emplace(*object_env.cells);
     for (const AccessInstance* access : order) {
         View fine = access_view(world, *access);
         View target_only = object_access_view(world, *access, fine);
-        Grids g{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only),
-                BodyQuery{&bodies.object(*access), target.pose}, std::nullopt};
-        if (s.counts == Counts::fast && g.fine.region().area() >= coarse_min_region_pixels) {
-            g.coarse = coarse_access_view(world, *access, g.fine);
-            if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
-                g.coarse_env.cells = g.coarse_cells.get();  // on the heap: moving the grids keeps it
-        }
-        grids.push_back(std::move(g));
+        grids.push_back(Grids{std::move(fine), std::nullopt, std::nullopt, nullptr, object_env, std::move(target_only),
+                              BodyQuery{&bodies.object(*access), target.pose}, std::nullopt});
     }
     // Fast counts, plain counting: objects proved blocked (or free) on the CPU need no
-    // coarse pass. Every direction is tried in near mode, the first in far mode (the rest
-    // as they come).
+    // coarse pass, nor its part of the cells. Every direction is tried here in near mode,
+    // the first in far mode (the rest as they come, their coarse grids made beforehand).
     for (std::size_t a = 0; a < grids.size() && (a == 0 || s.mode == Mode::near); ++a)
         grids[a].proved_object = timed.prove_object(grids[a].object, object_env, grids[a].object_query);
+    std::optional<CellSelector> cell_selector;  // for the coarse passes' parts of many cells, when one is drawn
+    const bool coarse_parts = s.counts == Counts::fast && !s.conservative && coarse_part_worth_trying(object_env);
+    for (std::size_t a = 0; a < grids.size(); ++a) {
+        Grids& g = grids[a];
+        if (s.counts != Counts::fast || g.proved_object || g.fine.region().area() < coarse_min_region_pixels) continue;
+        g.coarse = coarse_access_view(world, *order[a], g.fine);
+        if (coarse_parts && !cell_selector) cell_selector.emplace(*object_env.cells);
+        if (cell_selector && (g.coarse_cells = cells_nearest_target(object_env, *cell_selector, *g.coarse, s.contact_tolerance)))
+            g.coarse_env.cells = g.coarse_cells.get();  // on the heap: its address stays
+    }
     for (const Grids& g : grids) {
         if (g.proved_object) continue;
         oracle.reserve(g.fine);

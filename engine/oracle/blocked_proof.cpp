@@ -72,46 +72,33 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     }
 
     // The environment that may lie in front of the deepest sample: its chunks near the
-    // footprint (nearest first), each triangle tried until one proves a sample.
+    // footprint, nearest first (a cluttered view's nearest cells block), each triangle tried
+    // until one proves a sample or the budget is spent.
     View near = *view_;
     near.narrow_region(footprint);
     near.narrow_depth(deepest);
-    Part* parts[2] = {&part_of(env_, *env_, nullptr), joined_ ? &part_of(joined_, *env_, joined_) : nullptr};
-    struct Candidate {
-        double depth;  // the chunk's nearest corner
-        std::size_t part;
-        std::uint32_t chunk;
-    };
-    std::vector<Candidate> candidates;
-    for (std::size_t p = 0; p < (joined_ ? 2u : 1u); ++p) {
-        refresh(*parts[p]);
-        near_footprint(*parts[p], near, near_chunks_[p], false);
-        for (const std::uint32_t k : near_chunks_[p]) {
-            const AlignedBox& b = parts[p]->chunks->chunks[k].bounds;
-            const Vec3 half = 0.5 * (b.max - b.min);
-            const double nearest = view_->to_grid(b.centre()).z() - view_->forward().cwiseAbs().dot(half);
-            candidates.push_back({nearest, p, k});
-        }
-    }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.depth < b.depth || (a.depth == b.depth && (a.part < b.part || (a.part == b.part && a.chunk < b.chunk)));
-    });
     const double harmless = deepest - tolerance_;  // no nearer bound here: no sample
-    std::uint64_t tried = 0;
-    for (const Candidate& c : candidates) {
-        const EnvironmentChunk& chunk = parts[c.part]->chunks->chunks[c.chunk];
-        if (tried >= max_blocking_triangles) break;
-        const GridTriangle* t = project(*parts[c.part], c.chunk);
-        for (std::uint32_t n = 0; n < chunk.count / 3; ++n, ++t) {
-            ++tried;
-            if (t->zmin >= harmless || t->x1 < footprint.x0 || t->x0 > footprint.x1 || t->y1 < footprint.y0 ||
-                t->y0 > footprint.y1)
-                continue;
-            if (const std::uint64_t proved = blocked_by(*t, chunk.closed)) {
-                blocked_counter.add();
-                return proved;
+    std::uint64_t tried = 0, proved = 0;
+    Part* parts[2] = {&part_of(env_, *env_, nullptr), joined_ ? &part_of(joined_, *env_, joined_) : nullptr};
+    for (std::size_t p = 0; p < (joined_ ? 2u : 1u) && !proved && tried < max_blocking_triangles; ++p) {
+        Part& part = *parts[p];
+        refresh(part);
+        part.chunks->visit_nearest_first(near, tolerance_, [&](std::uint32_t k) {
+            const EnvironmentChunk& chunk = part.chunks->chunks[k];
+            const GridTriangle* t = project(part, k);
+            for (std::uint32_t n = 0; n < chunk.count / 3; ++n, ++t) {
+                ++tried;
+                if (t->zmin >= harmless || t->x1 < footprint.x0 || t->x0 > footprint.x1 || t->y1 < footprint.y0 ||
+                    t->y0 > footprint.y1)
+                    continue;
+                if ((proved = blocked_by(*t, chunk.closed))) return true;
             }
-        }
+            return tried >= max_blocking_triangles;
+        });
+    }
+    if (proved) {
+        blocked_counter.add();
+        return proved;
     }
     not_blocked_counter.add();
     return 0;

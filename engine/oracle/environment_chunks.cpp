@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <mutex>
+#include <queue>
 #include <unordered_map>
 
 #include "visaccess/oracle/cell_selection.hpp"
@@ -212,6 +213,42 @@ ChunkSelection ChunkedEnvironment::select(const View& view, double contact_toler
     }
     s.covered = intersection(s.covered, view.region());
     return s;
+}
+
+void ChunkedEnvironment::visit_nearest_first(const View& view, double contact_tolerance,
+                                             const std::function<bool(std::uint32_t chunk)>& visit) const {
+    if (tree_.empty()) return;
+    const double cutoff = view.environment_cutoff(contact_tolerance);
+    struct Entry {
+        double depth;  // the box's nearest
+        std::uint32_t index;
+        bool chunk;  // a chunk's number, or a node's
+    };
+    const auto later = [](const Entry& a, const Entry& b) {
+        return a.depth > b.depth || (a.depth == b.depth && (a.chunk != b.chunk ? a.chunk : a.index > b.index));
+    };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+    const auto push = [&](const AlignedBox& b, std::uint32_t index, bool chunk) {
+        if (!may_reach_region_before(view, b, cutoff)) return;
+        const double nearest = view.to_grid(b.centre()).z() - view.forward().cwiseAbs().dot(0.5 * (b.max - b.min));
+        queue.push({nearest, index, chunk});
+    };
+    push(tree_[0].bounds, 0, false);
+    while (!queue.empty()) {
+        const Entry e = queue.top();
+        queue.pop();
+        if (e.chunk) {
+            if (visit(e.index)) return;
+            continue;
+        }
+        const Node& n = tree_[e.index];
+        if (n.next != e.index + 1) {  // an inner node: its children are the next node and the one after its subtree
+            push(tree_[e.index + 1].bounds, e.index + 1, false);
+            push(tree_[tree_[e.index + 1].next].bounds, tree_[e.index + 1].next, false);
+        } else {
+            for (std::uint32_t k = n.first; k < n.last; ++k) push(chunks[k].bounds, k, true);
+        }
+    }
 }
 
 }  // namespace visaccess

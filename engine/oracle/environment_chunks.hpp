@@ -22,6 +22,7 @@
 // every triangle keeps its float vertices, so the passes' depths are those of drawing the
 // meshes one by one.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -68,6 +69,11 @@ public:
     // the clip region) and does not lie wholly beyond the view's environment cut-off
     // (View::environment_cutoff): there it cannot make a sample pass.
     ChunkSelection select(const View& view, double contact_tolerance) const;
+    // The chunks select() would give, one by one, nearest first (by their boxes' nearest
+    // depth, ties by number), to `visit` until it returns true: the tree is opened only as
+    // far as the visit goes, so a proof that the nearest chunks settle costs a few boxes.
+    void visit_nearest_first(const View& view, double contact_tolerance,
+                             const std::function<bool(std::uint32_t chunk)>& visit) const;
 
     std::vector<float> positions;        // x, y, z per vertex, world coordinates
     std::vector<std::uint32_t> indices;  // 3 per triangle, chunk after chunk

@@ -51,7 +51,7 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     std::uint64_t triangles = 0;
     for (std::size_t p = 0; p < used; ++p) {
         refresh(*parts[p]);
-        triangles += near_footprint(*parts[p], near, near_chunks_[p], true);
+        triangles += near_footprint(*parts[p], near, near_chunks_[p]);
     }
     if (triangles > max_environment_triangles) {
         dense_counter.add();

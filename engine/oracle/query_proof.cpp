@@ -102,12 +102,12 @@ const QueryProof::GridTriangle* QueryProof::project(Part& part, std::uint32_t ch
 }
 
 // The part's chunks that may make a sample of `near` (a view narrowed to a footprint) pass,
-// into `chunks`; returns their triangles. With `listing`, the chunks the whole view's region
-// sees are listed first, when few, and later footprints of the view test those alone (many
-// queries on one view); without, the tree is searched for this footprint only.
-std::uint64_t QueryProof::near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks, bool listing) const {
+// into `chunks`; returns their triangles. The chunks the whole view's region sees are listed
+// at the view's first footprint, when few, and later footprints test those alone (many
+// queries on one view).
+std::uint64_t QueryProof::near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks) const {
     const ChunkedEnvironment& ce = *part.chunks;
-    if (listing && !part.seen_listed) {
+    if (!part.seen_listed) {
         part.seen_listed = true;
         std::vector<std::uint32_t> seen = all_chunks(ce.select(*view_, tolerance_));
         if (seen.size() <= max_listed_chunks) part.seen = std::move(seen);

@@ -44,7 +44,7 @@
 //   the GL oracle culls), faces the view.
 // The centres tried are a lattice of at most 16 x 16 of the footprint's pixels (and the
 // centre nearest each environment triangle's centroid, where it lies in the footprint);
-// the environment's chunks near the footprint are tried one by one, and the first triangle
+// the environment's chunks near the footprint are tried nearest first, and the first triangle
 // that proves a sample gives the count: the samples of the lattice it alone proves, each
 // one of the full count's, so the count is at most the full one. At most
 // max_blocking_triangles are tried; then nothing is proved and the oracle is asked.
@@ -121,7 +121,7 @@ private:
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
     void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
-    std::uint64_t near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks, bool listing) const;
+    std::uint64_t near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks) const;
     bool free_over(int i, int j, int size, std::size_t depth);
     bool free_at_centre(int i, int j, std::size_t depth) const;
     static constexpr double centre_margin = 1.0 / 16;  // pixels

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <sstream>
 
 #include "visaccess/core/timers.hpp"
@@ -177,6 +178,14 @@ std::optional<std::string> octree_range_defect(const std::vector<Vec3>& points_w
 static Stage octree_stage("world.octree");
 static Counter cells_emitted("octree.cells_emitted");
 
+std::vector<std::size_t> CellSet::count_per_level(std::size_t levels) const {
+    if (per_level.size() == levels && std::accumulate(per_level.begin(), per_level.end(), std::size_t{0}) == cells.size())
+        return per_level;
+    std::vector<std::size_t> n(levels, 0);
+    for (const Cell& c : cells) ++n[c.level];
+    return n;
+}
+
 CellSet build_octree_cells(const std::vector<Vec3>& points_world, const OctreeSettings& settings,
                            const Vec3& target_centre, const AlignedBox& workspace) {
     const Stage::Scope timed(octree_stage);
@@ -211,9 +220,11 @@ CellSet build_octree_cells(const std::vector<Vec3>& points_world, const OctreeSe
         const auto mid = static_cast<octomap::key_type>(1u << (tree_depth - 1));
         Emitter(tree, settings, target_centre, workspace, out.cells).visit(root, octomap::OcTreeKey(mid, mid, mid), 0);
     }
+    out.per_level.assign(settings.levels.size(), 0);
     for (const Cell& c : out.cells) {
         out.bounds.extend(c.centre - Vec3::Constant(0.5 * c.edge));
         out.bounds.extend(c.centre + Vec3::Constant(0.5 * c.edge));
+        ++out.per_level[c.level];
     }
     out.fingerprint = cells_fingerprint(out.cells);
     cells_emitted.add(out.cells.size());

@@ -36,7 +36,11 @@ struct CellSet {
     std::size_t leaves = 0;        // occupied cells at `resolution` before emission
     AlignedBox bounds;             // of every cell cube (empty when there are none)
     std::uint64_t fingerprint = 0; // digest of the cells (FNV-1a, as core's mesh fingerprint): oracles cache by it
+    std::vector<std::size_t> per_level;  // cells of each level (build_octree_cells); empty in a set made by hand
     bool empty() const { return cells.empty(); }
+    // Cells of each of `levels` levels: per_level when it holds them all (read once at the
+    // build, not a pass over a million cells per analysis), else counted.
+    std::vector<std::size_t> count_per_level(std::size_t levels) const;
 };
 
 // Why the points cannot go into an OctoMap tree at this resolution (a point beyond the
