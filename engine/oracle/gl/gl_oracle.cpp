@@ -292,6 +292,7 @@ std::string conservative_geometry() {
 struct GpuMesh {
     GLuint vao = 0, vbo = 0, ebo = 0;
     GLsizei index_count = 0;
+    bool closed = false;  // a closed, outward-wound mesh (closed_mesh_defect): its front faces hold its nearest depth
 };
 
 // An environment's chunks (environment_chunks.hpp) and their buffers.
@@ -677,6 +678,7 @@ private:
         if (!inserted) return it->second;
         try {
             fill_buffers(mesh, it->second);
+            it->second.closed = !closed_mesh_defect(mesh);
         } catch (...) {
             meshes_.erase(it);  // never keep a half-made entry that would draw nothing
             throw;
@@ -706,6 +708,12 @@ private:
 
     bool in_view(const TriangleMesh& mesh) const { return may_reach_view(*view_, clip_, mesh.bounds()); }
 
+    // A mesh added to the environment (the target, for the gripper). Wholly inside the clip
+    // region, a closed outward-wound one is drawn without its back faces: a ray from the near
+    // plane enters it through a front face first, and a front and a back face that share a
+    // silhouette edge cover the same pixel centres (the fill rule does not depend on the
+    // winding), so the nearest depth is the same at every pixel centre, for half the
+    // rasterizer's work (a scanned target of 16k triangles).
     void draw_environment(const TriangleMesh& mesh) {
         const GpuMesh& gpu = upload(mesh);
         const bool clipped = !inside_clip(clip_, mesh.bounds());
@@ -713,7 +721,7 @@ private:
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
         if (clipped) set_clip_uniforms(program);
-        draw_into_depth(gpu, "environment pass");
+        draw_into_depth(gpu, "environment pass", gpu.closed && !clipped);
     }
 
     // The state of every environment draw: depth written, nearest kept.
@@ -726,10 +734,15 @@ private:
     }
 
     // Draws an environment mesh with the bound program into the depth buffer.
-    static void draw_into_depth(const GpuMesh& gpu, const char* step) {
+    static void draw_into_depth(const GpuMesh& gpu, const char* step, bool cull_back_faces = false) {
         begin_environment_draw();
+        if (cull_back_faces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        }
         glBindVertexArray(gpu.vao);
         glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_CULL_FACE);
         triangles_drawn.add(static_cast<std::uint64_t>(gpu.index_count / 3));
         check_gl(step);
     }
