@@ -20,22 +20,28 @@ constexpr double snap_room = 1.0 / 64;      // pixels a vertex may move
 constexpr double depth_room = 1e-4;         // of the view's depth range
 constexpr std::size_t centroid_body_faces = 64;  // bodies with more back faces try the lattice only
 
-// Up to lattice_edge pixels spread over [lo, hi), each pixel where there are fewer.
+// Up to lattice_edge pixels spread over [lo, hi): point k of m = min(n, lattice_edge) is
+// lo + floor((2k + 1) n / 2m), every pixel where there are no more than m.
 void spread(int lo, int hi, std::vector<int>& out) {
     out.clear();
-    const int n = hi - lo;
-    if (n <= lattice_edge) {
-        for (int v = lo; v < hi; ++v) out.push_back(v);
-        return;
-    }
-    for (int k = 0; k < lattice_edge; ++k) out.push_back(lo + static_cast<int>((2LL * k + 1) * n / (2 * lattice_edge)));
+    const long long n = hi - lo, m = std::min<long long>(n, lattice_edge);
+    for (long long k = 0; k < m; ++k) out.push_back(lo + static_cast<int>((2 * k + 1) * n / (2 * m)));
 }
 
-// The lattice points whose centres lie in [lo, hi].
-std::pair<std::size_t, std::size_t> lattice_range(const std::vector<int>& points, double lo, double hi) {
-    const auto first = std::lower_bound(points.begin(), points.end(), lo, [](int p, double v) { return p + 0.5 < v; });
-    const auto last = std::upper_bound(first, points.end(), hi, [](double v, int p) { return v < p + 0.5; });
-    return {static_cast<std::size_t>(first - points.begin()), static_cast<std::size_t>(last - points.begin())};
+long long ceil_div(long long p, long long q) { return p >= 0 ? (p + q - 1) / q : -((-p) / q); }  // q > 0
+
+// The points of spread(first, first + n) whose centres lie in [lo, hi], as a range of k:
+// from spread's formula, not a search (a scanned body's every triangle asks).
+std::pair<std::size_t, std::size_t> lattice_range(int first, int n, double lo, double hi) {
+    const long long m = std::min<long long>(n, lattice_edge);
+    if (m <= 0 || !(hi >= lo)) return {0, 0};
+    // The pixels whose centres lie in [lo, hi], relative to `first`, clamped to [-1, n].
+    const long long a = static_cast<long long>(std::clamp(std::ceil(lo - 0.5) - first, -1.0, double(n)));
+    const long long b = static_cast<long long>(std::clamp(std::floor(hi - 0.5) - first, -1.0, double(n)));
+    // The first k whose point is at least a pixel p: (2k + 1) n >= 2 m p.
+    const auto first_at_least = [&](long long p) { return std::clamp(ceil_div(2 * m * p - n, 2LL * n), 0LL, m); };
+    const long long k0 = first_at_least(a), k1 = first_at_least(b + 1);
+    return {static_cast<std::size_t>(k0), static_cast<std::size_t>(std::max(k0, k1))};
 }
 
 }  // namespace
@@ -51,12 +57,14 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     // The body's back faces over the lattice: at each point, the deepest that covers it.
     body_.clear();
     double deepest = -inf;
+    project_body(body, pose);
     for (const auto& tri : body.triangles) {
-        const GridTriangle t = on_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]], pose * body.vertices[tri[2]]);
+        const GridTriangle t = body_triangle(tri);
         if (!t.g.back_facing()) continue;
         body_.push_back(t);
-        const auto [i0, i1] = lattice_range(lattice_x_, t.x0, t.x1);
-        const auto [j0, j1] = lattice_range(lattice_y_, t.y0, t.y1);
+        const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
+        if (i0 == i1) continue;  // most triangles of a fine mesh fall between the lattice's columns
+        const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
                 const double x = lattice_x_[i] + 0.5, y = lattice_y_[j] + 0.5;
@@ -122,8 +130,8 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
     };
     std::uint64_t proved = 0;
     const std::size_t columns = lattice_x_.size();
-    const auto [i0, i1] = lattice_range(lattice_x_, t.x0, t.x1);
-    const auto [j0, j1] = lattice_range(lattice_y_, t.y0, t.y1);
+    const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
+    const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
     for (std::size_t j = j0; j < j1; ++j)
         for (std::size_t i = i0; i < i1; ++i) {
             const double body_depth = lattice_depth_[j * columns + i];

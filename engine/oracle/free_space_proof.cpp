@@ -35,8 +35,9 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
 
     body_.clear();
     double deepest = -inf;
+    project_body(body, pose);
     for (const auto& tri : body.triangles) {
-        body_.push_back(on_grid(*view_, pose * body.vertices[tri[0]], pose * body.vertices[tri[1]], pose * body.vertices[tri[2]]));
+        body_.push_back(body_triangle(tri));
         deepest = std::max({deepest, body_.back().g.z[0], body_.back().g.z[1], body_.back().g.z[2]});
     }
 

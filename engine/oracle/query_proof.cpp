@@ -52,12 +52,22 @@ void QueryProof::forget() {
 }
 
 QueryProof::GridTriangle QueryProof::on_grid(const View& view, const Vec3& a, const Vec3& b, const Vec3& c) {
+    return from_grid(view.to_grid(a), view.to_grid(b), view.to_grid(c));
+}
+
+QueryProof::GridTriangle QueryProof::from_grid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
     GridTriangle t;
-    t.g = conservative::to_grid(view, a, b, c);
+    const Eigen::Vector3d* p[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) t.g.x[k] = p[k]->x(), t.g.y[k] = p[k]->y(), t.g.z[k] = p[k]->z();
     t.x0 = std::min({t.g.x[0], t.g.x[1], t.g.x[2]}), t.x1 = std::max({t.g.x[0], t.g.x[1], t.g.x[2]});
     t.y0 = std::min({t.g.y[0], t.g.y[1], t.g.y[2]}), t.y1 = std::max({t.g.y[0], t.g.y[1], t.g.y[2]});
     t.zmin = std::min({t.g.z[0], t.g.z[1], t.g.z[2]});
     return t;
+}
+
+void QueryProof::project_body(const TriangleMesh& body, const Pose& pose) {
+    body_grid_.resize(body.vertices.size());
+    for (std::size_t i = 0; i < body.vertices.size(); ++i) body_grid_[i] = view_->to_grid(pose * body.vertices[i]);
 }
 
 // The part made of `source` (the environment, or the joined mesh when given), its chunks

@@ -51,6 +51,7 @@
 //
 // Neither is for the conservative counting of analysis.conservative, whose environment is
 // cut to the clip region and counted by its own rule.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -116,8 +117,16 @@ private:
     };
     // Beyond this many chunks in a view's region, a proof searches the chunks' tree.
     static constexpr std::size_t max_listed_chunks = 256;
-    // A triangle on the view's grid, with its bounds there and its nearest depth.
+    // A triangle on the view's grid, with its bounds there and its nearest depth: from its
+    // world vertices, or from vertices already on the grid.
     static GridTriangle on_grid(const View& view, const Vec3& a, const Vec3& b, const Vec3& c);
+    static GridTriangle from_grid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+    // The body's vertices, posed, on the grid (body_grid_): each projected once, however many
+    // triangles share it (a scanned target's 16k triangles share 8k vertices).
+    void project_body(const TriangleMesh& body, const Pose& pose);
+    GridTriangle body_triangle(const std::array<std::uint32_t, 3>& tri) const {
+        return from_grid(body_grid_[tri[0]], body_grid_[tri[1]], body_grid_[tri[2]]);
+    }
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
     void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
@@ -142,6 +151,7 @@ private:
     // A proof's footprint and triangles, and per level of squares those that reach the square there.
     PixelRect footprint_;
     std::vector<GridTriangle> body_;
+    std::vector<Eigen::Vector3d> body_grid_;
     std::vector<const GridTriangle*> near_;
     std::vector<std::vector<const GridTriangle*>> body_at_, env_at_;
     std::size_t squares_left_ = 0;  // of the free proof under way
