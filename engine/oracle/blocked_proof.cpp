@@ -65,10 +65,11 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
         if (i0 == i1) continue;  // most triangles of a fine mesh fall between the lattice's columns
         const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
+        const centre::Edges edges(t.g);
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
                 const double x = lattice_x_[i] + 0.5, y = lattice_y_[j] + 0.5;
-                if (!centre::covers(t.g, x, y, cover_margin)) continue;
+                if (!edges.covers(x, y, cover_margin)) continue;
                 double& d = lattice_depth_[j * columns + i];
                 d = std::max(d, centre::depth_bound(t.g, x, y, snap_room, true));
                 deepest = std::max(deepest, d);
@@ -117,9 +118,10 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
 std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
     if (closed && t.g.back_facing()) return 0;  // culled by the GL oracle: the front face proves it
     const double room = tolerance_ + depth_room * view_->depth_range();
+    const centre::Edges edges(t.g);
     const auto proves = [&](int x, int y, double body_depth) {
         const double cx = x + 0.5, cy = y + 0.5;
-        if (!centre::covers(t.g, cx, cy, cover_margin)) return false;
+        if (!edges.covers(cx, cy, cover_margin)) return false;
         // Where the triangle's fragment there may lie: every point between inside the clip
         // region (convex: both ends are enough), and deeper than none of the back face's room.
         const double nearest = centre::depth_bound(t.g, cx, cy, snap_room, true);

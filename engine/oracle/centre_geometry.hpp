@@ -34,10 +34,34 @@ inline double outside(const conservative::GridTriangle& t, double x, double y) {
     return out;
 }
 
+// A triangle's edges as lines with unit normals pointing inside, for testing it at many
+// pixel centres: a point's distance inside each is a multiply-add (an edge-on triangle has
+// no inside).
+struct Edges {
+    double nx[3] = {}, ny[3] = {}, c[3] = {};
+    bool inside_exists = false;
+    explicit Edges(const conservative::GridTriangle& t) {
+        if (t.edge_on()) return;
+        inside_exists = true;
+        const double area2 = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
+        const double side = area2 > 0 ? 1.0 : -1.0;  // the interior lies left of each edge when counter-clockwise
+        for (int k = 0; k < 3; ++k) {
+            const int l = (k + 1) % 3;
+            const double ex = t.x[l] - t.x[k], ey = t.y[l] - t.y[k], s = side / std::sqrt(ex * ex + ey * ey);
+            nx[k] = -ey * s, ny[k] = ex * s, c[k] = (ey * t.x[k] - ex * t.y[k]) * s;
+        }
+    }
+    // Whether (x, y) lies inside with `margin` pixels to spare from each edge.
+    bool covers(double x, double y, double margin) const {
+        return inside_exists && nx[0] * x + ny[0] * y + c[0] >= margin && nx[1] * x + ny[1] * y + c[1] >= margin &&
+               nx[2] * x + ny[2] * y + c[2] >= margin;
+    }
+};
+
 // Whether the triangle covers (x, y) with `margin` pixels to spare from each edge (never
 // an edge-on one).
 inline bool covers(const conservative::GridTriangle& t, double x, double y, double margin) {
-    return !t.edge_on() && outside(t, x, y) <= -margin;
+    return Edges(t).covers(x, y, margin);
 }
 
 // The triangle's depth at (x, y) as a bound over every point within `reach` pixels of it:
