@@ -51,12 +51,18 @@ bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box) {
 }
 
 bool may_reach_region_before(const View& view, const AlignedBox& box, double cutoff) {
-    if (box.empty()) return false;
+    return nearest_depth_reaching_region(view, box, cutoff).has_value();
+}
+
+std::optional<double> nearest_depth_reaching_region(const View& view, const AlignedBox& box, double cutoff) {
+    if (box.empty()) return std::nullopt;
     const Vec3 half = 0.5 * (box.max - box.min);
     const Eigen::Vector3d g = view.to_grid(box.centre());
     // The box's nearest depth from its centre's, as its nearest corner's up to rounding,
     // which the cut-off's quarter pixel of slack dwarfs.
-    return covers_region(view, g, half) && g.z() - view.forward().cwiseAbs().dot(half) <= cutoff;
+    const double nearest = g.z() - view.forward().cwiseAbs().dot(half);
+    if (!covers_region(view, g, half) || nearest > cutoff) return std::nullopt;
+    return nearest;
 }
 
 std::vector<std::uint32_t> cells_reaching(const CellSet& cells, const Clip& clip) {

@@ -5,6 +5,7 @@
 // what the sweeps touch, not with the scene. The test is conservative (a pixel of slack),
 // so dropping never changes an answer.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "visaccess/oracle/view.hpp"
@@ -26,6 +27,8 @@ bool may_reach_view(const View& view, const Clip& clip, const AlignedBox& box);
 // the region, as above, and its nearest point lies no deeper than `cutoff` (a depth below
 // the near plane: View::environment_cutoff). One projection, of its centre.
 bool may_reach_region_before(const View& view, const AlignedBox& box, double cutoff);
+// The same test, giving the box's nearest depth when it passes (from the same projection).
+std::optional<double> nearest_depth_reaching_region(const View& view, const AlignedBox& box, double cutoff);
 
 // Does a box reach into the clip region (workspace box and locality sphere, with Clip::slack)?
 bool reaches_clip(const Clip& clip, const AlignedBox& box);

@@ -229,9 +229,8 @@ void ChunkedEnvironment::visit_nearest_first(const View& view, double contact_to
     };
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
     const auto push = [&](const AlignedBox& b, std::uint32_t index, bool chunk) {
-        if (!may_reach_region_before(view, b, cutoff)) return;
-        const double nearest = view.to_grid(b.centre()).z() - view.forward().cwiseAbs().dot(0.5 * (b.max - b.min));
-        queue.push({nearest, index, chunk});
+        if (const std::optional<double> nearest = nearest_depth_reaching_region(view, b, cutoff))
+            queue.push({*nearest, index, chunk});
     };
     push(tree_[0].bounds, 0, false);
     while (!queue.empty()) {

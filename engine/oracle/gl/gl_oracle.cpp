@@ -292,7 +292,9 @@ std::string conservative_geometry() {
 struct GpuMesh {
     GLuint vao = 0, vbo = 0, ebo = 0;
     GLsizei index_count = 0;
-    bool closed = false;  // a closed, outward-wound mesh (closed_mesh_defect): its front faces hold its nearest depth
+    // A closed, outward-wound mesh (closed_mesh_defect): its front faces hold its nearest
+    // depth. Found at its first environment draw, not at every upload (a map's bodies).
+    std::optional<bool> closed;
 };
 
 // An environment's chunks (environment_chunks.hpp) and their buffers.
@@ -673,12 +675,11 @@ private:
         }
     }
 
-    const GpuMesh& upload(const TriangleMesh& mesh) {
+    GpuMesh& upload(const TriangleMesh& mesh) {
         auto [it, inserted] = meshes_.try_emplace(fingerprint(mesh));
         if (!inserted) return it->second;
         try {
             fill_buffers(mesh, it->second);
-            it->second.closed = !closed_mesh_defect(mesh);
         } catch (...) {
             meshes_.erase(it);  // never keep a half-made entry that would draw nothing
             throw;
@@ -715,13 +716,14 @@ private:
     // winding), so the nearest depth is the same at every pixel centre, for half the
     // rasterizer's work (a scanned target of 16k triangles).
     void draw_environment(const TriangleMesh& mesh) {
-        const GpuMesh& gpu = upload(mesh);
+        GpuMesh& gpu = upload(mesh);
+        if (!gpu.closed) gpu.closed = !closed_mesh_defect(mesh);
         const bool clipped = !inside_clip(clip_, mesh.bounds());
         const Program& program = clipped ? env_.get() : env_unclipped_.get();
         glUseProgram(program.id);
         set_matrix(program.clip_from_model, view_->clip_from_world());
         if (clipped) set_clip_uniforms(program);
-        draw_into_depth(gpu, "environment pass", gpu.closed && !clipped);
+        draw_into_depth(gpu, "environment pass", *gpu.closed && !clipped);
     }
 
     // The state of every environment draw: depth written, nearest kept.
