@@ -16,7 +16,6 @@ Counter not_blocked_counter("blocked_proof.not_proven");  // tried, left to the 
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int lattice_edge = 16;            // lattice points per footprint edge, at most
 constexpr double cover_margin = 1.0 / 16;   // pixels inside every edge
-constexpr double snap_room = 1.0 / 64;      // pixels a vertex may move
 constexpr double depth_room = 1e-4;         // of the view's depth range
 constexpr std::size_t centroid_body_faces = 64;  // bodies with more back faces try the lattice only
 

@@ -75,4 +75,63 @@ inline double depth_bound(const conservative::GridTriangle& t, double x, double 
     return std::clamp(nearest ? z - room : z + room, zmin, zmax);
 }
 
+// The most that `body`'s depth exceeds `env`'s at any point of the box [x0, x1] x [y0, y1]
+// that both triangles cover with `margin` pixels to spare outside their edges (where a
+// sample there may count either), each on its plane, less (env) or plus (body) their
+// change over `snap` pixels. Both depths are affine on the grid, so the most is reached
+// at a corner of that convex region: a body lying on a surface along a contact line
+// (a box on its table, seen obliquely) differs from it by about 0 everywhere, however
+// large the box, where bounds over squares would split it into single pixels.
+// -inf where the region is empty. An edge-on triangle has no plane: +inf, unless no pixel
+// centre of the box lies within `margin` of its bounds (a box's side seen exactly edge-on
+// along a pixel edge), where it covers none.
+inline double most_depth_excess(const conservative::GridTriangle& body, const conservative::GridTriangle& env, double x0,
+                                double y0, double x1, double y1, double margin, double snap) {
+    // Whether some pixel centre (k + 1/2) lies in [lo, hi] on both axes.
+    const auto centre_within = [](double lo_x, double hi_x, double lo_y, double hi_y) {
+        return std::floor(hi_x - 0.5) >= std::ceil(lo_x - 0.5) && std::floor(hi_y - 0.5) >= std::ceil(lo_y - 0.5);
+    };
+    for (const conservative::GridTriangle* t : {&body, &env}) {
+        if (!t->edge_on()) continue;
+        const double tx0 = std::min({t->x[0], t->x[1], t->x[2]}) - margin, tx1 = std::max({t->x[0], t->x[1], t->x[2]}) + margin;
+        const double ty0 = std::min({t->y[0], t->y[1], t->y[2]}) - margin, ty1 = std::max({t->y[0], t->y[1], t->y[2]}) + margin;
+        return centre_within(std::max(x0, tx0), std::min(x1, tx1), std::max(y0, ty0), std::min(y1, ty1)) ? INFINITY
+                                                                                                        : -INFINITY;
+    }
+    struct Point {
+        double x, y;
+    };
+    // The box, then cut by each edge line of both triangles (Sutherland-Hodgman, convex).
+    Point poly[16] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, next[16];
+    int n = 4;
+    const auto cut = [&](double nx, double ny, double c) {  // keep nx x + ny y + c >= 0
+        int m = 0;
+        for (int k = 0; k < n; ++k) {
+            const Point& p = poly[k];
+            const Point& q = poly[(k + 1) % n];
+            const double dp = nx * p.x + ny * p.y + c, dq = nx * q.x + ny * q.y + c;
+            if (dp >= 0) next[m++] = p;
+            if ((dp >= 0) != (dq >= 0)) {
+                const double s = dp / (dp - dq);
+                next[m++] = {p.x + s * (q.x - p.x), p.y + s * (q.y - p.y)};
+            }
+        }
+        n = m;
+        std::copy(next, next + m, poly);
+    };
+    const Edges eb(body), ee(env);
+    for (const Edges* e : {&eb, &ee})
+        for (int k = 0; k < 3 && n > 0; ++k) cut(e->nx[k], e->ny[k], e->c[k] + margin);
+    if (n == 0) return -INFINITY;
+    const auto [bgx, bgy] = conservative::depth_gradient(body);
+    const auto [egx, egy] = conservative::depth_gradient(env);
+    double most = -INFINITY;
+    for (int k = 0; k < n; ++k) {
+        const double zb = body.z[0] + bgx * (poly[k].x - body.x[0]) + bgy * (poly[k].y - body.y[0]);
+        const double ze = env.z[0] + egx * (poly[k].x - env.x[0]) + egy * (poly[k].y - env.y[0]);
+        most = std::max(most, zb - ze);
+    }
+    return most + (std::abs(bgx) + std::abs(bgy) + std::abs(egx) + std::abs(egy)) * snap;
+}
+
 }  // namespace visaccess::centre

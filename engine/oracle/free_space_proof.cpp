@@ -116,7 +116,7 @@ double QueryProof::clip_entry(int i, int j, int size) const {
 // surface seen edge-on beside the centre then takes no room from it (a box sliding along
 // its table, seen along the table).
 bool QueryProof::free_at_centre(int i, int j, std::size_t depth) const {
-    const double x = i + 0.5, y = j + 0.5, reach = centre_margin + 1.0 / 64;
+    const double x = i + 0.5, y = j + 0.5, reach = centre_margin + snap_room;
     double far = -inf;
     for (const GridTriangle* t : body_at_[depth])
         if (centre::outside(t->g, x, y) <= centre_margin) far = std::max(far, centre::depth_bound(t->g, x, y, reach, false));
@@ -128,6 +128,31 @@ bool QueryProof::free_at_centre(int i, int j, std::size_t depth) const {
             nearest = std::min(nearest, centre::depth_bound(t->g, x, y, reach, true));
     if (nearest < harmless) nearest = std::max(nearest, clip_entry(i, j, 1));
     return nearest >= harmless;
+}
+
+// Whether every pair of a body triangle and an environment triangle of level `depth` leaves
+// the room at each pixel centre of square (i, j) of `size` pixels in the footprint, on their
+// planes (centre::most_depth_excess, each triangle grown and its plane moved by
+// plane_margin): where the bounds over the square are too loose, as along a contact line
+// seen obliquely, or a box's side seen at a grazing angle beside it.
+bool QueryProof::planes_leave_room(int i, int j, int size, std::size_t depth) const {
+    const std::vector<const GridTriangle*>& body = body_at_[depth];
+    const std::vector<const GridTriangle*>& env = env_at_[depth];
+    if (body.size() * env.size() > max_plane_pairs) return false;
+    // The pixel centres of the square that lie in the footprint.
+    const double x0 = std::max(i * size, footprint_.x0) + 0.5, x1 = std::min((i + 1) * size, footprint_.x1) - 0.5;
+    const double y0 = std::max(j * size, footprint_.y0) + 0.5, y1 = std::min((j + 1) * size, footprint_.y1) - 0.5;
+    const double room = tolerance_ - room_lost_, reach = 2 * plane_margin;
+    for (const GridTriangle* b : body) {
+        const double b_far = std::max({b->g.z[0], b->g.z[1], b->g.z[2]});
+        for (const GridTriangle* e : env) {
+            if (e->zmin >= b_far - room || e->x1 < b->x0 - reach || e->x0 > b->x1 + reach || e->y1 < b->y0 - reach ||
+                e->y0 > b->y1 + reach)
+                continue;  // never deeper than the body by the room, or not where it is
+            if (centre::most_depth_excess(b->g, e->g, x0, y0, x1, y1, plane_margin, plane_margin) > room) return false;
+        }
+    }
+    return true;
 }
 
 // Whether square (i, j) of `size` pixels holds no occluded sample, given the triangles of
@@ -169,7 +194,7 @@ bool QueryProof::free_over(int i, int j, int size, std::size_t depth) {
     // The oracles keep only environment inside the clip region: none lies nearer than where
     // the square's rays enter it.
     if (nearest < harmless) nearest = std::max(nearest, clip_entry(i, j, size));
-    if (nearest >= harmless) return true;
+    if (nearest >= harmless || planes_leave_room(i, j, size, depth + 1)) return true;
     if (size == 1) return free_at_centre(i, j, depth + 1);
     const int half = size / 2;
     for (int dj = 0; dj < 2; ++dj)

@@ -133,7 +133,19 @@ private:
     std::uint64_t near_footprint(Part& part, const View& near, std::vector<std::uint32_t>& chunks) const;
     bool free_over(int i, int j, int size, std::size_t depth);
     bool free_at_centre(int i, int j, std::size_t depth) const;
+    bool planes_leave_room(int i, int j, int size, std::size_t depth) const;
     static constexpr double centre_margin = 1.0 / 16;  // pixels
+    static constexpr double snap_room = 1.0 / 64;      // pixels a rasterizer may move a vertex, with room
+    // The planes of a body and an environment triangle compared over a square: each
+    // triangle's coverage grown, and its plane moved, by twice the 1/256 pixel of a
+    // rasterizer's 8-bit sub-pixel grid (float grid coordinates err by 1e-3 pixel at the
+    // largest grid; the GL oracle draws every query where GL_SUBPIXEL_BITS is less than 8).
+    // Not 1/16: a box's side seen within a few degrees of edge-on changes depth by 10-20 mm
+    // a pixel, and 1/16 pixel of that beyond its edge would lie deeper than its table.
+    static constexpr double plane_margin = 1.0 / 128;
+    // Beyond this many pairs of body and environment triangles over a square, its planes
+    // are not compared (the square is split instead).
+    static constexpr std::size_t max_plane_pairs = 4096;
     double clip_entry(int i, int j, int size) const;
     std::uint64_t blocked_by(const GridTriangle& t, bool closed) const;
 

@@ -254,7 +254,12 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
         blocked += !full.directions[i].retrievable;
         if (fast.directions[i].counted == MapCount::coarse) CHECK(fast.directions[i].occluded_samples > 0u);
     }
-    CHECK_EQ(full.timing.oracle_queries, 100u);
+    // Full counts prove free directions only (a blocked count is drawn whole): all 7 free
+    // ones, the box's contact with its table and its sides seen within 5 degrees of
+    // edge-on included (QueryProof::plane_margin).
+    CHECK_EQ(full.timing.proved_free, 7u);
+    CHECK_EQ(full.timing.proved_blocked, 0u);
+    CHECK_EQ(full.timing.oracle_queries, 100u - full.timing.proved_free);
     CHECK(blocked > 80u);
     CHECK(fast.timing.coarse_decided > 80u);
     // Each direction asked on the probe (9x), then on the 3x grid and on the fine one only
@@ -286,6 +291,7 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     }
     std::printf("  proved blocked %zu, proved free %zu, asked %zu of 100\n", proved_blocked, proved_free, asked);
     CHECK(proved_blocked > 75u);
+    CHECK_EQ(proved_free, full.timing.proved_free);
     CHECK_EQ(proved_blocked, proved.timing.proved_blocked);
     CHECK_EQ(proved_free, proved.timing.proved_free);
     CHECK_EQ(asked, 100u - proved_blocked - proved_free);

@@ -9,6 +9,7 @@
 // only, with every count as without proofs.
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,49 @@ TEST_CASE(a_body_two_pixels_beside_a_taller_box_is_proved_free_pixel_by_pixel) {
     CHECK_EQ(proof.proved_blocked(*queries[1].body, queries[1].pose) > 0u, true);
     CHECK(proof.proved_blocked(*queries[1].body, queries[1].pose) <= 12u);
     CHECK_EQ(proof.proved_blocked(*queries[0].body, queries[0].pose), 0u);
+}
+
+TEST_CASE(a_box_standing_on_its_plate_is_proved_free_along_its_contact_seen_obliquely) {
+    // A 30 x 10 x 40 mm box standing on the plate (its bottom face on the plate's top, the
+    // contact of every analysis of a target on its table), seen from above tilted by 3 to 60
+    // degrees: its bottom lies on the plate's plane at every pixel, and its sides are seen
+    // within a few degrees of edge-on, changing depth by up to 19 mm a pixel. Bounds over
+    // squares show no room along the contact: they split it into single pixels, where the
+    // bounds fail (hundreds of squares, and no proof, in every view); the planes of each pair
+    // of triangles show it over the whole footprint at once (a side seen exactly edge-on
+    // along a pixel edge covers no centre). Sunk into the plate by more than the tolerance,
+    // it is blocked on both oracles and not proved free.
+    PlateScene s;
+    s.env.meshes = {&s.plate};
+    TriangleMesh box = box_mm({-15, -5, -20}, {15, 5, 20});
+    box.seal();
+    auto oracles = test::both_oracles();
+    const std::vector<BodyQuery> queries{{&box, at_mm(50, 50, 42 + 20)}, {&box, at_mm(50, 50, 42 + 20 - 0.6)}};
+    int views = 0;
+    for (const double degrees : {3.0, 5.0, 20.0, 60.0})
+        for (const Vec3& towards : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0).normalized()}) {
+            const double a = degrees * std::numbers::pi / 180;
+            const View view(-std::cos(a) * Vec3::UnitZ() + std::sin(a) * towards, workspace(), mm, 0.02);
+            const auto counts = oracle_counts(oracles, view, s.env, nullptr, queries);
+            for (const auto& c : counts) {
+                CHECK_EQ(c[0], 0u);
+                CHECK(c[1] > 0u);
+            }
+            QueryProof proof;
+            proof.use(view, s.env, nullptr, tolerance);
+            const StatsSnapshot before = StatsSnapshot::now();
+            CHECK(proof.proves_free(*queries[0].body, queries[0].pose));
+            const std::uint64_t squares = StatsSnapshot::now().since(before).counter("free_space.squares");
+            std::printf("  %4.0f degrees towards (%.2f, %.2f): %llu squares\n", degrees, towards.x(), towards.y(),
+                        static_cast<unsigned long long>(squares));
+            CHECK(squares <= 32u);
+            CHECK(!proof.proves_free(*queries[1].body, queries[1].pose));
+            const std::uint64_t blocked = proof.proved_blocked(*queries[1].body, queries[1].pose);
+            CHECK(blocked > 0u);
+            for (const auto& c : counts) CHECK(blocked <= c[1]);
+            ++views;
+        }
+    CHECK_EQ(views, 12);
 }
 
 TEST_CASE(environment_outside_the_clip_region_proves_no_block) {

@@ -316,6 +316,7 @@ public:
         GLint dims[2] = {0, 0};
         glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
         max_size_ = std::min({max_size_, dims[0], dims[1]});
+        glGetIntegerv(GL_SUBPIXEL_BITS, &subpixel_bits_);
         glFrontFace(GL_CCW);
         binaries_.driver = renderer();
         check_gl("set-up");
@@ -331,6 +332,9 @@ public:
     }
 
     std::string name() const override { return "gl"; }
+    // The CPU proofs leave room for a vertex snapped to 1/256 pixel (query_proof.hpp): a
+    // rasterizer with a coarser sub-pixel grid (GL allows 4 bits) draws every query.
+    bool counts_on_the_grid() const override { return subpixel_bits_ >= 8; }
     RenderedFrame render(const ShadedScene& scene, const PerspectiveCamera& camera) override {
         if (!painter_) painter_ = std::make_unique<gl::ScenePainter>();
         RenderedFrame frame = painter_->paint(scene, camera);
@@ -966,6 +970,7 @@ private:
     GLuint fbo_ = 0, depth_ = 0, colour_ = 0;
     GpuMesh far_plane_;  // the triangle that clears depth (begin_far_plane)
     GLint max_size_ = 0;
+    GLint subpixel_bits_ = 0;  // GL_SUBPIXEL_BITS
     int width_ = 0, height_ = 0;
     int reserved_width_ = 0, reserved_height_ = 0;  // the far corner of every view the run reserved
     bool prepared_since_reserve_ = false;  // the next reserve() starts another run
