@@ -12,7 +12,11 @@
 // environment surface no nearer than the least near bound of the environment's triangles
 // there. A sample at a pixel centre is occluded only where its back face lies deeper than
 // the environment there by more than the tolerance; a square whose bounds leave no such
-// room holds no occluded sample. Squares are split until the room is shown everywhere
+// room holds no occluded sample. Where the bounds leave none, the planes of each pair of a
+// body and an environment triangle over the square may: their depths' difference is affine
+// on the grid, so its most over the centres both may cover is at a corner of that region (a
+// box on its table differs from it by about 0 along their whole contact, seen however
+// obliquely). Squares are split until the room is shown everywhere
 // (proved) or a single pixel lacks it; there only the triangles within 1/16 pixel of its
 // centre count, bounded over that reach (the plain rule samples centres only: a surface
 // seen edge-on beside the centre takes no room), and a pixel still lacking room is not
