@@ -17,7 +17,7 @@ namespace visaccess {
 
 struct ScenePictureOptions {
     int width = 1024, height = 768;  // of the 3-D view (the strips come above and below it)
-    std::optional<Vec3> eye, look_at;  // default: default_scene_camera()
+    std::optional<Vec3> eye = std::nullopt, look_at = std::nullopt;  // default: default_scene_camera()
     int supersample = 2;  // pixels per picture pixel along each axis, filtered down
 };
 
