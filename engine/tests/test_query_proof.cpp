@@ -120,11 +120,11 @@ TEST_CASE(a_box_standing_on_its_plate_is_proved_free_along_its_contact_seen_obli
     // contact of every analysis of a target on its table), seen from above tilted by 3 to 60
     // degrees: its bottom lies on the plate's plane at every pixel, and its sides are seen
     // within a few degrees of edge-on, changing depth by up to 19 mm a pixel. Bounds over
-    // squares show no room along the contact: they split it into single pixels, where the
-    // bounds fail (hundreds of squares, and no proof, in every view); the planes of each pair
-    // of triangles show it over the whole footprint at once (a side seen exactly edge-on
-    // along a pixel edge covers no centre). Sunk into the plate by more than the tolerance,
-    // it is blocked on both oracles and not proved free.
+    // squares show no room along the contact: they split it towards single pixels (7 to 499
+    // squares, and no proof at all in 2 of the 12 views); the planes of each pair of
+    // triangles show it over the whole footprint at once (a side seen exactly edge-on along
+    // a pixel edge covers no centre). Sunk into the plate by more than the tolerance, it is
+    // blocked on both oracles and not proved free.
     PlateScene s;
     s.env.meshes = {&s.plate};
     TriangleMesh box = box_mm({-15, -5, -20}, {15, 5, 20});
