@@ -91,15 +91,27 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     for (std::size_t p = 0; p < (joined_ ? 2u : 1u) && !proved && tried < max_blocking_triangles; ++p) {
         Part& part = *parts[p];
         refresh(part);
-        part.chunks->visit_nearest_first(near, tolerance_, [&](std::uint32_t k) {
-            const EnvironmentChunk& chunk = part.chunks->chunks[k];
-            const GridTriangle* t = project(part, k);
-            for (std::uint32_t n = 0; n < chunk.count / 3; ++n, ++t) {
+        const ChunkedEnvironment& ce = *part.chunks;
+        ce.visit_nearest_first(near, tolerance_, [&](std::uint32_t k) {
+            const EnvironmentChunk& chunk = ce.chunks[k];
+            // A chunk an earlier proof on this view projected is read; any other is projected
+            // a triangle at a time, not kept, up to the one that proves (mostly among the
+            // first of the nearest chunk: a view of clutter has one query), and a cube's
+            // faces turned away from the view (which the GL oracle culls) not at all.
+            const GridTriangle* projected = part.projected[k] == generation_ ? part.triangles.data() + part.first[k] : nullptr;
+            for (std::uint32_t n = 0; n < chunk.count / 3; ++n) {
                 ++tried;
-                if (t->zmin >= harmless || t->x1 < footprint.x0 || t->x0 > footprint.x1 || t->y1 < footprint.y0 ||
-                    t->y0 > footprint.y1)
+                GridTriangle one;
+                if (!projected) {
+                    const auto [a, b, c] = chunk_triangle(ce, chunk.first + 3 * n);
+                    if (chunk.closed && (b - a).cross(c - a).dot(view_->forward()) > 0) continue;
+                    one = on_grid(*view_, a, b, c);
+                }
+                const GridTriangle& t = projected ? projected[n] : one;
+                if (t.zmin >= harmless || t.x1 < footprint.x0 || t.x0 > footprint.x1 || t.y1 < footprint.y0 ||
+                    t.y0 > footprint.y1)
                     continue;
-                if ((proved = blocked_by(*t, chunk.closed))) return true;
+                if ((proved = blocked_by(t, chunk.closed))) return true;
             }
             return tried >= max_blocking_triangles;
         });

@@ -95,18 +95,26 @@ void QueryProof::refresh(Part& part) {
     part.seen_listed = false;
 }
 
+// The float vertices drawn, of the triangle whose first index is `first`.
+std::array<Vec3, 3> QueryProof::chunk_triangle(const ChunkedEnvironment& ce, std::uint32_t first) {
+    std::array<Vec3, 3> t;
+    for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = ce.indices[first + k];
+        t[k] = Vec3(ce.positions[3 * v], ce.positions[3 * v + 1], ce.positions[3 * v + 2]);
+    }
+    return t;
+}
+
 const QueryProof::GridTriangle* QueryProof::project(Part& part, std::uint32_t chunk) {
     if (part.projected[chunk] != generation_) {
         const ChunkedEnvironment& ce = *part.chunks;
         const EnvironmentChunk& c = ce.chunks[chunk];
-        const auto vertex = [&](std::uint32_t index) {
-            const std::uint32_t v = ce.indices[index];
-            return Vec3(ce.positions[3 * v], ce.positions[3 * v + 1], ce.positions[3 * v + 2]);  // the float vertices drawn
-        };
         part.projected[chunk] = generation_;
         part.first[chunk] = static_cast<std::uint32_t>(part.triangles.size());
-        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3)
-            part.triangles.push_back(on_grid(*view_, vertex(i), vertex(i + 1), vertex(i + 2)));
+        for (std::uint32_t i = c.first; i < c.first + c.count; i += 3) {
+            const auto [a, b, d] = chunk_triangle(ce, i);
+            part.triangles.push_back(on_grid(*view_, a, b, d));
+        }
     }
     return part.triangles.data() + part.first[chunk];
 }

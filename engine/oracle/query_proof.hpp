@@ -131,6 +131,7 @@ private:
     GridTriangle body_triangle(const std::array<std::uint32_t, 3>& tri) const {
         return from_grid(body_grid_[tri[0]], body_grid_[tri[1]], body_grid_[tri[2]]);
     }
+    static std::array<Vec3, 3> chunk_triangle(const ChunkedEnvironment& ce, std::uint32_t first);
     Part& part_of(const void* source, const Environment& env, const TriangleMesh* mesh);
     void refresh(Part& part);
     const GridTriangle* project(Part& part, std::uint32_t chunk);
