@@ -58,6 +58,7 @@ visaccess_layer(io io
           io/clouds/pcd_header.cpp io/clouds/atomic_file.cpp io/clouds/ply_writer.cpp io/clouds/pcd_writer.cpp
           io/clouds/xyz_writer.cpp
           io/meshes/ply_screen.cpp io/meshes/stl_screen.cpp io/meshes/obj_screen.cpp
+          io/urdf/urdf_document.cpp io/urdf/urdf_geometry.cpp
   PUBLIC visaccess_world yaml-cpp)
 # PCD's DATA binary_compressed is LZF: Debian's liblzf-dev (scripts/setup), its header in
 # include/liblzf/. Linked by path: the installed package's link line names the same file.
