@@ -122,8 +122,9 @@ add_subdirectory(exact)
 # FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
 # command needs them.
 foreach(cli visaccess visaccess-exact)
-  add_executable(${cli} cli/main.cpp cli/world_commands.cpp cli/cloud_commands.cpp cli/moveit_commands.cpp
-                 cli/map_command.cpp)
+  add_executable(${cli} cli/main.cpp cli/command_line.cpp cli/scene_analysis.cpp cli/analyze_command.cpp
+                 cli/check_command.cpp cli/compare_command.cpp cli/render_command.cpp cli/diff_command.cpp
+                 cli/world_commands.cpp cli/cloud_commands.cpp cli/moveit_commands.cpp cli/map_command.cpp)
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
