@@ -30,13 +30,19 @@ visaccess_unit_test(test_moveit_scene visaccess_raycast)
 visaccess_unit_test(test_urdf_gripper visaccess_raycast)
 visaccess_unit_test(test_grasp_output visaccess_raycast)
 
-# The cloud readers' cases compress their own PCDs with liblzf (lzf_compress, as PCL's writer);
-# the case of PCL's scene clouds skips (77) where scenes/real/clouds/ does not hold them yet.
-add_executable(test_point_cloud test_point_cloud.cpp)
-target_include_directories(test_point_cloud SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
-target_link_libraries(test_point_cloud PRIVATE visaccess_engine visaccess_warnings ${VISACCESS_LZF_LIBRARY})
-target_compile_definitions(test_point_cloud PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
-visaccess_check_cases(test_point_cloud PREFIX unit.test_point_cloud LABELS unit SKIP_RETURN_CODE 77
+# The point clouds: good files of every format, bad files, the writers, PCD binary_compressed.
+# The writers' and binary_compressed cases compress their own PCDs with liblzf (lzf_compress,
+# as PCL's writer); the case of PCL's scene clouds skips (77) where scenes/real/clouds/ does
+# not hold them yet.
+visaccess_unit_test(test_cloud_reading)
+visaccess_unit_test(test_cloud_errors)
+visaccess_unit_test(test_cloud_writing ${VISACCESS_LZF_LIBRARY})
+target_include_directories(test_cloud_writing SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
+add_executable(test_pcd_compressed test_pcd_compressed.cpp)
+target_include_directories(test_pcd_compressed SYSTEM PRIVATE ${VISACCESS_LZF_INCLUDE_DIR})
+target_link_libraries(test_pcd_compressed PRIVATE visaccess_engine visaccess_warnings ${VISACCESS_LZF_LIBRARY})
+target_compile_definitions(test_pcd_compressed PRIVATE VISACCESS_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+visaccess_check_cases(test_pcd_compressed PREFIX unit.test_pcd_compressed LABELS unit SKIP_RETURN_CODE 77
   ENVIRONMENT "VISACCESS_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Every oracle on one table of hand-counted cases. Each case is its own process (GL entry
