@@ -19,7 +19,7 @@
 #include "scratch_dir.hpp"
 #include "visaccess/io/point_cloud.hpp"
 
-namespace visaccess::test {
+namespace visaccess::test::clouds {
 
 // A folder of its own for this run's files, removed at exit.
 inline const std::filesystem::path& scratch() {
@@ -116,4 +116,4 @@ inline std::filesystem::path test_data() {
     return std::filesystem::path(__FILE__).parent_path() / "data";
 }
 
-}  // namespace visaccess::test
+}  // namespace visaccess::test::clouds

@@ -18,7 +18,7 @@
 #include "cloud_test_files.hpp"
 #include "visaccess/core/mesh.hpp"
 
-namespace visaccess::test {
+namespace visaccess::test::clouds {
 
 // A field of a test cloud: its header entries and each point's bytes for it.
 struct TestField {
@@ -130,4 +130,4 @@ inline void check_same_bits(const std::string& what, const std::vector<Vec3>& go
             }
 }
 
-}  // namespace visaccess::test
+}  // namespace visaccess::test::clouds

@@ -9,7 +9,7 @@
 
 #include "scratch_dir.hpp"
 
-namespace visaccess::test {
+namespace visaccess::test::scenes {
 
 inline std::filesystem::path data_dir() {
     // ctest sets VISACCESS_TEST_DATA; run by hand, the data lies beside this source file.
@@ -56,4 +56,4 @@ inline std::filesystem::path write_scene(const std::string& name, const Scene& s
     return write(std::filesystem::path(name) / "scene.yaml", scene.text());
 }
 
-}  // namespace visaccess::test
+}  // namespace visaccess::test::scenes

@@ -20,14 +20,7 @@
 
 using namespace visaccess;
 namespace fs = std::filesystem;
-using test::Bytes;
-using test::check_points;
-using test::float_body;
-using test::kNamedAt;
-using test::kPoints;
-using test::scratch;
-using test::vertex_header;
-using test::write;
+using namespace visaccess::test::clouds;
 
 // ---------------------------------------------------------------------------------------
 // PLY

@@ -18,15 +18,7 @@
 
 using namespace visaccess;
 namespace fs = std::filesystem;
-using test::check_points;
-using test::check_same_bits;
-using test::float_cloud;
-using test::kNamedAt;
-using test::kPoints;
-using test::read_bytes;
-using test::scratch;
-using test::test_data;
-using test::TestCloud;
+using namespace visaccess::test::clouds;
 
 // ---------------------------------------------------------------------------------------
 // Writing

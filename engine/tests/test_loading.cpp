@@ -23,10 +23,7 @@
 using namespace visaccess;
 using namespace std::string_literals;
 namespace fs = std::filesystem;
-using test::Scene;
-using test::scratch;
-using test::write;
-using test::write_scene;
+using namespace visaccess::test::scenes;
 
 namespace {
 

@@ -17,11 +17,7 @@
 
 using namespace visaccess;
 namespace fs = std::filesystem;
-using test::data;
-using test::Scene;
-using test::scratch;
-using test::write;
-using test::write_scene;
+using namespace visaccess::test::scenes;
 
 // ---------------------------------------------------------------------------------------
 // Good input

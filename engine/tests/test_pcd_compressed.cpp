@@ -23,20 +23,7 @@
 
 using namespace visaccess;
 namespace fs = std::filesystem;
-using test::axis_field;
-using test::Bytes;
-using test::check_points;
-using test::check_same_bits;
-using test::expect_error;
-using test::field;
-using test::float_cloud;
-using test::kNamedAt;
-using test::kPoints;
-using test::lzf_compressed;
-using test::read_bytes;
-using test::test_data;
-using test::TestCloud;
-using test::write;
+using namespace visaccess::test::clouds;
 
 namespace {
 
