@@ -1,5 +1,8 @@
 #include "cli/scene_analysis.hpp"
 
+// The steps the analysis commands share: the overrides applied, the work bound against
+// the limits, the oracle made, the analysis run, a query picture's name.
+
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

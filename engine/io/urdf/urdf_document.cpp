@@ -1,5 +1,8 @@
 #include "urdf_document.hpp"
 
+// The URDF's text screened, indexed by TinyXML (where each element stands) and parsed by
+// urdfdom, its messages caught and placed at the element they name.
+
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>

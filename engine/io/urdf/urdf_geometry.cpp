@@ -1,5 +1,8 @@
 #include "urdf_geometry.hpp"
 
+// GripperBuilder: URDF primitives as closed meshes no smaller than the shape, mesh files
+// found by URI and read once each, all within the triangle budget.
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
