@@ -24,11 +24,7 @@
 #include "visaccess/exact/query_judge.hpp"
 #include "visaccess/world/query_bodies.hpp"
 #else
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
+#include "cli/exact_checker.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -92,17 +88,8 @@ int cmd_compare_exact(const CommandLine& o, char**) {
 }
 
 #else
-// compare --exact in visaccess-exact, the same command line built with the exact checker
-// (FCL): FCL's libraries take about 9 ms to load, which every other command would pay.
-// Runs it with the same arguments in this process's place.
-int cmd_compare_exact(const CommandLine&, char** argv) {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path checker = (ec ? fs::path(argv[0]).parent_path() : self.parent_path()) / "visaccess-exact";
-    execv(checker.c_str(), argv);
-    throw std::runtime_error("compare --exact runs " + checker.string() + " (visaccess with the exact checker): " +
-                             std::strerror(errno));
-}
+// compare --exact runs in visaccess-exact (exact_checker.hpp).
+int cmd_compare_exact(const CommandLine&, char** argv) { run_exact_checker("compare", argv); }
 #endif
 
 }  // namespace

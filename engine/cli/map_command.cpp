@@ -11,8 +11,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include "visaccess/analysis/access_map.hpp"
 #include "visaccess/analysis/map_json.hpp"
 #include "visaccess/core/error.hpp"
@@ -25,6 +23,8 @@
 #include "visaccess/world/query_bodies.hpp"
 #if VISACCESS_WITH_EXACT
 #include "visaccess/exact/exact_sweep.hpp"
+#else
+#include "cli/exact_checker.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -142,24 +142,13 @@ MapArguments checked(const MapCommandLine& c) {
     return a;
 }
 
-#if !VISACCESS_WITH_EXACT
-// map --exact runs in visaccess-exact (the command line with FCL), as compare --exact does.
-[[noreturn]] void run_exact_checker(char** argv) {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path checker = (ec ? fs::path(argv[0]).parent_path() : self.parent_path()) / "visaccess-exact";
-    execv(checker.c_str(), argv);
-    throw std::runtime_error("map --exact runs " + checker.string() + " (visaccess with the exact checker): " +
-                             std::strerror(errno));
-}
-#endif
 
 }  // namespace
 
 int cmd_map(const MapCommandLine& command_line, char** argv) {
     const MapArguments a = checked(command_line);
 #if !VISACCESS_WITH_EXACT
-    if (a.exact) run_exact_checker(argv);
+    if (a.exact) run_exact_checker("map", argv);
 #else
     (void)argv;
 #endif
