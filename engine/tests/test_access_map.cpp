@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <tuple>
 
 #include "check.hpp"
 #include "visaccess/analysis/access_map.hpp"
@@ -296,6 +297,32 @@ TEST_CASE(fast_counts_give_the_full_counts_verdicts) {
     CHECK_EQ(proved_free, proved.timing.proved_free);
     CHECK_EQ(asked, 100u - proved_blocked - proved_free);
     CHECK(proved.timing.environment_passes <= 3 * asked);
+}
+
+TEST_CASE(proved_free_directions_count_as_the_oracle_does_over_whole_maps) {
+    // Full counts with and without the CPU proofs, count for count, over 300 directions of
+    // each fixture whose target rests on a surface (the contact the free proof's planes
+    // show, seen from every side): a direction proved free is one the oracle counts 0, and
+    // no other count moves. The numbers proved pin how much the proof shows (by hand over
+    // 600 directions of six fixtures, the real captures among them: 682 proved, none moved).
+    auto oracle = gl_or_skip();
+    MapOptions no_proofs;
+    no_proofs.cpu_proofs = false;
+    const std::vector<Vec3> d = fibonacci_directions(300, false);
+    for (const auto& [name, free, proved] : {std::tuple{"paper_cereal_box", 23u, 22u}, std::tuple{"map_box_on_plane", 155u, 152u}}) {
+        World world = load_scene(scene(name));
+        const AccessMap with = compute_access_map(world, *oracle, d), without = compute_access_map(world, *oracle, d, no_proofs);
+        std::size_t zero = 0, shown = 0;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            CHECK_EQ(with.directions[i].occluded_samples, without.directions[i].occluded_samples);
+            zero += without.directions[i].occluded_samples == 0;
+            shown += with.directions[i].counted == MapCount::proved_free;
+        }
+        std::printf("  %s: %zu of %zu directions free, %zu proved free\n", name, zero, d.size(), shown);
+        CHECK_EQ(zero, std::size_t(free));
+        CHECK_EQ(shown, std::size_t(proved));
+        CHECK_EQ(without.timing.proved_free, 0u);
+    }
 }
 
 TEST_CASE(stored_access_agrees_with_the_nearest_direction) {
