@@ -27,27 +27,20 @@ void spread(int lo, int hi, std::vector<int>& out) {
     for (long long k = 0; k < m; ++k) out.push_back(lo + static_cast<int>((2 * k + 1) * n / (2 * m)));
 }
 
-// For each pixel p of [-1, n + 1] relative to `first`, at [p + 1], the first of `points`
-// (spread's, ascending) at or past it: a range of points is then two look-ups (a scanned
-// body's every triangle asks for one along each axis).
-void index_points(int first, int n, const std::vector<int>& points, std::vector<std::uint32_t>& first_at_least) {
-    first_at_least.resize(static_cast<std::size_t>(n) + 3);
-    std::uint32_t k = 0;
-    for (int p = -1; p <= n + 1; ++p) {
-        while (k < points.size() && points[k] - first < p) ++k;
-        first_at_least[static_cast<std::size_t>(p + 1)] = k;
-    }
-}
+long long ceil_div(long long p, long long q) { return p >= 0 ? (p + q - 1) / q : -((-p) / q); }  // q > 0
 
-// The points whose pixel centres lie in [lo, hi], as a range of their indices.
-std::pair<std::size_t, std::size_t> lattice_range(const std::vector<std::uint32_t>& first_at_least, int first, int n,
-                                                  double lo, double hi) {
-    if (n <= 0 || !(hi >= lo)) return {0, 0};
+// The points of spread(first, first + n) whose centres lie in [lo, hi], as a range of k:
+// from spread's formula, not a search (a scanned body's every triangle asks).
+std::pair<std::size_t, std::size_t> lattice_range(int first, int n, double lo, double hi) {
+    const long long m = std::min<long long>(n, lattice_edge);
+    if (m <= 0 || !(hi >= lo)) return {0, 0};
     // The pixels whose centres lie in [lo, hi], relative to `first`, clamped to [-1, n].
-    const int a = static_cast<int>(std::clamp(std::ceil(lo - 0.5) - first, -1.0, double(n)));
-    const int b = static_cast<int>(std::clamp(std::floor(hi - 0.5) - first, -1.0, double(n)));
-    const std::size_t k0 = first_at_least[static_cast<std::size_t>(a + 1)], k1 = first_at_least[static_cast<std::size_t>(b + 2)];
-    return {k0, std::max(k0, k1)};
+    const long long a = static_cast<long long>(std::clamp(std::ceil(lo - 0.5) - first, -1.0, double(n)));
+    const long long b = static_cast<long long>(std::clamp(std::floor(hi - 0.5) - first, -1.0, double(n)));
+    // The first k whose point is at least a pixel p: (2k + 1) n >= 2 m p.
+    const auto first_at_least = [&](long long p) { return std::clamp(ceil_div(2 * m * p - n, 2LL * n), 0LL, m); };
+    const long long k0 = first_at_least(a), k1 = first_at_least(b + 1);
+    return {static_cast<std::size_t>(k0), static_cast<std::size_t>(std::max(k0, k1))};
 }
 
 }  // namespace
@@ -57,8 +50,6 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     if (footprint.empty()) return 0;
     spread(footprint.x0, footprint.x1, lattice_x_);
     spread(footprint.y0, footprint.y1, lattice_y_);
-    index_points(footprint.x0, footprint.width(), lattice_x_, lattice_first_x_);
-    index_points(footprint.y0, footprint.height(), lattice_y_, lattice_first_y_);
     const std::size_t columns = lattice_x_.size();
     lattice_depth_.assign(columns * lattice_y_.size(), -inf);
 
@@ -74,9 +65,9 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         const GridTriangle t = body_triangle(tri);
         if (!t.g.back_facing()) continue;
         body_.push_back(t);
-        const auto [i0, i1] = lattice_range(lattice_first_x_, footprint_.x0, footprint_.width(), t.x0, t.x1);
+        const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
         if (i0 == i1) continue;  // most triangles of a fine mesh fall between the lattice's columns
-        const auto [j0, j1] = lattice_range(lattice_first_y_, footprint_.y0, footprint_.height(), t.y0, t.y1);
+        const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
         const centre::Edges edges(t.g);
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
@@ -156,8 +147,8 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
     };
     std::uint64_t proved = 0;
     const std::size_t columns = lattice_x_.size();
-    const auto [i0, i1] = lattice_range(lattice_first_x_, footprint_.x0, footprint_.width(), t.x0, t.x1);
-    const auto [j0, j1] = lattice_range(lattice_first_y_, footprint_.y0, footprint_.height(), t.y0, t.y1);
+    const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
+    const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
     for (std::size_t j = j0; j < j1; ++j)
         for (std::size_t i = i0; i < i1; ++i) {
             const double body_depth = lattice_depth_[j * columns + i];

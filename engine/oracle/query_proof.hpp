@@ -176,7 +176,6 @@ private:
     // A blocked proof's lattice of pixel centres, and per lattice point the deepest back
     // face of the body there, less its snapping room (-inf: none covers it).
     std::vector<int> lattice_x_, lattice_y_;
-    std::vector<std::uint32_t> lattice_first_x_, lattice_first_y_;  // per pixel, the first point at or past it
     std::vector<double> lattice_depth_;
 };
 
