@@ -118,13 +118,17 @@ target_link_libraries(visaccess_engine INTERFACE
 add_subdirectory(exact)
 
 # The command line, on top of everything, twice: visaccess, and visaccess-exact, the same
-# with the exact checker (FCL) for compare --exact, which visaccess hands that command to.
-# FCL's libraries take about 9 ms to load (a third of `visaccess --help`), and no other
-# command needs them.
+# with the exact checker (FCL) for compare --exact and map --exact, which visaccess hands
+# those commands to. FCL's libraries take about 9 ms to load (a third of `visaccess --help`),
+# and no other command needs them. The commands that do not change with the checker are
+# compiled once, for both (CI builds everything twice on 2 cores).
+add_library(visaccess_cli_common OBJECT cli/main.cpp cli/command_line.cpp cli/scene_analysis.cpp
+            cli/analyze_command.cpp cli/check_command.cpp cli/render_command.cpp cli/diff_command.cpp
+            cli/world_commands.cpp cli/cloud_commands.cpp cli/moveit_commands.cpp)
+target_include_directories(visaccess_cli_common PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(visaccess_cli_common PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
 foreach(cli visaccess visaccess-exact)
-  add_executable(${cli} cli/main.cpp cli/command_line.cpp cli/scene_analysis.cpp cli/analyze_command.cpp
-                 cli/check_command.cpp cli/compare_command.cpp cli/render_command.cpp cli/diff_command.cpp
-                 cli/world_commands.cpp cli/cloud_commands.cpp cli/moveit_commands.cpp cli/map_command.cpp)
+  add_executable(${cli} cli/compare_command.cpp cli/map_command.cpp $<TARGET_OBJECTS:visaccess_cli_common>)
   target_include_directories(${cli} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${cli} PRIVATE visaccess_engine visaccess_warnings CLI11::CLI11)
   set_target_properties(${cli} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
