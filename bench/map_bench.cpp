@@ -7,7 +7,6 @@
 // beyond the oracle-agreement tolerance, or FCL finds a false accept in conservative mode.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 

@@ -45,7 +45,9 @@ public:
     // Whether its counts answer the question above on the view's pixel grid, so that the
     // analysis's CPU proofs (oracle/query_proof.hpp: a 0 proved free, samples proved
     // occluded) may answer for it. A peer that answers another question (FCL's exact sweeps:
-    // 1 for a collision) says no, and every query reaches it.
+    // 1 for a collision) says no, and so does a rasterizer that snaps vertices more coarsely
+    // than the proofs leave room for (the GL oracle below 8 sub-pixel bits): every query
+    // reaches it.
     virtual bool counts_on_the_grid() const { return true; }
     // From the next prepare() on: count by the conservative pixel rule (conservative_rule.hpp)
     // instead of at pixel centres. Oracles without it refuse to be set.
