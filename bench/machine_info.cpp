@@ -47,7 +47,7 @@ MachineInfo describe_machine(const std::string& gl_renderer, const std::string& 
     m.mesa = first_match(gl_renderer, std::regex(R"(Mesa ([0-9][0-9.a-z-]*))"));
     m.llvm = first_match(gl_renderer, std::regex(R"(LLVM ([0-9][0-9.]*))"));
     const char* lp = std::getenv("LP_NUM_THREADS");
-    m.lp_num_threads = lp ? lp : "unset (llvmpipe uses one thread per core)";
+    m.lp_num_threads = lp ? lp : "unset: 0 (visaccess's default: llvmpipe rasterizes on the drawing thread)";
     const std::string dir = shell_quoted(source_dir);
     m.commit = command_line("git -C " + dir + " rev-parse --short HEAD 2>/dev/null");
     if (m.commit.empty()) m.commit = "unknown (not a git checkout)";

@@ -14,6 +14,7 @@
 #include <GL/osmesa.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <vector>
@@ -86,6 +87,9 @@ void set_matrix(GLint at, const Eigen::Matrix4d& m) {
 
 int run(const char* scene) {
     const World world = load_scene(scene);
+    // llvmpipe's threads as visaccess sets them (gl_context.hpp: default_rasterizer_threads),
+    // so that the two processes compare methods, not rasterizer settings.
+    ::setenv("LP_NUM_THREADS", "0", 0);
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
     OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);

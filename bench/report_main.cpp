@@ -303,7 +303,8 @@ int run_report(const Args& a) {
             !(quick && e.path().stem() == "real_cracker_box"))
             real_captures.push_back(e.path());
     std::sort(real_captures.begin(), real_captures.end());
-    const std::vector<unsigned> thread_counts = quick ? std::vector<unsigned>{1, 2} : std::vector<unsigned>{1, 2, 4};
+    // LP_NUM_THREADS=0: llvmpipe rasterizes on the drawing thread (GL's default here: gl_context.hpp).
+    const std::vector<unsigned> thread_counts = quick ? std::vector<unsigned>{0, 1, 2} : std::vector<unsigned>{0, 1, 2, 4};
     const std::vector<Contender> contenders = {gl_contender(GlBackend::osmesa), raycast_contender(),
                                                fcl_contender(SweepMethod::continuous), fcl_contender(SweepMethod::discrete),
                                                fcl_user_contender(FclUserMethod::ccd_libccd),
@@ -605,7 +606,7 @@ int run_report(const Args& a) {
             progress("LP_NUM_THREADS=" + std::to_string(t) + " (a child process)");
             const Json j = run_part(a, "threads", "LP_NUM_THREADS=" + std::to_string(t), t);
             g.points.push_back({double(t), j["gl"].get<double>()});
-            r.points.push_back({double(t), j["raycast"].get<double>()});
+            if (t > 0) r.points.push_back({double(t), j["raycast"].get<double>()});  // a ray caster has a thread
         }
         Series fc{"FCL, continuous (one thread)", {}}, fd{"FCL, discrete (one thread)", {}};
         for (const auto& [x, y] : g.points) {
@@ -616,8 +617,9 @@ int run_report(const Args& a) {
                      "analysis time (ms)", false, true, {g, r, fc, fd},
                      "GL and ray caster: medians of a child process each; FCL runs on one thread (its Table I time)"};
         plots.push_back(plot_entry(a.out, "threads.svg", p,
-                                   "This machine has " + std::to_string(machine.cores) +
-                                       " hardware threads: points past it share cores."));
+                                   "LP_NUM_THREADS=0 (visaccess's default where it is unset): llvmpipe rasterizes on the "
+                                   "drawing thread, no threads of its own. This machine has " +
+                                       std::to_string(machine.cores) + " hardware threads: points past it share cores."));
     }
     report["plots"] = plots;
 

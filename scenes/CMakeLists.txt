@@ -4,7 +4,8 @@
 # results.VARIANT; label analysis):
 #   osmesa   the main analysis; it also leaves a picture of every query in results/pictures/F/
 #   egl      the EGL context on the same rasterizer (llvmpipe, even where a GPU is present)
-#   lp1      OSMesa with LP_NUM_THREADS=1
+#   lp2      OSMesa with LP_NUM_THREADS=2: llvmpipe's own two threads rasterize (the default,
+#            LP_NUM_THREADS unset, is 0: the drawing thread does; gl_context.hpp)
 #   fast     fast counts (analysis.counts: fast), on GL (fast/gl) and on the ray caster (fast/raycast)
 # and then, per fixture F:
 #   fixture.F         its expect: block holds                                    (label fixture)
@@ -12,7 +13,7 @@
 #                     the one that blessed the goldens (golden/renderer.txt), else within the
 #                     golden tolerance                                           (label golden)
 #   backends.F        OSMesa and EGL give identical counts                       (label agreement)
-#   threads.F         LP_NUM_THREADS=1 gives identical counts                    (label agreement)
+#   threads.F         LP_NUM_THREADS=2 gives identical counts                    (label agreement)
 #   agreement.F       GL and the Embree ray caster agree query by query          (label agreement)
 #   fast.F            fast counts give the verdicts of the full counts           (label fast)
 #   golden_fast.F     the fast result matches golden/fast/F.json                 (label golden)
@@ -35,8 +36,8 @@ endfunction()
 visaccess_analysis(osmesa --backend osmesa --images ${results}/pictures)
 visaccess_analysis(egl --backend egl)
 set_tests_properties(analyze.egl PROPERTIES ENVIRONMENT VISACCESS_EGL_DEVICE=software)
-visaccess_analysis(lp1 --backend osmesa)
-set_tests_properties(analyze.lp1 PROPERTIES ENVIRONMENT LP_NUM_THREADS=1)
+visaccess_analysis(lp2 --backend osmesa)
+set_tests_properties(analyze.lp2 PROPERTIES ENVIRONMENT LP_NUM_THREADS=2)
 visaccess_analysis(fast/gl --counts fast --backend osmesa)
 visaccess_analysis(fast/raycast --counts fast --oracle raycast)
 
@@ -56,8 +57,8 @@ foreach(scene ${visaccess_fixtures})
   set_tests_properties(backends.${fixture} PROPERTIES FIXTURES_REQUIRED "results.osmesa;results.egl" LABELS agreement)
 
   add_test(NAME threads.${fixture}
-           COMMAND visaccess diff ${main_result} ${results}/lp1/${fixture}.json --tolerance exact)
-  set_tests_properties(threads.${fixture} PROPERTIES FIXTURES_REQUIRED "results.osmesa;results.lp1" LABELS agreement)
+           COMMAND visaccess diff ${main_result} ${results}/lp2/${fixture}.json --tolerance exact)
+  set_tests_properties(threads.${fixture} PROPERTIES FIXTURES_REQUIRED "results.osmesa;results.lp2" LABELS agreement)
 
   add_test(NAME agreement.${fixture}
            COMMAND visaccess compare ${scene} --images ${results}/compare/${fixture})
@@ -118,16 +119,16 @@ set(pictures ${results}/scene_pictures)
 file(MAKE_DIRECTORY ${pictures})
 foreach(fixture paper_cereal_box captured_shelf real_milk_carton)
   set(scene ${CMAKE_CURRENT_SOURCE_DIR}/${fixture}.yaml)
-  foreach(threads default 1)
+  foreach(threads default 2)
     add_test(NAME render.${fixture}.lp_${threads}
              COMMAND visaccess render ${scene} --result ${results}/osmesa/${fixture}.json --backend osmesa
                      --out ${pictures}/${fixture}_lp_${threads}.png)
     set_tests_properties(render.${fixture}.lp_${threads} PROPERTIES FIXTURES_REQUIRED results.osmesa
                          FIXTURES_SETUP picture.${fixture} LABELS picture)
   endforeach()
-  set_tests_properties(render.${fixture}.lp_1 PROPERTIES ENVIRONMENT LP_NUM_THREADS=1)
+  set_tests_properties(render.${fixture}.lp_2 PROPERTIES ENVIRONMENT LP_NUM_THREADS=2)
   add_test(NAME picture.${fixture}.threads
-           COMMAND ${CMAKE_COMMAND} -E compare_files ${pictures}/${fixture}_lp_default.png ${pictures}/${fixture}_lp_1.png)
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${pictures}/${fixture}_lp_default.png ${pictures}/${fixture}_lp_2.png)
   add_test(NAME picture.${fixture}.analyze_images
            COMMAND ${CMAKE_COMMAND} -E compare_files ${pictures}/${fixture}_lp_default.png ${results}/pictures/${fixture}/scene.png)
   set_tests_properties(picture.${fixture}.threads picture.${fixture}.analyze_images PROPERTIES

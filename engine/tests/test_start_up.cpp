@@ -1,5 +1,6 @@
 // What makes a visaccess process start fast: linked GL programs kept between processes
-// (program_store.hpp) and the heap on huge pages (process_memory.hpp).
+// (program_store.hpp) and the heap on huge pages (process_memory.hpp); and what makes its
+// analyses wait less: llvmpipe rasterizing on the drawing thread (gl_context.hpp).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,23 @@ std::string read_all(const fs::path& p) {
 }
 
 void write_all(const fs::path& p, const std::string& data) { std::ofstream(p, std::ios::binary) << data; }
+
+// The threads llvmpipe started to rasterize in this process ("llvmpipe-0", "llvmpipe-1", ...).
+std::size_t llvmpipe_threads() {
+    std::size_t n = 0;
+    for (const auto& task : fs::directory_iterator("/proc/self/task"))
+        if (read_all(task.path() / "comm").rfind("llvmpipe-", 0) == 0) ++n;
+    return n;
+}
+
+// A GL oracle on OSMesa, or a skip where there is none.
+std::unique_ptr<Oracle> osmesa_oracle() {
+    try {
+        return make_gl_oracle(GlBackend::osmesa);
+    } catch (const ContextUnavailable& e) {
+        SKIP(std::string("no osmesa context: ") + e.what());
+    }
+}
 
 }  // namespace
 
@@ -179,6 +197,25 @@ TEST_CASE(the_heap_is_marked_for_huge_pages) {
     CHECK(mapping.find("[heap]") != std::string::npos);  // not a mapping of its own
     CHECK(eligible);
     std::free(block);
+}
+
+// Unset, LP_NUM_THREADS becomes 0 before the first context: llvmpipe starts no threads of
+// its own (each case runs in a process of its own, so this oracle makes the first screen).
+TEST_CASE(llvmpipe_rasterizes_on_the_drawing_thread_where_LP_NUM_THREADS_is_unset) {
+    const ScopedEnv lp("LP_NUM_THREADS", nullptr);
+    const auto gl = osmesa_oracle();
+    const char* set = std::getenv("LP_NUM_THREADS");
+    CHECK(set != nullptr);
+    CHECK_EQ(std::string(set ? set : ""), std::string("0"));
+    CHECK_EQ(llvmpipe_threads(), std::size_t{0});
+}
+
+// A value the user set is llvmpipe's: two threads of its own.
+TEST_CASE(an_LP_NUM_THREADS_set_is_kept) {
+    const ScopedEnv lp("LP_NUM_THREADS", "2");
+    const auto gl = osmesa_oracle();
+    CHECK_EQ(std::string(std::getenv("LP_NUM_THREADS")), std::string("2"));
+    CHECK_EQ(llvmpipe_threads(), std::size_t{2});
 }
 
 int main(int argc, char** argv) { return visaccess::test::run_all(argc, argv); }

@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <cstdlib>
+
 #include "visaccess/core/error.hpp"
 
 namespace visaccess {
@@ -32,7 +34,10 @@ void GlContext::load_gl(void* (*get_proc)(const char*)) {
     renderer_ = text(GL_RENDERER) + ", " + text(GL_VERSION);
 }
 
+void default_rasterizer_threads() { ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
+
 std::unique_ptr<GlContext> make_gl_context(GlBackend backend) {
+    default_rasterizer_threads();
     switch (backend) {
     case GlBackend::osmesa:
 #ifdef VISACCESS_HAVE_OSMESA

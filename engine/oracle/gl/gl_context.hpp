@@ -30,7 +30,16 @@ private:
 };
 
 // Throws ContextUnavailable naming what is missing (a backend not built, no display, no GL 3.3).
+// Sets llvmpipe's threads first (default_rasterizer_threads).
 std::unique_ptr<GlContext> make_gl_context(GlBackend backend);
+
+// LP_NUM_THREADS=0 where the environment does not set it: llvmpipe then rasterizes on the
+// thread that draws instead of its own threads. An analysis waits for each query's count,
+// and on these small draws waking llvmpipe's threads (from idle, on a VM's vCPUs most of
+// all) costs more than they save: README, "Rasterizer threads". A value set is kept (the
+// counts are the same whatever it is). Mesa reads it when it makes its first screen, once a
+// process: it takes effect before the process's first context only.
+void default_rasterizer_threads();
 
 // Throws ContextUnavailable(message): how a backend's missing library fails (exit 3).
 [[noreturn]] void no_context(const std::string& message);
