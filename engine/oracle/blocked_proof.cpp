@@ -54,7 +54,8 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     lattice_depth_.assign(columns * lattice_y_.size(), -inf);
 
     // The body's back faces over the lattice: at each point, the deepest that covers it.
-    body_.clear();
+    body_.clear();  // the back faces, while a few (blocked_by's centroids)
+    std::size_t back_faces = 0;
     double deepest = -inf;
     project_body(body, pose);
     for (const auto& tri : body.triangles) {
@@ -64,17 +65,18 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         if (!((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) < 0)) continue;
         const GridTriangle t = body_triangle(tri);
         if (!t.g.back_facing()) continue;
-        body_.push_back(t);
+        if (++back_faces <= centroid_body_faces) body_.push_back(t);
         const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
         if (i0 == i1) continue;  // most triangles of a fine mesh fall between the lattice's columns
         const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
         const centre::Edges edges(t.g);
+        const centre::DepthPlane plane(t.g);
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
                 const double x = lattice_x_[i] + 0.5, y = lattice_y_[j] + 0.5;
                 if (!edges.covers(x, y, cover_margin)) continue;
                 double& d = lattice_depth_[j * columns + i];
-                d = std::max(d, centre::depth_bound(t.g, x, y, snap_room, true));
+                d = std::max(d, plane.bound(x, y, snap_room, true));
                 deepest = std::max(deepest, d);
             }
     }
@@ -82,6 +84,9 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         not_blocked_counter.add();
         return 0;
     }
+    body_edges_.clear();  // blocked_by tries centroids against a few back faces only
+    if (back_faces <= centroid_body_faces)
+        for (const GridTriangle& b : body_) body_edges_.emplace_back(b.g);
 
     // The environment that may lie in front of the deepest sample: its chunks near the
     // footprint, nearest first (a cluttered view's nearest cells block), each triangle tried
@@ -100,15 +105,18 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
             const EnvironmentChunk& chunk = ce.chunks[k];
             // A chunk an earlier proof on this view projected is read; any other is projected
             // a triangle at a time, not kept, up to the one that proves (mostly among the
-            // first of the nearest chunk: a view of clutter has one query), and a cube's
-            // faces turned away from the view (which the GL oracle culls) not at all.
+            // first of the nearest chunk: a view of clutter has one query). Not at all: a
+            // triangle seen edge-on (it covers no pixel centre; four of a cube's six faces
+            // seen along an axis), and a cube's faces turned away from the view (which the
+            // GL oracle culls).
             const GridTriangle* projected = part.projected[k] == generation_ ? part.triangles.data() + part.first[k] : nullptr;
             for (std::uint32_t n = 0; n < chunk.count / 3; ++n) {
                 ++tried;
                 GridTriangle one;
                 if (!projected) {
                     const auto [a, b, c] = chunk_triangle(ce, chunk.first + 3 * n);
-                    if (chunk.closed && (b - a).cross(c - a).dot(view_->forward()) > 0) continue;
+                    const double facing = (b - a).cross(c - a).dot(view_->forward());
+                    if (facing == 0 || (chunk.closed && facing > 0)) continue;
                     one = on_grid(*view_, a, b, c);
                 }
                 const GridTriangle& t = projected ? projected[n] : one;
@@ -132,15 +140,17 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
 // pixel centre nearest its centroid (where the footprint has it and the lattice does not).
 std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
     if (closed && t.g.back_facing()) return 0;  // culled by the GL oracle: the front face proves it
-    const double room = tolerance_ + depth_room * view_->depth_range();
     const centre::Edges edges(t.g);
+    if (!edges.inside_exists) return 0;  // edge-on (a cube's side seen along it): it covers no centre
+    const double room = tolerance_ + depth_room * view_->depth_range();
+    const centre::DepthPlane plane(t.g);
     const auto proves = [&](int x, int y, double body_depth) {
         const double cx = x + 0.5, cy = y + 0.5;
         if (!edges.covers(cx, cy, cover_margin)) return false;
         // Where the triangle's fragment there may lie: every point between inside the clip
         // region (convex: both ends are enough), and deeper than none of the back face's room.
-        const double nearest = centre::depth_bound(t.g, cx, cy, snap_room, true);
-        const double farthest = centre::depth_bound(t.g, cx, cy, snap_room, false);
+        const double nearest = plane.bound(cx, cy, snap_room, true);
+        const double farthest = plane.bound(cx, cy, snap_room, false);
         if (!(body_depth - farthest > room)) return false;
         const Vec3 ray = view_->pixel_ray_origin(x, y);
         return inner_clip_.contains(ray + nearest * view_->forward()) && inner_clip_.contains(ray + farthest * view_->forward());
@@ -154,16 +164,17 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
             const double body_depth = lattice_depth_[j * columns + i];
             if (body_depth > -inf && proves(lattice_x_[i], lattice_y_[j], body_depth)) ++proved;
         }
-    if (body_.size() > centroid_body_faces) return proved;
+    if (body_edges_.empty()) return proved;  // too many back faces to try centroids
     const int x = static_cast<int>(std::floor((t.g.x[0] + t.g.x[1] + t.g.x[2]) / 3));
     const int y = static_cast<int>(std::floor((t.g.y[0] + t.g.y[1] + t.g.y[2]) / 3));
     if (x < footprint_.x0 || x >= footprint_.x1 || y < footprint_.y0 || y >= footprint_.y1) return proved;
+    if (!edges.covers(x + 0.5, y + 0.5, cover_margin)) return proved;  // before the body's faces are looked at
     if (std::binary_search(lattice_x_.begin(), lattice_x_.end(), x) && std::binary_search(lattice_y_.begin(), lattice_y_.end(), y))
         return proved;  // counted above
     double body_depth = -inf;
-    for (const GridTriangle& b : body_)
-        if (centre::covers(b.g, x + 0.5, y + 0.5, cover_margin))
-            body_depth = std::max(body_depth, centre::depth_bound(b.g, x + 0.5, y + 0.5, snap_room, true));
+    for (std::size_t k = 0; k < body_.size(); ++k)
+        if (body_edges_[k].covers(x + 0.5, y + 0.5, cover_margin))
+            body_depth = std::max(body_depth, centre::depth_bound(body_[k].g, x + 0.5, y + 0.5, snap_room, true));
     return proved + (body_depth > -inf && proves(x, y, body_depth) ? 1 : 0);
 }
 

@@ -67,12 +67,27 @@ inline bool covers(const conservative::GridTriangle& t, double x, double y, doub
 // The triangle's depth at (x, y) as a bound over every point within `reach` pixels of it:
 // its plane there, less (nearest) or plus its change over `reach`, clamped to its vertices'
 // depths; an edge-on triangle's nearest or farthest vertex.
+// DepthPlane holds what the bound needs of the triangle, for bounding it at many centres
+// (its gradient is two divisions).
+struct DepthPlane {
+    const conservative::GridTriangle* t;
+    double zmin, zmax, gx = 0, gy = 0;
+    bool edge_on;
+    explicit DepthPlane(const conservative::GridTriangle& tri)
+        : t(&tri), zmin(std::min({tri.z[0], tri.z[1], tri.z[2]})), zmax(std::max({tri.z[0], tri.z[1], tri.z[2]})),
+          edge_on(tri.edge_on()) {
+        if (edge_on) return;
+        const conservative::DepthGradient g = conservative::depth_gradient(tri);
+        gx = g.gx, gy = g.gy;
+    }
+    double bound(double x, double y, double reach, bool nearest) const {
+        if (edge_on) return nearest ? zmin : zmax;
+        const double z = t->z[0] + gx * (x - t->x[0]) + gy * (y - t->y[0]), room = (std::abs(gx) + std::abs(gy)) * reach;
+        return std::clamp(nearest ? z - room : z + room, zmin, zmax);
+    }
+};
 inline double depth_bound(const conservative::GridTriangle& t, double x, double y, double reach, bool nearest) {
-    const double zmin = std::min({t.z[0], t.z[1], t.z[2]}), zmax = std::max({t.z[0], t.z[1], t.z[2]});
-    if (t.edge_on()) return nearest ? zmin : zmax;
-    const auto [gx, gy] = conservative::depth_gradient(t);
-    const double z = t.z[0] + gx * (x - t.x[0]) + gy * (y - t.y[0]), room = (std::abs(gx) + std::abs(gy)) * reach;
-    return std::clamp(nearest ? z - room : z + room, zmin, zmax);
+    return DepthPlane(t).bound(x, y, reach, nearest);
 }
 
 // The most that `body`'s depth exceeds `env`'s at any point of the box [x0, x1] x [y0, y1]

@@ -64,6 +64,7 @@
 #include <span>
 #include <vector>
 
+#include "visaccess/oracle/centre_geometry.hpp"
 #include "visaccess/oracle/conservative_rule.hpp"
 #include "visaccess/oracle/environment_chunks.hpp"
 #include "visaccess/oracle/view.hpp"
@@ -177,6 +178,7 @@ private:
     // face of the body there, less its snapping room (-inf: none covers it).
     std::vector<int> lattice_x_, lattice_y_;
     std::vector<double> lattice_depth_;
+    std::vector<centre::Edges> body_edges_;  // of body_, where blocked_by tries centroids
 };
 
 }  // namespace visaccess
