@@ -16,7 +16,8 @@ set_target_properties(visaccess_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # libOSMesa and libEGL are opened at run time (core/system_library.hpp), not linked: only their
 # headers are used here.
 visaccess_layer(gl oracle/gl
-  SOURCES gl_context.cpp gl_checks.cpp gl_oracle.cpp gl_scene_render.cpp program_store.cpp
+  SOURCES gl_context.cpp gl_checks.cpp gl_oracle.cpp gl_oracle_programs.cpp gl_environment_passes.cpp
+          gl_occlusion_queries.cpp gl_query_picture.cpp gl_scene_render.cpp program_store.cpp
   PUBLIC visaccess_oracle
   PRIVATE visaccess_glad)
 if(VISACCESS_WITH_OSMESA)
