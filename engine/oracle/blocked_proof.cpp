@@ -19,39 +19,51 @@ constexpr double cover_margin = 1.0 / 16;   // pixels inside every edge
 constexpr double depth_room = 1e-4;         // of the view's depth range
 constexpr std::size_t centroid_body_faces = 64;  // bodies with more back faces try the lattice only
 
+}  // namespace
+
 // Up to lattice_edge pixels spread over [lo, hi): point k of m = min(n, lattice_edge) is
 // lo + floor((2k + 1) n / 2m), every pixel where there are no more than m.
-void spread(int lo, int hi, std::vector<int>& out) {
-    out.clear();
+void QueryProof::LatticeAxis::spread(int lo, int hi) {
+    pixels.clear();
+    first = lo;
     const long long n = hi - lo, m = std::min<long long>(n, lattice_edge);
-    for (long long k = 0; k < m; ++k) out.push_back(lo + static_cast<int>((2 * k + 1) * n / (2 * m)));
+    for (long long k = 0; k < m; ++k) pixels.push_back(lo + static_cast<int>((2 * k + 1) * n / (2 * m)));
+    first_at.assign(static_cast<std::size_t>(std::max<long long>(n, 0)) + 1, 0);
+    for (std::size_t p = 0, k = 0; p < first_at.size(); ++p) {
+        while (k < pixels.size() && pixels[k] < lo + static_cast<int>(p)) ++k;
+        first_at[p] = static_cast<std::uint8_t>(k);
+    }
 }
 
-long long ceil_div(long long p, long long q) { return p >= 0 ? (p + q - 1) / q : -((-p) / q); }  // q > 0
-
-// The points of spread(first, first + n) whose centres lie in [lo, hi], as a range of k:
-// from spread's formula, not a search (a scanned body's every triangle asks).
-std::pair<std::size_t, std::size_t> lattice_range(int first, int n, double lo, double hi) {
-    const long long m = std::min<long long>(n, lattice_edge);
-    if (m <= 0 || !(hi >= lo)) return {0, 0};
-    // The pixels whose centres lie in [lo, hi], relative to `first`, clamped to [-1, n].
-    const long long a = static_cast<long long>(std::clamp(std::ceil(lo - 0.5) - first, -1.0, double(n)));
-    const long long b = static_cast<long long>(std::clamp(std::floor(hi - 0.5) - first, -1.0, double(n)));
-    // The first k whose point is at least a pixel p: (2k + 1) n >= 2 m p.
-    const auto first_at_least = [&](long long p) { return std::clamp(ceil_div(2 * m * p - n, 2LL * n), 0LL, m); };
-    const long long k0 = first_at_least(a), k1 = first_at_least(b + 1);
-    return {static_cast<std::size_t>(k0), static_cast<std::size_t>(std::max(k0, k1))};
+std::pair<std::size_t, std::size_t> QueryProof::LatticeAxis::range(double lo, double hi) const {
+    if (pixels.empty() || !(hi >= lo)) return {0, 0};
+    // The pixels whose centres lie in [lo, hi] are ceil(lo - 1/2) .. floor(hi - 1/2): the
+    // table at the first and one past the last, relative to `first` and clamped to it. Both
+    // by truncation of values clamped to the table's reach, since std::ceil and std::floor
+    // are calls of libm on x86-64 without SSE 4.1, and every back face of a scanned body asks.
+    const long long last = static_cast<long long>(first_at.size()) - 1;
+    const double from = first - 1.0, to = static_cast<double>(first + last);
+    const auto table = [&](long long pixel) { return first_at[static_cast<std::size_t>(std::clamp(pixel - first, 0LL, last))]; };
+    const double a = std::clamp(lo - 0.5, from, to), b = std::clamp(hi - 0.5, from, to);
+    const auto ta = static_cast<long long>(a), tb = static_cast<long long>(b);  // towards 0
+    const long long ceil_a = ta + (static_cast<double>(ta) < a ? 1 : 0), floor_b = tb - (static_cast<double>(tb) > b ? 1 : 0);
+    const std::size_t k0 = table(ceil_a), k1 = table(floor_b + 1);
+    return {k0, std::max(k0, k1)};
 }
 
-}  // namespace
+bool QueryProof::LatticeAxis::holds(int pixel) const {
+    if (pixel < first || pixel - first >= static_cast<int>(first_at.size()) - 1) return false;
+    const std::size_t k = first_at[static_cast<std::size_t>(pixel - first)];
+    return k < pixels.size() && pixels[k] == pixel;
+}
 
 std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& pose) {
     const PixelRect footprint = footprint_ = view_->query_footprint(body.bounds(), pose);
     if (footprint.empty()) return 0;
-    spread(footprint.x0, footprint.x1, lattice_x_);
-    spread(footprint.y0, footprint.y1, lattice_y_);
-    const std::size_t columns = lattice_x_.size();
-    lattice_depth_.assign(columns * lattice_y_.size(), -inf);
+    lattice_x_.spread(footprint.x0, footprint.x1);
+    lattice_y_.spread(footprint.y0, footprint.y1);
+    const std::size_t columns = lattice_x_.pixels.size();
+    lattice_depth_.assign(columns * lattice_y_.pixels.size(), -inf);
 
     // The body's back faces over the lattice: at each point, the deepest that covers it.
     body_.clear();  // the back faces, while a few (blocked_by's centroids)
@@ -63,17 +75,22 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         // back face, and no bounds to find.
         const Eigen::Vector3d &a = body_grid_[tri[0]], &b = body_grid_[tri[1]], &c = body_grid_[tri[2]];
         if (!((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) < 0)) continue;
+        if (back_faces > centroid_body_faces) {  // a scanned body's: no longer counted, nor kept
+            const auto [x0, x1] = std::minmax({a.x(), b.x(), c.x()});
+            const auto [i0, i1] = lattice_x_.range(x0, x1);
+            if (i0 == i1) continue;  // most back faces of a fine mesh fall between the lattice's columns
+        }
         const GridTriangle t = body_triangle(tri);
         if (!t.g.back_facing()) continue;
         if (++back_faces <= centroid_body_faces) body_.push_back(t);
-        const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
-        if (i0 == i1) continue;  // most triangles of a fine mesh fall between the lattice's columns
-        const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
+        const auto [i0, i1] = lattice_x_.range(t.x0, t.x1);
+        if (i0 == i1) continue;
+        const auto [j0, j1] = lattice_y_.range(t.y0, t.y1);
         const centre::Edges edges(t.g);
         const centre::DepthPlane plane(t.g);
         for (std::size_t j = j0; j < j1; ++j)
             for (std::size_t i = i0; i < i1; ++i) {
-                const double x = lattice_x_[i] + 0.5, y = lattice_y_[j] + 0.5;
+                const double x = lattice_x_.pixels[i] + 0.5, y = lattice_y_.pixels[j] + 0.5;
                 if (!edges.covers(x, y, cover_margin)) continue;
                 double& d = lattice_depth_[j * columns + i];
                 d = std::max(d, plane.bound(x, y, snap_room, true));
@@ -156,20 +173,20 @@ std::uint64_t QueryProof::blocked_by(const GridTriangle& t, bool closed) const {
         return inner_clip_.contains(ray + nearest * view_->forward()) && inner_clip_.contains(ray + farthest * view_->forward());
     };
     std::uint64_t proved = 0;
-    const std::size_t columns = lattice_x_.size();
-    const auto [i0, i1] = lattice_range(footprint_.x0, footprint_.width(), t.x0, t.x1);
-    const auto [j0, j1] = lattice_range(footprint_.y0, footprint_.height(), t.y0, t.y1);
+    const std::size_t columns = lattice_x_.pixels.size();
+    const auto [i0, i1] = lattice_x_.range(t.x0, t.x1);
+    const auto [j0, j1] = lattice_y_.range(t.y0, t.y1);
     for (std::size_t j = j0; j < j1; ++j)
         for (std::size_t i = i0; i < i1; ++i) {
             const double body_depth = lattice_depth_[j * columns + i];
-            if (body_depth > -inf && proves(lattice_x_[i], lattice_y_[j], body_depth)) ++proved;
+            if (body_depth > -inf && proves(lattice_x_.pixels[i], lattice_y_.pixels[j], body_depth)) ++proved;
         }
     if (body_edges_.empty()) return proved;  // too many back faces to try centroids
     const int x = static_cast<int>(std::floor((t.g.x[0] + t.g.x[1] + t.g.x[2]) / 3));
     const int y = static_cast<int>(std::floor((t.g.y[0] + t.g.y[1] + t.g.y[2]) / 3));
     if (x < footprint_.x0 || x >= footprint_.x1 || y < footprint_.y0 || y >= footprint_.y1) return proved;
     if (!edges.covers(x + 0.5, y + 0.5, cover_margin)) return proved;  // before the body's faces are looked at
-    if (std::binary_search(lattice_x_.begin(), lattice_x_.end(), x) && std::binary_search(lattice_y_.begin(), lattice_y_.end(), y))
+    if (lattice_x_.holds(x) && lattice_y_.holds(y))
         return proved;  // counted above
     double body_depth = -inf;
     for (std::size_t k = 0; k < body_.size(); ++k)

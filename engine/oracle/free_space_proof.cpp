@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 
 #include "visaccess/core/timers.hpp"
@@ -27,18 +28,38 @@ conservative::GridTriangle scaled(const conservative::GridTriangle& t, double in
 
 PixelRect grown(const PixelRect& r, int by) { return {r.x0 - by, r.y0 - by, r.x1 + by, r.y1 + by}; }
 
+// Whether the triangle is counter-clockwise on the grid (it faces the view) with room for
+// each vertex to move by `snap` pixels on either axis, as a rasterizer snaps it: moving
+// the vertices by at most d (Euclidean) changes twice the area by at most d times the
+// perimeter plus 3 d^2.
+bool surely_front_facing(const conservative::GridTriangle& t, double snap) {
+    const double d = std::sqrt(2.0) * snap;
+    const double area2 = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
+    if (!(area2 > 0)) return false;
+    double perimeter = 0;
+    for (int k = 0; k < 3; ++k) {
+        const double ex = t.x[(k + 1) % 3] - t.x[k], ey = t.y[(k + 1) % 3] - t.y[k];
+        perimeter += std::sqrt(ex * ex + ey * ey);  // not std::hypot: a library call, for every triangle of a scan
+    }
+    return area2 > d * perimeter + 3 * d * d;
+}
+
 }  // namespace
 
 bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     const PixelRect footprint = footprint_ = view_->query_footprint(body.bounds(), pose);
     if (footprint.empty()) return true;  // no pixel to count
 
+    // The body's triangles but those that surely face the view: both oracles count back
+    // faces only (a scanned target's front half is 8k of its 16k triangles).
     body_.clear();
     double deepest = -inf;
     project_body(body, pose);
     for (const auto& tri : body.triangles) {
-        body_.push_back(body_triangle(tri));
-        deepest = std::max({deepest, body_.back().g.z[0], body_.back().g.z[1], body_.back().g.z[2]});
+        const GridTriangle t = body_triangle(tri);
+        if (surely_front_facing(t.g, snap_room)) continue;
+        body_.push_back(t);
+        deepest = std::max({deepest, t.g.z[0], t.g.z[1], t.g.z[2]});
     }
 
     // The environment near the footprint: chunks wholly beyond the cut-off of a view as
@@ -47,16 +68,17 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
     const PixelRect around = grown(footprint, 1);
     near.narrow_region(around);
     near.narrow_depth(deepest + room_lost_);
+    // The environment's triangles counted by their chunks (clutter: no projection when too
+    // many), the joined target's on the grid (its chunks' bounds reach more than lies there).
     Part* parts[2] = {&part_of(env_, *env_, nullptr), joined_ ? &part_of(joined_, *env_, joined_) : nullptr};
     const std::size_t used = joined_ ? 2 : 1;
-    std::uint64_t triangles = 0;
     for (std::size_t p = 0; p < used; ++p) {
         refresh(*parts[p]);
-        triangles += near_footprint(*parts[p], near, near_chunks_[p]);
-    }
-    if (triangles > max_environment_triangles) {
-        dense_counter.add();
-        return false;
+        const std::uint64_t triangles = near_footprint(*parts[p], near, near_chunks_[p]);
+        if (triangles > (p == 0 ? max_environment_triangles : max_projected_triangles)) {
+            dense_counter.add();
+            return false;
+        }
     }
     for (std::size_t p = 0; p < used; ++p)  // every projection made before any triangle is pointed to
         for (const std::uint32_t k : near_chunks_[p]) project(*parts[p], k);
@@ -68,6 +90,10 @@ bool QueryProof::proves_free(const TriangleMesh& body, const Pose& pose) {
                 if (t->x1 >= around.x0 && t->x0 <= around.x1 && t->y1 >= around.y0 && t->y0 <= around.y1)
                     near_.push_back(t);
         }
+    if (near_.size() > max_environment_triangles + max_target_triangles) {
+        dense_counter.add();
+        return false;
+    }
 
     // Squares from one as large as the footprint, aligned to their size (at most 2 x 2 of
     // them cover it), halved where they do not show the room.

@@ -62,6 +62,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "visaccess/oracle/centre_geometry.hpp"
@@ -79,6 +80,14 @@ public:
     // blocked pixel cost 0.07-0.16 ms a query against 600-1900 triangles (the report's
     // 1000 boxes in the sweeps and clutter clouds), more than the query it would save.
     static constexpr std::uint64_t max_environment_triangles = 512;
+    // The target joined for the gripper is what the gripper is made to clear, and mostly
+    // lies beyond it: a scanned target's 16k triangles, 1300-2400 of them under a parallel
+    // gripper's footprint, are shown free in about 0.25 ms a query, where the oracle would
+    // draw it and ask nine queries. Its triangles are counted over the footprint, on the
+    // grid (their chunks' bounds reach farther), up to this many more; its chunks are
+    // projected first (once a view) unless they hold more than max_projected_triangles.
+    static constexpr std::uint64_t max_target_triangles = 4096;
+    static constexpr std::uint64_t max_projected_triangles = 32768;
 
     // A free proof bounds at most this many squares, then gives up: a surface within the
     // tolerance along a long contact line (a box on its table, seen obliquely) takes tens
@@ -176,7 +185,19 @@ private:
     std::vector<std::uint32_t> near_chunks_[2];  // per part used: the chunks near a footprint
     // A blocked proof's lattice of pixel centres, and per lattice point the deepest back
     // face of the body there, less its snapping room (-inf: none covers it).
-    std::vector<int> lattice_x_, lattice_y_;
+    // One axis of it: its pixels, and per pixel of the footprint's (and one past it) the
+    // first point at or past it, to find the points within a triangle's bounds in two
+    // look-ups (a scanned body's every back face asks).
+    struct LatticeAxis {
+        std::vector<int> pixels;
+        std::vector<std::uint8_t> first_at;
+        int first = 0;
+        void spread(int lo, int hi);  // up to 16 pixels spread over [lo, hi)
+        // The points whose pixel centres lie in [lo, hi], as a range of their indices.
+        std::pair<std::size_t, std::size_t> range(double lo, double hi) const;
+        bool holds(int pixel) const;
+    };
+    LatticeAxis lattice_x_, lattice_y_;
     std::vector<double> lattice_depth_;
     std::vector<centre::Edges> body_edges_;  // of body_, where blocked_by tries centroids
 };

@@ -38,11 +38,6 @@ Vec3 View::pixel_ray_origin(int i, int j) const {
     return origin_ + (u_min_ + (i + 0.5) * res_) * u_ + (v_min_ + (j + 0.5) * res_) * v_ + near_ * f_;
 }
 
-Eigen::Vector3d View::to_grid(const Vec3& p) const {
-    const Vec3 d = p - origin_;
-    return {(d.dot(u_) - u_min_) / res_, (d.dot(v_) - v_min_) / res_, d.dot(f_) - near_};
-}
-
 Eigen::Matrix4d View::clip_from_world() const {
     // x_clip = 2 (u.(p - o) - u_min) / (W res) - 1, likewise y; z_clip = 2 (f.(p - o) - near) / range - 1.
     const double sx = 2.0 / (width_ * res_), sy = 2.0 / (height_ * res_), sz = 2.0 / (far_ - near_);

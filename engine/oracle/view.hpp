@@ -43,8 +43,12 @@ public:
 
     // Ray of pixel (i, j): starts on the near plane, runs along forward().
     Vec3 pixel_ray_origin(int i, int j) const;
-    // Grid coordinates (pixel units, continuous) and depth of a world point.
-    Eigen::Vector3d to_grid(const Vec3& p) const;
+    // Grid coordinates (pixel units, continuous) and depth of a world point (inline: the
+    // CPU proofs project every vertex of a scanned body with it).
+    Eigen::Vector3d to_grid(const Vec3& p) const {
+        const Vec3 d = p - origin_;
+        return {(d.dot(u_) - u_min_) / res_, (d.dot(v_) - v_min_) / res_, d.dot(f_) - near_};
+    }
     // World point -> OpenGL clip space (x, y, z in [-1, 1]; depth increasing along f).
     Eigen::Matrix4d clip_from_world() const;
     // Pixels whose centres may be covered by the box's projection, clamped to the grid.
