@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/centre_geometry.hpp"
@@ -18,6 +20,8 @@ constexpr int lattice_edge = 16;            // lattice points per footprint edge
 constexpr double cover_margin = 1.0 / 16;   // pixels inside every edge
 constexpr double depth_room = 1e-4;         // of the view's depth range
 constexpr std::size_t centroid_body_faces = 64;  // bodies with more back faces try the lattice only
+constexpr std::size_t blocks_from = 1024;        // bodies with more triangles: by blocks, no centroids
+constexpr std::size_t block_triangles = 8;       // a block: triangles near one another
 
 }  // namespace
 
@@ -57,6 +61,55 @@ bool QueryProof::LatticeAxis::holds(int pixel) const {
     return k < pixels.size() && pixels[k] == pixel;
 }
 
+// A body's triangles in blocks of block_triangles near one another (by the Morton order
+// of their centroids in its bounds), with each block's bounds in its frame: made once a body
+// and kept by its fingerprint (a sealed mesh's is kept), the latest few.
+std::shared_ptr<const QueryProof::BodyBlocks> QueryProof::blocks_of(const TriangleMesh& body) {
+    static std::mutex mutex;
+    static std::vector<std::shared_ptr<const BodyBlocks>> latest;  // the latest first
+    constexpr std::size_t kept = 4;
+    const std::uint64_t key = fingerprint(body);
+    const std::lock_guard lock(mutex);
+    const auto hit = std::find_if(latest.begin(), latest.end(), [&](const auto& b) { return b->fingerprint == key; });
+    if (hit != latest.end()) {
+        std::rotate(latest.begin(), hit, hit + 1);
+        return latest.front();
+    }
+    auto blocks = std::make_shared<BodyBlocks>();
+    blocks->fingerprint = key;
+    const AlignedBox all = body.bounds();
+    const Vec3 scale = (1023.0 / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array()).matrix();
+    const auto spread_bits = [](std::uint64_t v) {  // 10 bits to every third of 30
+        v = (v | (v << 16)) & 0x030000FF;
+        v = (v | (v << 8)) & 0x0300F00F;
+        v = (v | (v << 4)) & 0x030C30C3;
+        return (v | (v << 2)) & 0x09249249;
+    };
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+    order.reserve(body.triangles.size());
+    for (std::uint32_t k = 0; k < body.triangles.size(); ++k) {
+        const auto& t = body.triangles[k];
+        const Vec3 c = (body.vertices[t[0]] + body.vertices[t[1]] + body.vertices[t[2]]) / 3.0;
+        const Vec3 q = (c - all.min).cwiseProduct(scale).cwiseMax(Vec3::Zero()).cwiseMin(Vec3::Constant(1023.0));
+        const std::uint64_t code = spread_bits(static_cast<std::uint64_t>(q.x())) |
+                                   (spread_bits(static_cast<std::uint64_t>(q.y())) << 1) |
+                                   (spread_bits(static_cast<std::uint64_t>(q.z())) << 2);
+        order.emplace_back(code, k);
+    }
+    std::sort(order.begin(), order.end());
+    for (std::size_t first = 0; first < order.size(); first += block_triangles) {
+        AlignedBox b;
+        for (std::size_t k = first; k < std::min(order.size(), first + block_triangles); ++k) {
+            blocks->triangles.push_back(order[k].second);
+            for (const std::uint32_t v : body.triangles[order[k].second]) b.extend(body.vertices[v]);
+        }
+        blocks->bounds.push_back(b);
+    }
+    latest.insert(latest.begin(), blocks);
+    if (latest.size() > kept) latest.pop_back();
+    return blocks;
+}
+
 std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& pose) {
     const PixelRect footprint = footprint_ = view_->query_footprint(body.bounds(), pose);
     if (footprint.empty()) return 0;
@@ -69,22 +122,23 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     body_.clear();  // the back faces, while a few (blocked_by's centroids)
     std::size_t back_faces = 0;
     double deepest = -inf;
+    const bool by_blocks = body.triangles.size() > blocks_from;
     project_body(body, pose);
-    for (const auto& tri : body.triangles) {
+    const auto try_triangle = [&](const std::array<std::uint32_t, 3>& tri, bool few) {
         // Counter-clockwise or edge-on (back_facing()'s own test, on the same numbers): no
         // back face, and no bounds to find.
         const Eigen::Vector3d &a = body_grid_[tri[0]], &b = body_grid_[tri[1]], &c = body_grid_[tri[2]];
-        if (!((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) < 0)) continue;
-        if (back_faces > centroid_body_faces) {  // a scanned body's: no longer counted, nor kept
+        if (!((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()) < 0)) return;
+        if (!few) {  // a scanned body's: not counted, nor kept
             const auto [x0, x1] = std::minmax({a.x(), b.x(), c.x()});
             const auto [i0, i1] = lattice_x_.range(x0, x1);
-            if (i0 == i1) continue;  // most back faces of a fine mesh fall between the lattice's columns
+            if (i0 == i1) return;  // most back faces of a fine mesh fall between the lattice's columns
         }
         const GridTriangle t = body_triangle(tri);
-        if (!t.g.back_facing()) continue;
-        if (++back_faces <= centroid_body_faces) body_.push_back(t);
+        if (!t.g.back_facing()) return;
+        if (few && ++back_faces <= centroid_body_faces) body_.push_back(t);
         const auto [i0, i1] = lattice_x_.range(t.x0, t.x1);
-        if (i0 == i1) continue;
+        if (i0 == i1) return;
         const auto [j0, j1] = lattice_y_.range(t.y0, t.y1);
         const centre::Edges edges(t.g);
         const centre::DepthPlane plane(t.g);
@@ -96,6 +150,29 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
                 d = std::max(d, plane.bound(x, y, snap_room, true));
                 deepest = std::max(deepest, d);
             }
+    };
+    if (!by_blocks) {
+        for (const auto& tri : body.triangles) try_triangle(tri, back_faces <= centroid_body_faces);
+    } else {
+        // A scanned body, a block at a time: a block whose bounds on the grid hold no point
+        // of the lattice (most: the lattice has 16 columns and rows) holds no triangle that
+        // does. The bounds of the block's box posed on the grid: its centre's image, plus
+        // the images of its half edges along the body's axes (the grid is affine).
+        const Eigen::Vector3d origin = view_->to_grid(pose * Vec3::Zero());
+        Eigen::Matrix3d axes;
+        for (int k = 0; k < 3; ++k) axes.col(k) = view_->to_grid(pose * Vec3::Unit(k)) - origin;
+        const std::shared_ptr<const BodyBlocks> blocks = blocks_of(body);
+        constexpr double rounding = 1e-6;  // pixels, far more than the images' rounding
+        for (std::size_t n = 0; n < blocks->bounds.size(); ++n) {
+            const AlignedBox& box = blocks->bounds[n];
+            const Eigen::Vector3d g = view_->to_grid(pose * box.centre()), half = 0.5 * (box.max - box.min);
+            const double hx = axes.row(0).cwiseAbs().dot(half) + rounding, hy = axes.row(1).cwiseAbs().dot(half) + rounding;
+            if (const auto [i0, i1] = lattice_x_.range(g.x() - hx, g.x() + hx); i0 == i1) continue;
+            if (const auto [j0, j1] = lattice_y_.range(g.y() - hy, g.y() + hy); j0 == j1) continue;
+            const std::size_t end = std::min(blocks->triangles.size(), (n + 1) * block_triangles);
+            for (std::size_t k = n * block_triangles; k < end; ++k) try_triangle(body.triangles[blocks->triangles[k]], false);
+        }
+        back_faces = centroid_body_faces + 1;  // no centroids for a scanned body
     }
     if (deepest == -inf) {
         not_blocked_counter.add();

@@ -46,8 +46,11 @@
 // - the triangle's point there lies inside the clip region by an eighth of a pixel (both
 //   oracles drop environment outside it), and, for octree cells' cubes (whose back faces
 //   the GL oracle culls), faces the view.
-// The centres tried are a lattice of at most 16 x 16 of the footprint's pixels (and the
-// centre nearest each environment triangle's centroid, where it lies in the footprint);
+// The centres tried are a lattice of at most 16 x 16 of the footprint's pixels (and, for a
+// body of at most 64 back faces and 1024 triangles, the centre nearest each environment
+// triangle's centroid, where it lies in the footprint; a larger body's triangles are tried
+// in blocks of 8 near one another, and a block whose bounds on the grid hold no point of the
+// lattice is passed over whole);
 // the environment's chunks near the footprint are tried nearest first, and the first triangle
 // that proves a sample gives the count: the samples of the lattice it alone proves, each
 // one of the full count's, so the count is at most the full one. At most
@@ -200,6 +203,14 @@ private:
     LatticeAxis lattice_x_, lattice_y_;
     std::vector<double> lattice_depth_;
     std::vector<centre::Edges> body_edges_;  // of body_, where blocked_by tries centroids
+    // A scanned body's triangles, tried by blocks of triangles near one another (their
+    // numbers, a block after another, and each block's bounds in the body's frame).
+    struct BodyBlocks {
+        std::uint64_t fingerprint = 0;
+        std::vector<std::uint32_t> triangles;
+        std::vector<AlignedBox> bounds;
+    };
+    static std::shared_ptr<const BodyBlocks> blocks_of(const TriangleMesh& body);
 };
 
 }  // namespace visaccess
