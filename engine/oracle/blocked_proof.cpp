@@ -208,9 +208,14 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
                 ++tried;
                 GridTriangle one;
                 if (!projected) {
+                    // A cell's face is judged by its axis before its vertices are read (its
+                    // edges lie along the other two axes: the sign of their cross product is
+                    // its axis's), a mesh's triangle by its vertices.
+                    const std::int8_t axis = ce.cube_axis[chunk.first / 3 + n];
+                    const auto passed_over = [&](double facing) { return facing == 0 || (chunk.closed && facing > 0); };
+                    if (axis && passed_over((axis > 0 ? 1.0 : -1.0) * view_->forward()[std::abs(axis) - 1])) continue;
                     const auto [a, b, c] = chunk_triangle(ce, chunk.first + 3 * n);
-                    const double facing = (b - a).cross(c - a).dot(view_->forward());
-                    if (facing == 0 || (chunk.closed && facing > 0)) continue;
+                    if (!axis && passed_over((b - a).cross(c - a).dot(view_->forward()))) continue;
                     one = on_grid(*view_, a, b, c);
                 }
                 const GridTriangle& t = projected ? projected[n] : one;

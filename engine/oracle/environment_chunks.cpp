@@ -34,6 +34,7 @@ struct Triangle {
     bool closed;  // of an octree cell's cube, inside the clip region
     std::uint64_t morton = 0;
     bool large = false;  // wider than two cells of the 16^3 grid along some axis
+    std::int8_t axis = 0;  // a cell's face: ChunkedEnvironment::cube_axis
     int group() const { return closed ? 0 : inside_clip ? 1 : 2; }
 };
 
@@ -43,6 +44,18 @@ constexpr float cube_corners[8][3] = {{-0.5f, -0.5f, -0.5f}, {0.5f, -0.5f, -0.5f
 constexpr std::uint32_t cube_faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                                              {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
 
+// Face f's outward normal as +-(axis + 1), from the corners' cross product.
+constexpr std::int8_t face_axis(int f) {
+    const auto& c = cube_corners;
+    const auto& t = cube_faces[f];
+    float e1[3], e2[3], n[3];
+    for (int a = 0; a < 3; ++a) e1[a] = c[t[1]][a] - c[t[0]][a], e2[a] = c[t[2]][a] - c[t[0]][a];
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1], n[1] = e1[2] * e2[0] - e1[0] * e2[2], n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    for (int a = 0; a < 3; ++a)
+        if (n[a] != 0) return static_cast<std::int8_t>(n[a] > 0 ? a + 1 : -(a + 1));
+    return 0;
+}
+
 Vec3 vertex(const std::vector<float>& positions, std::uint32_t i) {
     return {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
 }
@@ -50,7 +63,7 @@ Vec3 vertex(const std::vector<float>& positions, std::uint32_t i) {
 // Keeps a triangle that can reach the clip region, noting whether it lies wholly inside
 // (judged on the float vertices that are drawn).
 void collect(std::vector<Triangle>& out, const std::vector<float>& positions, const std::array<std::uint32_t, 3>& corners,
-             const Clip& clip, bool cube) {
+             const Clip& clip, bool cube, std::int8_t axis = 0) {
     AlignedBox b;
     bool inside = true;
     for (const std::uint32_t i : corners) {
@@ -61,7 +74,7 @@ void collect(std::vector<Triangle>& out, const std::vector<float>& positions, co
     AlignedBox reach = b;  // with the slack again (see the header)
     reach.min.array() -= Clip::slack;
     reach.max.array() += Clip::slack;
-    if (reaches_clip(clip, reach)) out.push_back({corners, b.centre(), b.max - b.min, inside, cube && inside});
+    if (reaches_clip(clip, reach)) out.push_back({corners, b.centre(), b.max - b.min, inside, cube && inside, 0, false, axis});
 }
 
 }  // namespace
@@ -114,8 +127,9 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
             AlignedBox cube;
             for (int k = 0; k < 8; ++k) cube.extend(vertex(positions, base + k));
             const bool closed = inside_clip(clip, cube);
-            for (const auto& f : cube_faces)
-                collect(triangles, positions, {base + f[0], base + f[1], base + f[2]}, clip, closed);
+            for (int f = 0; f < 12; ++f)
+                collect(triangles, positions, {base + cube_faces[f][0], base + cube_faces[f][1], base + cube_faces[f][2]}, clip,
+                        closed, face_axis(f));
         }
     if (triangles.empty()) return;
 
@@ -145,6 +159,7 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
     std::sort(order.begin(), order.end());
 
     indices.reserve(triangles.size() * 3);
+    cube_axis.reserve(triangles.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
         const Triangle& t = triangles[order[i].index];
         const Triangle* previous = i ? &triangles[order[i - 1].index] : nullptr;
@@ -159,6 +174,7 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
             new_cell || chunks.back().count == 3 * triangles_per_chunk)
             chunks.push_back({AlignedBox(), static_cast<std::uint32_t>(indices.size()), 0, t.inside_clip, t.closed});
         EnvironmentChunk& chunk = chunks.back();
+        cube_axis.push_back(t.axis);
         for (const std::uint32_t v : t.corners) {
             indices.push_back(v);
             chunk.bounds.extend(vertex(positions, v));

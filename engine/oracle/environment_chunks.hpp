@@ -77,6 +77,11 @@ public:
 
     std::vector<float> positions;        // x, y, z per vertex, world coordinates
     std::vector<std::uint32_t> indices;  // 3 per triangle, chunk after chunk
+    // Per triangle (indices / 3): for a face of a cell's cube, its outward normal as +-(axis
+    // + 1) (exactly along the axis: the cube's float corners differ only along it); 0 for a
+    // mesh's. A proof reads whether a face is turned away from a view, or seen edge-on,
+    // without its vertices.
+    std::vector<std::int8_t> cube_axis;
     std::vector<EnvironmentChunk> chunks;
 
 private:

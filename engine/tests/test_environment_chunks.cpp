@@ -93,6 +93,36 @@ TEST_CASE(every_triangle_that_reaches_the_clip_lies_in_one_chunk_of_its_kind) {
     }
 }
 
+// A cell's face carries its outward normal's axis (the blocked proof reads it instead of the
+// vertices): exactly the direction of its corners' cross product, for the closed cubes and
+// for the one crossing the clip alike; a mesh's triangle carries none.
+TEST_CASE(a_cells_face_carries_its_normals_axis_and_a_meshs_triangle_none) {
+    const ChunkScene s;
+    const auto meshes = s.meshes();
+    const ChunkedEnvironment e(meshes, &s.cells, clip_of(workspace()));
+    CHECK_EQ(e.cube_axis.size(), e.indices.size() / 3);
+    std::size_t tagged = 0;
+    std::set<int> axes;
+    for (std::size_t t = 0; t < e.cube_axis.size(); ++t) {
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = e.indices[3 * t + k];
+            p[k] = Vec3(e.positions[3 * v], e.positions[3 * v + 1], e.positions[3 * v + 2]);
+        }
+        const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]);
+        const int axis = e.cube_axis[t];
+        if (axis == 0) continue;
+        ++tagged;
+        axes.insert(axis);
+        const int k = std::abs(axis) - 1;
+        CHECK(n[k] * axis > 0);  // the sign of the normal along its axis
+        CHECK_EQ(n[(k + 1) % 3], 0.0);
+        CHECK_EQ(n[(k + 2) % 3], 0.0);
+    }
+    CHECK_EQ(tagged, 4u * 12 + 2 + 8);  // the cubes inside, and the kept faces of the crossing one
+    CHECK_EQ(axes.size(), 6u);          // all six directions
+}
+
 // A floor's faces are wider than two cells of the grid: each lies in a chunk of its own, so
 // that the small boxes standing on it are culled by their own bounds, not the floor's.
 TEST_CASE(a_triangle_wider_than_two_cells_makes_a_chunk_of_its_own) {
