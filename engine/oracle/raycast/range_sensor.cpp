@@ -14,6 +14,7 @@
 
 #include "visaccess/core/error.hpp"
 #include "visaccess/oracle/raycast/embree_api.hpp"
+#include "visaccess/oracle/raycast/raycast_embree.hpp"
 
 namespace visaccess {
 namespace {
@@ -33,38 +34,6 @@ constexpr double kVerticalSine = 1e-6;
 
 // Each worker gets at least this many pixels: a thread costs tens of microseconds to start.
 constexpr long long kPixelsPerWorker = 4096;
-
-// Errors reported by the device callback, from any thread; turned into OracleFailure.
-class ErrorLog {
-public:
-    static void callback(void* log, RTCError code, const char* message) {
-        auto& self = *static_cast<ErrorLog*>(log);
-        const std::lock_guard lock(self.mutex_);
-        if (self.first_.empty())
-            self.first_ = "Embree error " + std::to_string(int(code)) + (message ? std::string(": ") + message : "");
-    }
-    void check(RTCDevice device, const char* step) {
-        const RTCError code = embree().rtcGetDeviceError(device);
-        std::string message;
-        {
-            const std::lock_guard lock(mutex_);
-            message.swap(first_);
-        }
-        if (message.empty() && code != RTC_ERROR_NONE) message = "Embree error " + std::to_string(int(code));
-        if (!message.empty()) throw OracleFailure("range sensor, " + std::string(step) + ": " + message);
-    }
-
-private:
-    std::mutex mutex_;
-    std::string first_;
-};
-
-struct DeviceRelease {
-    void operator()(RTCDevice d) const { embree().rtcReleaseDevice(d); }
-};
-struct SceneRelease {
-    void operator()(RTCScene s) const { embree().rtcReleaseScene(s); }
-};
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
@@ -146,14 +115,14 @@ std::vector<Vec3> simulate_range_capture(const std::vector<const TriangleMesh*>&
     if (!(focal > 0.0) || !std::isfinite(focal)) throw std::invalid_argument("range camera: fov_deg is not representable");
     const double cx = 0.5 * camera.width, cy = 0.5 * camera.height;
 
-    ErrorLog errors;  // before the device: the device reports into it until released
-    const std::unique_ptr<RTCDeviceTy, DeviceRelease> device(embree().rtcNewDevice(nullptr));
+    raycast::ErrorLog errors("range sensor, ");  // before the device: the device reports into it until released
+    const raycast::DeviceHandle device(embree().rtcNewDevice(nullptr));
     if (!device) throw OracleFailure("range sensor: Embree device creation failed (error " +
                                      std::to_string(int(embree().rtcGetDeviceError(nullptr))) + ")");
-    embree().rtcSetDeviceErrorFunction(device.get(), &ErrorLog::callback, &errors);
+    embree().rtcSetDeviceErrorFunction(device.get(), &raycast::ErrorLog::callback, &errors);
     if (embree().rtcGetDeviceProperty(device.get(), RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
         throw OracleFailure("range sensor: this Embree build culls back faces");
-    const std::unique_ptr<RTCSceneTy, SceneRelease> scene(embree().rtcNewScene(device.get()));
+    const raycast::SceneHandle scene(embree().rtcNewScene(device.get()));
     errors.check(device.get(), "scene creation");
     embree().rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between triangles
 

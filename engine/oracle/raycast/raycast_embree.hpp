@@ -5,6 +5,7 @@
 #include <mutex>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "visaccess/core/error.hpp"
@@ -17,10 +18,12 @@ namespace visaccess::raycast {
 
 const char* embree_error_name(RTCError code);
 
-// Errors reported by the device callback, from any thread; the oracle turns them into
-// OracleFailure after each step, so no failed step reads as a count.
+// Errors reported by the device callback, from any thread; the oracle (and the range
+// sensor) turns them into OracleFailure after each step, so no failed step reads as a count.
+// `context` starts each message ("Embree error in ", "range sensor, "), the step follows.
 class ErrorLog {
 public:
+    explicit ErrorLog(std::string context = "Embree error in ") : context_(std::move(context)) {}
     static void callback(void* log, RTCError code, const char* message) {
         static_cast<ErrorLog*>(log)->record(code, message);
     }
@@ -36,10 +39,11 @@ public:
             message.swap(first_);
         }
         if (message.empty() && code != RTC_ERROR_NONE) message = embree_error_name(code);
-        if (!message.empty()) throw OracleFailure(std::string("Embree error in ") + step + ": " + message);
+        if (!message.empty()) throw OracleFailure(context_ + step + ": " + message);
     }
 
 private:
+    std::string context_;
     std::mutex mutex_;
     std::string first_;
 };
