@@ -7,6 +7,7 @@
 
 #include "visaccess/core/timers.hpp"
 #include "visaccess/oracle/centre_geometry.hpp"
+#include "visaccess/oracle/morton_code.hpp"
 #include "visaccess/oracle/query_proof.hpp"
 
 namespace visaccess {
@@ -78,23 +79,13 @@ std::shared_ptr<const QueryProof::BodyBlocks> QueryProof::blocks_of(const Triang
     auto blocks = std::make_shared<BodyBlocks>();
     blocks->fingerprint = key;
     const AlignedBox all = body.bounds();
-    const Vec3 scale = (1023.0 / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array()).matrix();
-    const auto spread_bits = [](std::uint64_t v) {  // 10 bits to every third of 30
-        v = (v | (v << 16)) & 0x030000FF;
-        v = (v | (v << 8)) & 0x0300F00F;
-        v = (v | (v << 4)) & 0x030C30C3;
-        return (v | (v << 2)) & 0x09249249;
-    };
+    const Vec3 scale = morton_scale(all);
     std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
     order.reserve(body.triangles.size());
     for (std::uint32_t k = 0; k < body.triangles.size(); ++k) {
         const auto& t = body.triangles[k];
         const Vec3 c = (body.vertices[t[0]] + body.vertices[t[1]] + body.vertices[t[2]]) / 3.0;
-        const Vec3 q = (c - all.min).cwiseProduct(scale).cwiseMax(Vec3::Zero()).cwiseMin(Vec3::Constant(1023.0));
-        const std::uint64_t code = spread_bits(static_cast<std::uint64_t>(q.x())) |
-                                   (spread_bits(static_cast<std::uint64_t>(q.y())) << 1) |
-                                   (spread_bits(static_cast<std::uint64_t>(q.z())) << 2);
-        order.emplace_back(code, k);
+        order.emplace_back(morton_code(((c - all.min).array() * scale.array()).round().matrix()), k);
     }
     std::sort(order.begin(), order.end());
     for (std::size_t first = 0; first < order.size(); first += block_triangles) {
@@ -124,7 +115,8 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
     double deepest = -inf;
     const bool by_blocks = body.triangles.size() > blocks_from;
     project_body(body, pose);
-    const auto try_triangle = [&](const std::array<std::uint32_t, 3>& tri, bool few) {
+    const auto try_triangle = [&](const std::array<std::uint32_t, 3>& tri) {
+        const bool few = back_faces <= centroid_body_faces;  // so far: counted, and kept while a few
         // Counter-clockwise or edge-on (back_facing()'s own test, on the same numbers): no
         // back face, and no bounds to find.
         const Eigen::Vector3d &a = body_grid_[tri[0]], &b = body_grid_[tri[1]], &c = body_grid_[tri[2]];
@@ -152,7 +144,7 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
             }
     };
     if (!by_blocks) {
-        for (const auto& tri : body.triangles) try_triangle(tri, back_faces <= centroid_body_faces);
+        for (const auto& tri : body.triangles) try_triangle(tri);
     } else {
         // A scanned body, a block at a time: a block whose bounds on the grid hold no point
         // of the lattice (most: the lattice has 16 columns and rows) holds no triangle that
@@ -161,6 +153,7 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
         const Eigen::Vector3d origin = view_->to_grid(pose * Vec3::Zero());
         Eigen::Matrix3d axes;
         for (int k = 0; k < 3; ++k) axes.col(k) = view_->to_grid(pose * Vec3::Unit(k)) - origin;
+        back_faces = centroid_body_faces + 1;  // no centroids for a scanned body: its faces are not counted
         const std::shared_ptr<const BodyBlocks> blocks = blocks_of(body);
         constexpr double rounding = 1e-6;  // pixels, far more than the images' rounding
         for (std::size_t n = 0; n < blocks->bounds.size(); ++n) {
@@ -170,9 +163,8 @@ std::uint64_t QueryProof::proved_blocked(const TriangleMesh& body, const Pose& p
             if (const auto [i0, i1] = lattice_x_.range(g.x() - hx, g.x() + hx); i0 == i1) continue;
             if (const auto [j0, j1] = lattice_y_.range(g.y() - hy, g.y() + hy); j0 == j1) continue;
             const std::size_t end = std::min(blocks->triangles.size(), (n + 1) * block_triangles);
-            for (std::size_t k = n * block_triangles; k < end; ++k) try_triangle(body.triangles[blocks->triangles[k]], false);
+            for (std::size_t k = n * block_triangles; k < end; ++k) try_triangle(body.triangles[blocks->triangles[k]]);
         }
-        back_faces = centroid_body_faces + 1;  // no centroids for a scanned body
     }
     if (deepest == -inf) {
         not_blocked_counter.add();

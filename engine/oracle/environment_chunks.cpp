@@ -7,24 +7,13 @@
 #include <unordered_map>
 
 #include "visaccess/oracle/cell_selection.hpp"
+#include "visaccess/oracle/morton_code.hpp"
 
 namespace visaccess {
 namespace {
 
 
-constexpr int morton_bits = 21;                 // per axis
 constexpr int cell_shift = 3 * (morton_bits - 4);  // the codes' top 4 bits per axis: a 16^3 grid
-
-// The 21 low bits of x spread to every third bit.
-std::uint64_t spread_bits(std::uint64_t x) {
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
-    return x;
-}
 
 // A triangle on its way into a chunk: its corners (vertex numbers) and where it lies.
 struct Triangle {
@@ -135,13 +124,12 @@ ChunkedEnvironment::ChunkedEnvironment(std::span<const TriangleMesh* const> mesh
 
     AlignedBox all;
     for (const Triangle& t : triangles) all.extend(t.centroid);
-    const Vec3 scale = ((1 << morton_bits) - 1) / (all.max - all.min).cwiseMax(Vec3::Constant(1e-12)).array();
+    const Vec3 scale = morton_scale(all);
     const Vec3 large_extent = (all.max - all.min) / 8;  // two cells of the 16^3 grid
     for (Triangle& t : triangles) {
         t.large = (t.extent.array() > large_extent.array()).any();
         const Vec3 q = ((t.centroid - all.min).array() * scale.array()).round();
-        t.morton = spread_bits(std::uint64_t(q.x())) | spread_bits(std::uint64_t(q.y())) << 1 |
-                   spread_bits(std::uint64_t(q.z())) << 2;
+        t.morton = morton_code(q);
     }
     // Group by group, then by code, equal codes in the input's order: sorted as small keys
     // (sorting the records themselves moved 88 bytes a step).
